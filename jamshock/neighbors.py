@@ -1,0 +1,208 @@
+"""Neighbour search: cell lists feeding Verlet lists with a skin.
+
+Geometry shared by every stage: walls bound x (the cells cover [x_lo, x_hi]; a particle pushed
+slightly beyond is put in the edge cell), y is periodic with width W.  Two disks are neighbours
+when their centre distance is below R_i + R_j + skin (polydisperse cut-off), so a list stays
+complete until some particle has moved more than skin / 2 since it was built.
+
+Lists are half lists: row i holds the neighbours j > i, so each pair is evaluated once; the force
+kernels give every thread its own accumulation buffer, which keeps them free of write races.
+Minimum-image distances in y are exact for W >= 2 (2 R_max + skin).
+"""
+
+import numba as nb
+import numpy as np
+
+
+@nb.njit(cache=True, inline="always")
+def minimum_image(dy, width):
+    """Periodic separation in y, folded into [-W/2, W/2] (for |dy| < 3 W / 2)."""
+    if dy > 0.5 * width:
+        return dy - width
+    if dy < -0.5 * width:
+        return dy + width
+    return dy
+
+
+@nb.njit(cache=True)
+def cell_grid(x_lo, x_hi, width, cell_size):
+    """Number of cells (n_x, n_y) of side at least cell_size.
+
+    Fewer than 3 cells across the periodic direction would visit a cell twice, so a narrow box
+    uses a single cell row in y and the minimum image picks the nearest copy.
+    """
+    n_x = max(1, int((x_hi - x_lo) / cell_size))
+    n_y = int(width / cell_size)
+    if n_y < 3:
+        n_y = 1
+    return n_x, n_y
+
+
+@nb.njit(cache=True)
+def sort_into_cells(positions, x_lo, x_hi, width, n_x, n_y):
+    """Counting sort of particles into cells.
+
+    Returns (cell_start, members): the particles of cell c are members[cell_start[c]:cell_start[c+1]],
+    cells numbered c = i_x * n_y + i_y.
+    """
+    n = positions.shape[0]
+    cell_w = (x_hi - x_lo) / n_x
+    cell_h = width / n_y
+    cell_of = np.empty(n, dtype=np.int64)
+    counts = np.zeros(n_x * n_y + 1, dtype=np.int64)
+    for i in range(n):
+        ix = int((positions[i, 0] - x_lo) / cell_w)
+        ix = min(max(ix, 0), n_x - 1)
+        iy = int(positions[i, 1] / cell_h)
+        iy = min(max(iy, 0), n_y - 1)
+        c = ix * n_y + iy
+        cell_of[i] = c
+        counts[c + 1] += 1
+    cell_start = np.cumsum(counts)
+    fill = cell_start[:-1].copy()
+    members = np.empty(n, dtype=np.int64)
+    for i in range(n):
+        c = cell_of[i]
+        members[fill[c]] = i
+        fill[c] += 1
+    return cell_start, members
+
+
+@nb.njit(cache=True, parallel=True)
+def fill_verlet_lists(positions, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts):
+    """Fill half Verlet lists (row i: neighbours j > i) from a cell list.
+
+    positions (N, 2), radii (N,); neighbors (N, max_neighbors) int32 and counts (N,) int32 are
+    written in place.  Returns True if some row overflowed (the caller must enlarge the table).
+    """
+    n = positions.shape[0]
+    n_x, n_y = cell_grid(x_lo, x_hi, width, cell_size)
+    cell_start, members = sort_into_cells(positions, x_lo, x_hi, width, n_x, n_y)
+    cell_w = (x_hi - x_lo) / n_x
+    cell_h = width / n_y
+    capacity = neighbors.shape[1]
+    dy_range = 1 if n_y >= 3 else 0
+    overflow = 0
+    for i in nb.prange(n):
+        xi = positions[i, 0]
+        yi = positions[i, 1]
+        ix = min(max(int((xi - x_lo) / cell_w), 0), n_x - 1)
+        iy = min(max(int(yi / cell_h), 0), n_y - 1)
+        k = 0
+        for ox in range(-1, 2):
+            jx = ix + ox
+            if jx < 0 or jx >= n_x:
+                continue
+            for oy in range(-dy_range, dy_range + 1):
+                jy = (iy + oy) % n_y
+                c = jx * n_y + jy
+                for m in range(cell_start[c], cell_start[c + 1]):
+                    j = members[m]
+                    if j <= i:
+                        continue
+                    dx = xi - positions[j, 0]
+                    dy = minimum_image(yi - positions[j, 1], width)
+                    cut = radii[i] + radii[j] + skin
+                    if dx * dx + dy * dy < cut * cut:
+                        if k < capacity:
+                            neighbors[i, k] = j
+                        k += 1
+        counts[i] = min(k, capacity)
+        if k > capacity:
+            overflow += 1
+    return overflow > 0
+
+
+@nb.njit(cache=True)
+def max_displacement(positions, reference, width):
+    """Largest displacement of any particle from its position at the last list build."""
+    n = positions.shape[0]
+    largest = 0.0
+    for i in range(n):
+        dx = positions[i, 0] - reference[i, 0]
+        dy = minimum_image(positions[i, 1] - reference[i, 1], width)
+        d2 = dx * dx + dy * dy
+        if d2 > largest:
+            largest = d2
+    return np.sqrt(largest)
+
+
+@nb.njit(cache=True)
+def refresh_verlet_lists(
+    positions, reference, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts
+):
+    """Rebuild the lists if some particle moved more than skin / 2 since `reference`.
+
+    For use inside compiled loops.  Returns 0 (no rebuild), 1 (rebuilt) or -1 (a row overflowed:
+    the caller must leave the loop and enlarge the table with `VerletList.build`).
+    """
+    if max_displacement(positions, reference, width) <= 0.5 * skin:
+        return 0
+    if fill_verlet_lists(positions, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts):
+        return -1
+    reference[:] = positions
+    return 1
+
+
+class VerletList:
+    """Verlet lists with a skin over a box with walls in x and periodic y.
+
+    Properties after `build`: `neighbors` (N, capacity) int32 table, `counts` (N,) int32,
+    `reference` (N, 2) positions at the build.  `update` rebuilds only when some particle has
+    moved more than skin / 2 since the last build, and returns whether it did.
+    """
+
+    def __init__(self, radii, width, x_lo, x_hi, skin=0.2, capacity=16):
+        self.radii = np.ascontiguousarray(radii, dtype=np.float64)
+        self.width = float(width)
+        self.x_lo = float(x_lo)
+        self.x_hi = float(x_hi)
+        self.skin = float(skin)
+        self.cell_size = 2.0 * float(self.radii.max()) + self.skin
+        n = self.radii.size
+        self.neighbors = np.zeros((n, capacity), dtype=np.int32)
+        self.counts = np.zeros(n, dtype=np.int32)
+        self.reference = np.zeros((n, 2))
+        self.builds = 0
+
+    def build(self, positions):
+        while fill_verlet_lists(
+            positions, self.radii, self.width, self.skin, self.x_lo, self.x_hi,
+            self.cell_size, self.neighbors, self.counts,
+        ):
+            self.neighbors = np.zeros((self.radii.size, 2 * self.neighbors.shape[1]), dtype=np.int32)
+        self.reference[:] = positions
+        self.builds += 1
+
+    def arrays(self):
+        """The arguments `refresh_verlet_lists` takes after positions, in its order."""
+        return (
+            self.reference, self.radii, self.width, self.skin, self.x_lo, self.x_hi,
+            self.cell_size, self.neighbors, self.counts,
+        )
+
+    def update(self, positions):
+        if max_displacement(positions, self.reference, self.width) > 0.5 * self.skin:
+            self.build(positions)
+            return True
+        return False
+
+
+def brute_force_pairs(positions, radii, width, skin):
+    """All pairs i < j closer than R_i + R_j + skin, by the O(N^2) search (reference for tests)."""
+    dx = positions[:, None, 0] - positions[None, :, 0]
+    dy = positions[:, None, 1] - positions[None, :, 1]
+    dy -= width * np.floor(dy / width + 0.5)
+    cut = radii[:, None] + radii[None, :] + skin
+    close = dx**2 + dy**2 < cut**2
+    i, j = np.nonzero(np.triu(close, k=1))
+    return set(zip(i.tolist(), j.tolist()))
+
+
+def listed_pairs(neighbors, counts):
+    """The pairs i < j in a Verlet table, as a set of tuples."""
+    pairs = set()
+    for i in range(counts.size):
+        for j in neighbors[i, : counts[i]]:
+            pairs.add((min(i, int(j)), max(i, int(j))))
+    return pairs

@@ -1,0 +1,307 @@
+"""Jammed packings of polydisperse Hertzian disks at a target mean overlap delta0 or pressure.
+
+A packing lives in a W x L box: flat walls at x = 0 and x = L (the piston starts at x = 0),
+periodic in y.  Radii are uniform in [0.8, 1.2] R with mean diameter 2R = 1; masses pi R_i**2.
+
+Protocol: random positions at a packing fraction above jamming, FIRE 2.0 to mechanical
+equilibrium, then affine rescaling of box and positions with a secant search on the packing
+fraction phi until the mean contact overlap (or the pressure) meets its target, re-minimising
+after every step.  The final state is converged on max_i |F_i| (non-rattlers) relative to the
+mean contact force.
+"""
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .contact import check_alpha, contact_stiffness, prefactor_form_code, wall_prefactor
+from .fire import FireParameters, minimise
+from .forces import compute_forces, contact_observables, contact_pairs, force_buffer
+from .neighbors import VerletList
+
+MEAN_RADIUS = 0.5
+RADIUS_SPREAD = (0.8, 1.2)
+MIN_GRAINS_ACROSS = 3.0
+DELTA0_MAX = 0.2
+PHI_START = 0.90
+
+
+def check_packing_parameters(n, delta0=None, pressure=None, aspect=1.0, alpha=2.5):
+    """Raise ValueError naming the first parameter outside its allowed range."""
+    if int(n) != n or n < 2:
+        raise ValueError(f"n={n!r} is not allowed; a packing needs an integer N >= 2 grains")
+    if (delta0 is None) == (pressure is None):
+        raise ValueError("give exactly one of delta0 (target mean overlap) or pressure")
+    if delta0 is not None and not (0.0 < delta0 < DELTA0_MAX):
+        raise ValueError(
+            f"delta0={delta0!r} is not allowed; the target mean overlap must lie in (0, {DELTA0_MAX})"
+        )
+    if pressure is not None and not pressure > 0.0:
+        raise ValueError(f"pressure={pressure!r} is not allowed; it must be > 0")
+    if not aspect > 0.0:
+        raise ValueError(f"aspect={aspect!r} is not allowed; L/W must be > 0")
+    width = box_size(n, PHI_START, aspect)[0]
+    if width < MIN_GRAINS_ACROSS:
+        raise ValueError(
+            f"aspect={aspect!r} with n={n} leaves a box {width:.2f} diameters wide; at least "
+            f"{MIN_GRAINS_ACROSS:g} grains across are needed (lower L/W or raise N)"
+        )
+    check_alpha(alpha)
+
+
+def random_radii(n, rng):
+    """Radii uniform in [0.8, 1.2] x R, R = 1/2 (mean diameter 1)."""
+    return MEAN_RADIUS * rng.uniform(*RADIUS_SPREAD, size=n)
+
+
+def box_size(n, phi, aspect, grain_area=None):
+    """(W, L) of a box with aspect ratio L/W holding n grains at packing fraction phi."""
+    if grain_area is None:
+        grain_area = n * np.pi * MEAN_RADIUS**2 * (1 + (RADIUS_SPREAD[1] - 1) ** 2 / 3)
+    area = grain_area / phi
+    length = np.sqrt(area * aspect)
+    return area / length, length
+
+
+@dataclass
+class Packing:
+    """A disk configuration in its box: positions (N, 2), radii (N,), W, L, contact law."""
+
+    positions: np.ndarray
+    radii: np.ndarray
+    width: float
+    length: float
+    alpha: float = 2.5
+    prefactor_form: str = "paper"
+    history: dict = field(default_factory=dict)
+
+    @property
+    def n(self):
+        return self.radii.size
+
+    @property
+    def masses(self):
+        return np.pi * self.radii**2
+
+    @property
+    def form(self):
+        return prefactor_form_code(self.prefactor_form)
+
+    @property
+    def packing_fraction(self):
+        return float(self.masses.sum() / (self.width * self.length))
+
+    def rescaled(self, factor_x, factor_y):
+        """Affine copy: x coordinates and L scaled by factor_x, y and W by factor_y."""
+        positions = self.positions * np.array([factor_x, factor_y])
+        return Packing(positions, self.radii.copy(), self.width * factor_y,
+                       self.length * factor_x, self.alpha, self.prefactor_form, dict(self.history))
+
+    def neighbor_list(self):
+        nl = VerletList(self.radii, self.width, 0.0, self.length)
+        nl.build(self.positions)
+        return nl
+
+
+def fire_parameters(packing, delta0):
+    """FIRE time step from the stiffest wall contact at overlap delta0 (unit masses)."""
+    k = contact_stiffness(wall_prefactor(packing.radii.max(), packing.form), delta0, packing.alpha)
+    return FireParameters(dt_start=0.1 / np.sqrt(k))
+
+
+def rattlers(first, second, wall_contacts, n, min_contacts=3):
+    """Boolean mask of rattlers: grains with fewer than min_contacts contacts, removed iteratively."""
+    rattler = np.zeros(n, dtype=bool)
+    while True:
+        keep = ~rattler[first] & ~rattler[second]
+        z = np.bincount(first[keep], minlength=n) + np.bincount(second[keep], minlength=n)
+        new = ~rattler & (z + wall_contacts < min_contacts)
+        if not new.any():
+            return rattler
+        rattler |= new
+
+
+@dataclass
+class PackingState:
+    """Mechanical state of a packing (freud-style: named, documented quantities).
+
+    mean_overlap   delta0, mean grain-grain contact overlap (diameters)
+    stress         (xx, yy, xy) of the total stress: pair virial plus wall contacts, over W L
+                   (units E*, positive in compression)
+    pressure       (sigma_xx + sigma_yy) / 2
+    packing_fraction, contact_number (Z over non-rattlers, wall contacts included),
+    rattler_fraction, residual (max |F_i| over non-rattlers / mean contact force),
+    mean_contact_force, left_wall_force, right_wall_force (per box, units E* x length)
+    """
+
+    mean_overlap: float
+    stress: np.ndarray
+    pressure: float
+    packing_fraction: float
+    contact_number: float
+    rattler_fraction: float
+    residual: float
+    mean_contact_force: float
+    left_wall_force: float
+    right_wall_force: float
+
+
+def mechanical_state(packing, nl=None):
+    """Measure a packing's PackingState."""
+    nl = nl or packing.neighbor_list()
+    args = (packing.positions, packing.radii, nl.neighbors, nl.counts, packing.width,
+            packing.alpha, packing.form)
+    forces = np.zeros_like(packing.positions)
+    left, right, _ = compute_forces(
+        packing.positions, np.zeros_like(packing.positions), *args[1:],
+        0.0, 0.0, 0.0, packing.length, 0.0, forces, force_buffer(packing.n),
+    )
+    _, virial, _, wall_contacts, _ = contact_observables(
+        *args, 0.0, 0.0, 0.0, packing.length
+    )
+    first, second, overlap, pair_force = contact_pairs(*args)
+    rattler = rattlers(first, second, wall_contacts, packing.n)
+    stable = ~rattler
+    keep = stable[first] & stable[second]
+    stress = virial.sum(axis=0) / (packing.width * packing.length)
+    mean_force = float(pair_force.mean()) if pair_force.size else 0.0
+    n_stable = int(stable.sum())
+    z = (2 * keep.sum() + wall_contacts[stable].sum()) / n_stable if n_stable else 0.0
+    fmax = np.sqrt((forces[stable] ** 2).sum(axis=1)).max() if n_stable else 0.0
+    return PackingState(
+        mean_overlap=float(overlap.mean()) if overlap.size else 0.0,
+        stress=stress,
+        pressure=float(0.5 * (stress[0] + stress[1])),
+        packing_fraction=packing.packing_fraction,
+        contact_number=float(z),
+        rattler_fraction=float(rattler.mean()),
+        residual=float(fmax / mean_force) if mean_force > 0 else np.inf,
+        mean_contact_force=mean_force,
+        left_wall_force=float(left),
+        right_wall_force=float(right),
+    )
+
+
+def _estimated_contact_force(packing, overlap):
+    eps = 4.0 / 3.0 * (0.25 if packing.prefactor_form == "paper" else 0.5)
+    return eps * overlap ** (packing.alpha - 1.0)
+
+
+def relax(packing, tolerance, overlap_scale, max_rounds=6):
+    """Minimise until the residual (max |F_i| of non-rattlers over the mean contact force) is
+    below `tolerance`.  overlap_scale sets FIRE's time step and the first force tolerance.
+
+    Returns (PackingState, iterations, converged).
+    """
+    params = fire_parameters(packing, overlap_scale)
+    nl = VerletList(packing.radii, packing.width, 0.0, packing.length)
+    reference_force = _estimated_contact_force(packing, overlap_scale)
+    iterations = 0
+    for _ in range(max_rounds):
+        result = minimise(packing.positions, packing.radii, packing.width, packing.length,
+                          packing.alpha, packing.form, tolerance * reference_force, params,
+                          neighbor_list=nl)
+        iterations += result.iterations
+        state = mechanical_state(packing, nl)
+        if state.residual <= tolerance or state.mean_contact_force == 0.0:
+            return state, iterations, result.converged
+        # The measured mean force sets the absolute tolerance of the next round.
+        reference_force = min(reference_force, state.mean_contact_force)
+    return state, iterations, False
+
+
+def _target_value(state, target_kind):
+    # delta0 and P**(2/3) are both close to linear in phi above jamming, which the secant needs.
+    if target_kind == "delta0":
+        return state.mean_overlap
+    return max(state.pressure, 0.0) ** (2.0 / 3.0)
+
+
+@dataclass
+class PackingReport:
+    """How a packing was made: its final PackingState, FIRE iterations, rescalings, wall time."""
+
+    state: PackingState
+    iterations: int
+    rescalings: int
+    wall_time: float
+    converged: bool
+
+
+def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
+                 prefactor_form="paper", tolerance=1e-6, target_accuracy=2e-3,
+                 max_rescalings=40, log=None):
+    """A mechanically stable packing of n disks at a target mean overlap delta0 or pressure.
+
+    aspect is L/W (L along the piston's motion).  Returns (Packing, PackingReport).
+    """
+    check_packing_parameters(n, delta0, pressure, aspect, alpha)
+    prefactor_form_code(prefactor_form)
+    target_kind = "delta0" if delta0 is not None else "pressure"
+    target = delta0 if delta0 is not None else pressure ** (2.0 / 3.0)
+    overlap_scale = delta0 if delta0 is not None else target  # P ~ delta**(3/2) near jamming
+    rng = np.random.default_rng(seed)
+    radii = random_radii(n, rng)
+    grain_area = float(np.sum(np.pi * radii**2))
+    width, length = box_size(n, PHI_START, aspect, grain_area)
+    positions = np.column_stack([
+        rng.uniform(radii, length - radii), rng.uniform(0.0, width, size=n)
+    ])
+    packing = Packing(positions, radii, width, length, float(alpha), prefactor_form)
+    start = time.perf_counter()
+    iterations = 0
+    history = []  # (phi, value) of jammed states
+    phi = PHI_START
+    unjammed_phi = None
+    for rescaling in range(max_rescalings):
+        close = history and abs(history[-1][1] - target) < 5 * target_accuracy * target
+        tol = tolerance if close else max(tolerance, 1e-3)
+        state, its, converged = relax(packing, tol, max(overlap_scale, 1e-4) if not history
+                                      else overlap_scale)
+        iterations += its
+        value = _target_value(state, target_kind)
+        if log:
+            log(f"packing: phi={phi:.6f} {target_kind}={value:.4e} (target {target:.4e}) "
+                f"residual={state.residual:.1e} iterations={its}")
+        if state.contact_number < 3.0 or value <= 0.0:
+            unjammed_phi = phi
+            phi_next = phi + 0.01 if not history else 0.5 * (phi + history[-1][0])
+        else:
+            history.append((phi, value))
+            if abs(value - target) <= target_accuracy * target and tol == tolerance:
+                return packing, PackingReport(state, iterations, rescaling,
+                                              time.perf_counter() - start, converged)
+            if len(history) == 1:
+                # delta0 ~ 0.55 (phi - phi_J) for these polydisperse disks: a first guess only.
+                phi_next = phi + (target - value) / 0.55
+            else:
+                (p0, v0), (p1, v1) = history[-2], history[-1]
+                slope = (v1 - v0) / (p1 - p0) if p1 != p0 and v1 != v0 else 0.55
+                phi_next = p1 + (target - v1) / slope
+            if unjammed_phi is not None and phi_next <= unjammed_phi:
+                phi_next = 0.5 * (unjammed_phi + phi)
+        scale = np.sqrt(phi / phi_next)
+        packing = packing.rescaled(scale, scale)
+        phi = phi_next
+    raise RuntimeError(
+        f"packing did not reach {target_kind}={target:.3e} within {max_rescalings} rescalings "
+        f"(last {value:.3e}); raise max_rescalings or loosen target_accuracy"
+    )
+
+
+def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6):
+    """P-wave modulus M = d sigma_xx / d epsilon_xx of a packing in the piston geometry.
+
+    Compresses and stretches along x by +-strain (default delta0 / 20, well inside the linear
+    range), re-minimises each and takes the central difference.  Returns (M, c_M) with
+    c_M = sqrt(M / rho0), rho0 = phi (grain density 1): the linear sound speed along x.
+    """
+    strain = overlap_scale / 20.0 if strain is None else strain
+    sigma = []
+    for sign in (1.0, -1.0):
+        strained = packing.rescaled(1.0 - sign * strain, 1.0)
+        state, _, _ = relax(strained, tolerance, overlap_scale)
+        sigma.append(state.stress[0])
+    modulus = (sigma[0] - sigma[1]) / (2.0 * strain)
+    return float(modulus), float(np.sqrt(max(modulus, 0.0) / packing.packing_fraction))

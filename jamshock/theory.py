@@ -1,0 +1,53 @@
+"""The paper's analytic model of a steady front (Eqs. 2 and 5) and its limits.
+
+With x = delta_S / delta0 the compression ratio across the front, c the linear sound speed and
+u* = c delta0 / (2R - delta0):
+
+  Eq. 5        v_S / c = sqrt((x**(alpha-1) - 1) / ((alpha - 1) (x - 1)))
+  Eqs. 2 + 5   u_P / u* = (v_S / c) (x - 1)
+
+These are the Rankine-Hugoniot conditions (mass and momentum) of a precompressed chain with
+force eps delta**(alpha-1), exact for any steady front with small dissipation.
+"""
+
+import numpy as np
+from scipy.optimize import brentq
+
+
+def front_speed_ratio(x, alpha=2.5):
+    """v_S / c at compression ratio x = delta_S / delta0 (Eq. 5); the limit x -> 1 gives 1."""
+    x = np.asarray(x, dtype=float)
+    near = np.abs(x - 1.0) < 1e-8
+    safe = np.where(near, 2.0, x)
+    ratio = np.sqrt((safe ** (alpha - 1.0) - 1.0) / ((alpha - 1.0) * (safe - 1.0)))
+    # Taylor expansion around x = 1: 1 + (alpha - 2)(x - 1)/4.
+    return np.where(near, 1.0 + (alpha - 2.0) * (x - 1.0) / 4.0, ratio)
+
+
+def piston_speed_ratio(x, alpha=2.5):
+    """u_P / u* at compression ratio x (Eqs. 2 and 5)."""
+    x = np.asarray(x, dtype=float)
+    return front_speed_ratio(x, alpha) * (x - 1.0)
+
+
+def compression_ratio(up_ratio, alpha=2.5):
+    """x = delta_S / delta0 that a piston at u_P / u* = up_ratio produces (inverts Eqs. 2 + 5)."""
+    up_ratio = float(up_ratio)
+    if up_ratio <= 0.0:
+        raise ValueError(f"up_ratio={up_ratio!r} must be > 0")
+    hi = 2.0
+    while piston_speed_ratio(hi, alpha) < up_ratio:
+        hi *= 2.0
+    return brentq(lambda x: piston_speed_ratio(x, alpha) - up_ratio, 1.0, hi, xtol=1e-14, rtol=1e-14)
+
+
+def chain_sound_speed(delta0, eps, mass, alpha=2.5, diameter=1.0):
+    """Linear sound speed of a chain of grains precompressed to delta0: c = a sqrt(k / m),
+    a = diameter - delta0 the spacing, k = (alpha - 1) eps delta0**(alpha - 2)."""
+    k = (alpha - 1.0) * eps * delta0 ** (alpha - 2.0)
+    return (diameter - delta0) * np.sqrt(k / mass)
+
+
+def crossover_speed(c, delta0, diameter=1.0):
+    """u* = c delta0 / (2R - delta0), the piston speed scale of Eqs. 2 and 5."""
+    return c * delta0 / (diameter - delta0)
