@@ -1,0 +1,32 @@
+"""The 1D chain: equal Hertzian grains on a line, precompressed to delta0 between two walls.
+
+Used as the exact reference for the piston code: a steady front in the chain obeys the
+Rankine-Hugoniot relations of Eqs. 2 and 5 exactly (`theory`).
+"""
+
+import numpy as np
+
+from .contact import contact_force, pair_prefactor, prefactor_form_code, wall_prefactor
+from .packing import MEAN_RADIUS, Packing
+
+
+def precompressed_chain(n, delta0, alpha=2.5, prefactor_form="paper", width=1.5):
+    """n grains of diameter 1 in equilibrium at pair overlap delta0, in a box of width W.
+
+    The wall overlaps are set so that wall and pair forces balance (a wall is stiffer than a
+    grain, eps_wall = 4/3 R against eps_pair = 4/3 R/2), so the chain starts exactly at rest.
+    W must exceed a diameter so that no grain touches its own periodic image.
+    """
+    if n < 2:
+        raise ValueError(f"n={n!r} is not allowed; a chain needs n >= 2 grains")
+    if not 0.0 < delta0 < 0.2:
+        raise ValueError(f"delta0={delta0!r} is not allowed; it must lie in (0, 0.2)")
+    form = prefactor_form_code(prefactor_form)
+    r = MEAN_RADIUS
+    pair = contact_force(pair_prefactor(r, r, form), delta0, alpha)
+    wall_delta = (pair / wall_prefactor(r, form)) ** (1.0 / (alpha - 1.0))
+    spacing = 2.0 * r - delta0
+    x = r - wall_delta + spacing * np.arange(n)
+    length = x[-1] + r - wall_delta
+    positions = np.column_stack([x, np.full(n, 0.5 * width)])
+    return Packing(positions, np.full(n, r), float(width), float(length), float(alpha), prefactor_form)

@@ -1,0 +1,140 @@
+"""The one netCDF reader and writer of jamshock.
+
+Every dataset is written with CF attributes (`units`, `long_name` on every variable), the
+reduced units spelled out, and provenance (parameters, package version, git commit, library
+versions).  Writes are atomic: a temporary file in the target's folder, then `os.replace`, so a
+crash never leaves a valid-looking half file under the final name.
+"""
+
+import json
+import os
+import subprocess
+import tempfile
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+from . import __version__
+from .packing import Packing
+
+REDUCED_UNITS = (
+    "lengths in mean grain diameter 2R = 1; mass in grain density 1 (m_i = pi R_i^2); "
+    "pressure and stress in the effective Young modulus E* = 1; speed in v_g = 1, the sound "
+    "speed inside a grain; time in diameter / v_g; energy in E* diameter^2 (2D)"
+)
+LIBRARIES = ("numpy", "numba", "scipy", "xarray", "netCDF4")
+
+
+def git_commit(path=None):
+    """Commit hash of the source tree holding this package (or `path`), 'unknown' outside git."""
+    where = Path(path or Path(__file__).resolve().parent)
+    try:
+        out = subprocess.run(["git", "rev-parse", "HEAD"], cwd=where, capture_output=True,
+                             text=True, timeout=10, check=True)
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"],
+                               cwd=where, capture_output=True, text=True, timeout=10).stdout
+        return out.stdout.strip() + ("-dirty" if dirty.strip() else "")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+
+
+def provenance(parameters=None):
+    """Attributes that say where a dataset came from."""
+    attrs = {
+        "Conventions": "CF-1.10",
+        "source": f"jamshock {__version__}",
+        "jamshock_version": __version__,
+        "git_commit": git_commit(),
+        "reduced_units": REDUCED_UNITS,
+        "references": "L. R. Gomez, A. M. Turner, M. van Hecke, V. Vitelli, PRL 108, 058001 (2012)",
+    }
+    for lib in LIBRARIES:
+        try:
+            attrs[f"version_{lib}"] = metadata.version(lib)
+        except metadata.PackageNotFoundError:
+            attrs[f"version_{lib}"] = "not installed"
+    if parameters is not None:
+        attrs["parameters"] = json.dumps(parameters, sort_keys=True, default=str)
+    return attrs
+
+
+def check_cf(ds):
+    """Raise ValueError if a variable or coordinate lacks `units` or `long_name`."""
+    missing = [name for name, var in {**ds.data_vars, **ds.coords}.items()
+               if not {"units", "long_name"} <= set(var.attrs)]
+    if missing:
+        raise ValueError(f"variables without units/long_name: {missing}")
+
+
+def write_dataset(ds, path, parameters=None):
+    """Write `ds` to netCDF at `path` atomically, with provenance added to its attributes."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    check_cf(ds)
+    ds = ds.copy()
+    ds.attrs.update(provenance(parameters))
+    ds.attrs = {k: (json.dumps(v) if isinstance(v, dict) else v) for k, v in ds.attrs.items()}
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    os.close(fd)
+    try:
+        ds.to_netcdf(tmp, engine="netcdf4")
+        os.replace(tmp, path)
+    except BaseException:
+        Path(tmp).unlink(missing_ok=True)
+        raise
+    return path
+
+
+def read_dataset(path):
+    """Open a jamshock netCDF file fully into memory (the file is closed on return)."""
+    with xr.open_dataset(path, engine="netcdf4") as ds:
+        return ds.load()
+
+
+
+def packing_dataset(packing, state=None, extra=None):
+    """A Packing (and optionally its measured PackingState and extra scalars) as a Dataset."""
+    ds = xr.Dataset(
+        {
+            "position": (("grain", "component"), packing.positions,
+                         {"long_name": "grain centre (x, y)", "units": "diameter"}),
+            "radius": ("grain", packing.radii, {"long_name": "grain radius", "units": "diameter"}),
+        },
+        coords={"component": ("component", np.array(["x", "y"]),
+                              {"long_name": "Cartesian component", "units": "1"})},
+    )
+    ds.attrs.update({"box_width": packing.width, "box_length": packing.length,
+                     "alpha": packing.alpha, "prefactor_form": packing.prefactor_form})
+    if state is not None:
+        ds["stress"] = ("stress_component", np.asarray(state.stress),
+                        {"long_name": "total stress (virial plus walls), positive in compression",
+                         "units": "E*"})
+        ds = ds.assign_coords(stress_component=("stress_component", np.array(["xx", "yy", "xy"]),
+                                                {"long_name": "stress tensor component", "units": "1"}))
+        for name, long_name, units in (
+            ("mean_overlap", "mean grain-grain contact overlap delta0", "diameter"),
+            ("pressure", "pressure (sigma_xx + sigma_yy) / 2", "E*"),
+            ("packing_fraction", "packing fraction phi", "1"),
+            ("contact_number", "contact number Z of non-rattlers", "1"),
+            ("rattler_fraction", "fraction of rattlers", "1"),
+            ("residual", "max |F_i| of non-rattlers over the mean contact force", "1"),
+            ("mean_contact_force", "mean grain-grain contact force", "E* diameter"),
+        ):
+            ds[name] = ((), getattr(state, name), {"long_name": long_name, "units": units})
+    for name, (value, long_name, units) in (extra or {}).items():
+        ds[name] = ((), value, {"long_name": long_name, "units": units})
+    return ds
+
+
+def packing_from_dataset(ds):
+    """The Packing stored by `packing_dataset`."""
+    return Packing(
+        positions=np.array(ds["position"].values, dtype=float),
+        radii=np.array(ds["radius"].values, dtype=float),
+        width=float(ds.attrs["box_width"]),
+        length=float(ds.attrs["box_length"]),
+        alpha=float(ds.attrs["alpha"]),
+        prefactor_form=str(ds.attrs["prefactor_form"]),
+    )

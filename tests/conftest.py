@@ -1,0 +1,18 @@
+import numpy as np
+import pytest
+
+from jamshock.packing import make_packing
+
+
+@pytest.fixture(scope="session")
+def small_packing():
+    """A 300-grain packing at delta0 = 1e-2, aspect 3 (shared by several tests)."""
+    return make_packing(300, delta0=1e-2, aspect=3.0, seed=7, tolerance=1e-6)
+
+
+def random_overlapping(n, width, length, seed, radius_scale=1.0):
+    """Random disk configuration with many overlaps, for force checks."""
+    rng = np.random.default_rng(seed)
+    radii = radius_scale * rng.uniform(0.4, 0.6, n)
+    positions = np.column_stack([rng.uniform(0.2, length - 0.2, n), rng.uniform(0, width, n)])
+    return positions, radii

@@ -1,0 +1,83 @@
+"""Forces against finite differences of the energy; Newton's third law; wall forces."""
+
+import numpy as np
+import pytest
+
+from jamshock.contact import PAPER, TEXTBOOK
+from jamshock.forces import compute_forces, contact_observables, force_buffer
+from jamshock.neighbors import VerletList
+from tests.conftest import random_overlapping
+
+WIDTH, LENGTH = 6.0, 8.0
+
+
+def _system(seed, n=70):
+    positions, radii = random_overlapping(n, WIDTH, LENGTH, seed)
+    positions[:5, 0] = radii[:5] * 0.8  # touching the piston
+    positions[5:10, 0] = LENGTH - radii[5:10] * 0.8  # touching the right wall
+    nl = VerletList(radii, WIDTH, -1.0, LENGTH + 1.0, skin=0.5)
+    nl.build(positions)
+    return positions, radii, nl
+
+
+def _energy(positions, radii, nl, alpha, form, piston):
+    return contact_observables(positions, radii, nl.neighbors, nl.counts, WIDTH, alpha, form,
+                               *piston, LENGTH)[0].sum()
+
+
+def _forces(positions, radii, nl, alpha, form, piston, threads=None):
+    forces = np.zeros_like(positions)
+    totals = compute_forces(positions, np.zeros_like(positions), radii, nl.neighbors, nl.counts,
+                            WIDTH, alpha, form, *piston, LENGTH, 0.0, forces,
+                            force_buffer(len(radii), threads))
+    return forces, totals
+
+
+@pytest.mark.parametrize("alpha", [2.0, 2.5, 3.5])
+@pytest.mark.parametrize("form", [PAPER, TEXTBOOK])
+@pytest.mark.parametrize("piston", [(0.0, 0.0, 1.0), (0.1, 0.15, 2 * np.pi / 3.0)])
+def test_forces_are_minus_energy_gradient(alpha, form, piston):
+    # Central differences, h = 1e-6: truncation ~ h^2 U''' and round-off ~ 1e-16 U / h, both far
+    # below the 1e-6 relative (or 1e-9 absolute) tolerance for these overlaps (~0.1).
+    positions, radii, nl = _system(seed=11)
+    forces, _ = _forces(positions, radii, nl, alpha, form, piston)
+    h = 1e-6
+    rng = np.random.default_rng(0)
+    for i in list(range(10)) + list(rng.choice(len(radii), 15, replace=False)):
+        for a in range(2):
+            plus, minus = positions.copy(), positions.copy()
+            plus[i, a] += h
+            minus[i, a] -= h
+            grad = (_energy(plus, radii, nl, alpha, form, piston)
+                    - _energy(minus, radii, nl, alpha, form, piston)) / (2 * h)
+            assert forces[i, a] == pytest.approx(-grad, rel=1e-6, abs=1e-9)
+
+
+def test_newtons_third_law_and_wall_totals():
+    positions, radii, nl = _system(seed=12)
+    forces, (piston_force, wall_force, _) = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0))
+    assert piston_force > 0 and wall_force > 0
+    # Pair forces cancel in the sum; only the walls remain.
+    assert forces[:, 0].sum() == pytest.approx(piston_force - wall_force, rel=1e-10, abs=1e-12)
+    assert abs(forces[:, 1].sum()) < 1e-12 * np.abs(forces).sum()
+
+
+def test_thread_buffers_give_the_same_forces():
+    positions, radii, nl = _system(seed=13)
+    one, _ = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0), threads=1)
+    four, _ = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0), threads=4)
+    np.testing.assert_allclose(one, four, rtol=1e-12, atol=1e-15)
+
+
+def test_damping_dissipates_relative_normal_motion():
+    positions = np.array([[2.0, 3.0], [2.9, 3.0]])
+    radii = np.array([0.5, 0.5])
+    nl = VerletList(radii, WIDTH, -1.0, LENGTH + 1.0, skin=0.3)
+    nl.build(positions)
+    velocities = np.array([[0.1, 0.3], [-0.1, 0.3]])  # approaching along x, common motion in y
+    forces = np.zeros_like(positions)
+    _, _, power = compute_forces(positions, velocities, radii, nl.neighbors, nl.counts, WIDTH,
+                                 2.5, PAPER, -5.0, 0.0, 1.0, LENGTH, 0.7, forces, force_buffer(2))
+    elastic = 4 / 3 * 0.25 * 0.1**1.5
+    assert forces[0, 0] == pytest.approx(-(elastic + 0.7 * 0.2))
+    assert power == pytest.approx(0.7 * 0.2**2)

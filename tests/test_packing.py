@@ -1,0 +1,72 @@
+"""Packings: target overlap, residual, isostaticity, stress against wall forces, reproducibility."""
+
+import numpy as np
+import pytest
+
+from jamshock.packing import make_packing, mechanical_state, uniaxial_modulus
+
+
+def test_meets_target_and_is_mechanically_stable(small_packing):
+    packing, report = small_packing
+    state = report.state
+    assert report.converged
+    assert state.mean_overlap == pytest.approx(1e-2, rel=0.01)
+    assert state.residual < 1e-6
+    assert state.contact_number > 4.0  # isostatic value in 2D, rattlers removed
+    assert 0.0 <= state.rattler_fraction < 0.2
+    assert 0.84 < state.packing_fraction < 0.92
+    # the stored state is the state of the returned positions
+    again = mechanical_state(packing)
+    assert again.mean_overlap == pytest.approx(state.mean_overlap, rel=1e-12)
+
+
+def test_total_stress_equals_wall_force_per_length(small_packing):
+    # In equilibrium the virial of pairs plus wall contacts over W L is exactly F_wall / W; the
+    # residual forces (1e-6 of the mean contact force) bound the mismatch.
+    packing, report = small_packing
+    state = report.state
+    assert state.left_wall_force == pytest.approx(state.right_wall_force, rel=1e-4)
+    assert state.stress[0] == pytest.approx(state.left_wall_force / packing.width, rel=1e-4)
+    assert abs(state.stress[2]) < 1e-2 * state.pressure
+
+
+def test_same_seed_same_packing():
+    a, _ = make_packing(80, delta0=2e-2, aspect=1.0, seed=3)
+    b, _ = make_packing(80, delta0=2e-2, aspect=1.0, seed=3)
+    c, _ = make_packing(80, delta0=2e-2, aspect=1.0, seed=4)
+    np.testing.assert_array_equal(a.positions, b.positions)
+    np.testing.assert_array_equal(a.radii, b.radii)
+    assert not np.array_equal(a.radii, c.radii)
+
+
+def test_target_pressure():
+    packing, report = make_packing(120, pressure=1e-3, aspect=1.0, seed=2)
+    assert report.state.pressure == pytest.approx(1e-3, rel=0.01)
+
+
+def test_uniaxial_modulus_matches_sound_speed_scale(small_packing):
+    packing, report = small_packing
+    modulus, c = uniaxial_modulus(packing, report.state.mean_overlap)
+    # The modulus exceeds the affine-free lower bound P and sits below the affine estimate
+    # (bulk ~ Z <k> / (2 pi) for 2D disks, here an order-of-magnitude bracket).
+    assert report.state.pressure < modulus < 10.0
+    assert c == pytest.approx(np.sqrt(modulus / packing.packing_fraction))
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [
+        (dict(n=1, delta0=1e-2), "n"),
+        (dict(n=50, delta0=0.0), "delta0"),
+        (dict(n=50, delta0=-1e-3), "delta0"),
+        (dict(n=50, delta0=0.2), "delta0"),
+        (dict(n=50, delta0=1e-2, alpha=1.5), "alpha"),
+        (dict(n=50, delta0=1e-2, alpha=4.5), "alpha"),
+        (dict(n=50, delta0=1e-2, aspect=20.0), "aspect"),
+        (dict(n=50, delta0=1e-2, prefactor_form="hooke"), "prefactor_form"),
+        (dict(n=50), "delta0"),
+    ],
+)
+def test_bad_parameters_raise(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        make_packing(**kwargs)

@@ -1,0 +1,122 @@
+"""Piston MD: NVE conservation, the energy budget, the 1D chain's Rankine-Hugoniot relations,
+and loud failures."""
+
+import numpy as np
+import pytest
+
+from jamshock.chain import precompressed_chain
+from jamshock.contact import pair_prefactor
+from jamshock.forces import compute_forces, contact_observables, force_buffer
+from jamshock.neighbors import VerletList
+from jamshock.piston import PistonParameters, SimulationError, run_piston, time_step, verlet_steps
+from jamshock.theory import chain_sound_speed, crossover_speed, front_speed_ratio
+
+
+def _energy(packing, positions, velocities, nl):
+    potential = contact_observables(positions, packing.radii, nl.neighbors, nl.counts,
+                                    packing.width, packing.alpha, packing.form, 0.0, 0.0, 1.0,
+                                    packing.length)[0].sum()
+    return potential + 0.5 * np.sum(packing.masses * (velocities**2).sum(axis=1))
+
+
+def test_nve_energy_conservation(small_packing):
+    packing, report = small_packing
+    rng = np.random.default_rng(1)
+    positions = packing.positions.copy()
+    # thermal velocities with kinetic energy comparable to the elastic energy of the packing
+    velocities = rng.normal(scale=0.3 * report.state.mean_overlap, size=positions.shape)
+    nl = VerletList(packing.radii, packing.width, -1.0, packing.length + 1.0)
+    nl.build(positions)
+    forces = np.zeros_like(positions)
+    buffer = force_buffer(packing.n)
+    args = (positions, velocities, packing.radii, nl.neighbors, nl.counts, packing.width,
+            packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length, 0.0, forces, buffer)
+    compute_forces(*args)
+    e0 = _energy(packing, positions, velocities, nl)
+    dt = time_step(packing, 3 * report.state.mean_overlap, 0.05)
+    energies = []
+    for _ in range(20):
+        status, *_ = verlet_steps(
+            positions, velocities, forces, 1.0 / packing.masses, nl.radii, packing.width,
+            packing.alpha, packing.form, nl.reference, nl.skin, nl.x_lo, nl.x_hi, nl.cell_size,
+            nl.neighbors, nl.counts, buffer, 0.0, dt, 250, 0.0, 0.0, 1.0, packing.length, 0.0,
+            0.0, 0.0,
+        )
+        assert status == 0
+        energies.append(_energy(packing, positions, velocities, nl))
+    drift = np.abs(np.array(energies) - e0).max() / e0
+    # Velocity Verlet's energy error is bounded and of order (omega dt)^2 / 8 ~ (0.05)^2 / 8 for
+    # the stiffest contact; 5000 steps may not drift beyond that: bound 3e-4.
+    assert drift < 3e-4
+
+
+def test_energy_budget_with_moving_piston(small_packing):
+    packing, report = small_packing
+    ds = run_piston(packing, PistonParameters(u_p=2e-3, frames=40), delta0=report.state.mean_overlap)
+    assert ds.attrs["stop_reason"] == "front reached stop_fraction"
+    assert float(ds.work[-1]) > 0
+    # work = dK + dU to the integrator's accuracy (trapezoid rule for W, O(dt^2)): bound 1e-4.
+    assert np.abs(ds.energy_error).max() < 1e-4
+    # the front moves away from the piston, faster than the piston
+    front = ds.front_position_online.values
+    ok = np.isfinite(front)
+    assert np.all(np.diff(front[ok]) > -1.0)
+    assert front[ok][-1] > 2 * float(ds.piston_position[-1])
+    # behind the front the material moves with the piston on average (mass conservation)
+    last = ds.isel(time=-1)
+    behind = (ds.x > float(last.piston_position) + 2) & (ds.x < front[-1] - 4)
+    assert float(last.velocity_x.where(behind).mean()) == pytest.approx(2e-3, rel=0.1)
+
+
+def _steady_chain_front(delta0, up_ratio, damping, n=400):
+    chain = precompressed_chain(n, delta0)
+    c = chain_sound_speed(delta0, pair_prefactor(0.5, 0.5, chain.form), np.pi / 4)
+    u_p = up_ratio * crossover_speed(c, delta0)
+    ds = run_piston(chain, PistonParameters(u_p=u_p, damping=damping, frames=400, snapshot_fronts=()))
+    t, front = ds.time.values, ds.front_position_online.values
+    steady = (front > 0.3 * chain.length) & (front < 0.75 * chain.length)
+    v_s = np.polyfit(t[steady], front[steady], 1)[0]
+    last = ds.isel(time=-1)
+    behind = (ds.x > float(last.piston_position) + 20) & (ds.x < float(last.front_position_online) - 30)
+    delta_s = float(last.overlap.where(behind).mean())
+    return u_p, c, v_s, delta_s
+
+
+@pytest.mark.parametrize("damping", [0.05, 0.2])
+@pytest.mark.parametrize("up_ratio", [0.5, 5.0])
+def test_chain_front_obeys_rankine_hugoniot(damping, up_ratio):
+    # Steady front in a chain with dashpots: mass (Eq. 2) and momentum (Eq. 5) across the front
+    # are exact; the fit over ~130 frames and the overlap average leave ~0.1 % noise: bound 0.5 %.
+    delta0 = 1e-3
+    u_p, c, v_s, delta_s = _steady_chain_front(delta0, up_ratio, damping)
+    assert delta_s > delta0
+    assert u_p * (1 - delta0) / (delta_s - delta0) == pytest.approx(v_s, rel=5e-3)  # Eq. 2
+    assert c * front_speed_ratio(delta_s / delta0) == pytest.approx(v_s, rel=5e-3)  # Eq. 5
+
+
+def test_time_step_too_long_is_caught():
+    chain = precompressed_chain(100, 1e-3)
+    with pytest.raises(SimulationError, match="dt"):
+        run_piston(chain, PistonParameters(u_p=1e-3, dt=20.0, frames=20))
+
+
+def test_overlap_beyond_radius_is_caught():
+    chain = precompressed_chain(100, 1e-3)
+    with pytest.raises(SimulationError, match="radius"):
+        run_piston(chain, PistonParameters(u_p=0.8, frames=20))
+
+
+@pytest.mark.parametrize(
+    "kwargs, name",
+    [(dict(u_p=0.0), "u_p"), (dict(u_p=-1e-3), "u_p"), (dict(u_p=1e-3, dt=-1.0), "dt"),
+     (dict(u_p=1e-3, dt_factor=0.5), "dt_factor"), (dict(u_p=1e-3, damping=-1.0), "damping")],
+)
+def test_bad_piston_parameters(kwargs, name):
+    with pytest.raises(ValueError, match=name):
+        PistonParameters(**kwargs)
+
+
+def test_box_too_narrow_for_periodic_images():
+    chain = precompressed_chain(10, 1e-3, width=1.1)
+    with pytest.raises(ValueError, match="width"):
+        run_piston(chain, PistonParameters(u_p=1e-3))
