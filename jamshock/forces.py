@@ -87,13 +87,15 @@ def compute_forces(
                 # test is a coin toss for Verlet neighbours and mispredicts cost more than sqrt.
                 delta = max(reach - dist, 0.0)
                 f = pair_prefactor(ri, radii[j], form) * _power(delta, alpha - 1.0)
-                if damping > 0.0 and delta > 0.0:
-                    vn = (
-                        (velocities[i, 0] - velocities[j, 0]) * dx
-                        + (velocities[i, 1] - velocities[j, 1]) * dy
-                    ) / dist
-                    f -= damping * vn
-                    dissipation += damping * vn * vn
+                if damping > 0.0:
+                    # only damped runs pay for this test, undamped ones predict it perfectly
+                    if delta > 0.0:
+                        vn = (
+                            (velocities[i, 0] - velocities[j, 0]) * dx
+                            + (velocities[i, 1] - velocities[j, 1]) * dy
+                        ) / dist
+                        f -= damping * vn
+                        dissipation += damping * vn * vn
                 f /= dist
                 fx += f * dx
                 fy += f * dy

@@ -104,6 +104,17 @@ class Packing:
         return nl
 
 
+def spatially_sorted(packing, strip=1.5):
+    """The same packing with grains numbered strip by strip along x, then by y.
+
+    Neighbours then sit close in memory, which keeps the force loops in cache and the threads
+    of a parallel loop on separate parts of the box.
+    """
+    order = np.lexsort((packing.positions[:, 1], np.floor(packing.positions[:, 0] / strip)))
+    return Packing(packing.positions[order], packing.radii[order], packing.width,
+                   packing.length, packing.alpha, packing.prefactor_form, dict(packing.history))
+
+
 def fire_parameters(packing, delta0):
     """FIRE time step from the stiffest wall contact at overlap delta0 (unit masses)."""
     k = contact_stiffness(wall_prefactor(packing.radii.max(), packing.form), delta0, packing.alpha)
@@ -270,6 +281,7 @@ def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
         else:
             history.append((phi, value))
             if abs(value - target) <= target_accuracy * target and tol == tolerance:
+                packing = spatially_sorted(packing)
                 return packing, PackingReport(state, iterations, rescaling,
                                               time.perf_counter() - start, converged)
             if len(history) == 1:
