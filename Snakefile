@@ -1,0 +1,17 @@
+"""jamshock: from a config to shock datasets (see README)."""
+
+
+configfile: "config/config.yaml"
+
+
+include: "rules/common.smk"
+include: "rules/packing.smk"
+include: "rules/shock.smk"
+include: "rules/fronts.smk"
+include: "rules/collect.smk"
+
+
+rule all:
+    input:
+        shocks="results/shocks.nc",
+    default_target: True

@@ -1,0 +1,22 @@
+# The default reproduction: 4 delta0 over 1.5 decades, 3 seeds, 9 u_P ratios over 4 decades.
+model:
+  alpha: 2.5
+  prefactor_form: paper
+packing:
+  n: 2000
+  aspect: 20.0
+  delta0: [0.0001, 0.0003, 0.001, 0.003]
+  seeds: [1, 2, 3]
+  tolerance: 1.0e-5
+shock:
+  up_ratios: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0]
+  dt_factor: 0.05
+  frames: 200
+  bin_width: 1.0
+  stop_fraction: 0.8
+  energy_tolerance: 1.0e-3
+fronts:
+  window: [0.3, 0.75]
+  margin: 3.0
+resources:
+  threads: 1

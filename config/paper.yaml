@@ -1,0 +1,22 @@
+# Paper scale, meant for a cluster: N ~ 10 000, more delta0 values and seeds.
+model:
+  alpha: 2.5
+  prefactor_form: paper
+packing:
+  n: 10000
+  aspect: 16.0
+  delta0: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005]
+  seeds: [1, 2, 3, 4, 5]
+  tolerance: 1.0e-6
+shock:
+  up_ratios: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0]
+  dt_factor: 0.05
+  frames: 300
+  bin_width: 1.0
+  stop_fraction: 0.8
+  energy_tolerance: 1.0e-3
+fronts:
+  window: [0.3, 0.75]
+  margin: 3.0
+resources:
+  threads: 4

@@ -1,0 +1,122 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: Configuration of the jamshock workflow (reduced units, see README).
+type: object
+additionalProperties: false
+required: [model, packing, shock, fronts, resources]
+properties:
+  model:
+    description: The contact law, Eq. 1 of the paper.
+    type: object
+    additionalProperties: false
+    required: [alpha, prefactor_form]
+    properties:
+      alpha:
+        description: Contact exponent alpha of V = eps/alpha delta^alpha (Hertz 2.5).
+        type: number
+        minimum: 2
+        maximum: 4
+      prefactor_form:
+        description: Stiffness prefactor eps_ij, "paper" (4/3 R_iR_j/(R_i+R_j)) or "textbook" (its square root).
+        type: string
+        enum: [paper, textbook]
+  packing:
+    description: Jammed packings, one per (delta0, seed).
+    type: object
+    additionalProperties: false
+    required: [n, aspect, delta0, seeds, tolerance]
+    properties:
+      n:
+        description: Number of grains per packing.
+        type: integer
+        minimum: 2
+      aspect:
+        description: Box length over width L/W (L along the piston's motion).
+        type: number
+        exclusiveMinimum: 0
+      delta0:
+        description: Target mean contact overlaps delta0 (diameters), each in (0, 0.2).
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          exclusiveMinimum: 0
+          exclusiveMaximum: 0.2
+      seeds:
+        description: Random seeds, one packing per seed and delta0.
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: integer
+          minimum: 0
+      tolerance:
+        description: Residual force (max over non-rattlers) relative to the mean contact force.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.01
+  shock:
+    description: Piston runs, one per (delta0, seed, u_P ratio).
+    type: object
+    additionalProperties: false
+    required: [up_ratios, dt_factor, frames, bin_width, stop_fraction, energy_tolerance]
+    properties:
+      up_ratios:
+        description: Piston speeds as ratios to u_P*_est = 2.25 c_M delta0 / (2R - delta0), each > 0.
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          exclusiveMinimum: 0
+      dt_factor:
+        description: Time step f in dt = f sqrt(m_min / k_max).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.2
+      frames:
+        description: Frames of y-averaged fields recorded per run.
+        type: integer
+        minimum: 10
+      bin_width:
+        description: Width of the bins along x (diameters).
+        type: number
+        exclusiveMinimum: 0
+      stop_fraction:
+        description: The run stops when the front passes this fraction of the box length.
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+      energy_tolerance:
+        description: Largest allowed relative energy-budget error before a run is stopped.
+        type: number
+        exclusiveMinimum: 0
+  fronts:
+    description: Front measurements from the profiles.
+    type: object
+    additionalProperties: false
+    required: [window, margin]
+    properties:
+      window:
+        description: Steady window as fractions of the box length [start, end] the front lies in.
+        type: array
+        minItems: 2
+        maxItems: 2
+        items:
+          type: number
+          minimum: 0
+          maximum: 1
+      margin:
+        description: Distance (diameters) kept from the piston and the front when averaging behind it.
+        type: number
+        minimum: 0
+  resources:
+    description: Threads and sizing of the jobs (also what a SLURM profile asks for).
+    type: object
+    additionalProperties: false
+    required: [threads]
+    properties:
+      threads:
+        description: Threads per simulation job (sets NUMBA_NUM_THREADS).
+        type: integer
+        minimum: 1

@@ -1,0 +1,22 @@
+# Tiny configuration for tests: the whole chain in well under 3 minutes on 2 cores.
+model:
+  alpha: 2.5
+  prefactor_form: paper
+packing:
+  n: 150
+  aspect: 12.0
+  delta0: [0.003, 0.01]
+  seeds: [1, 2]
+  tolerance: 1.0e-5
+shock:
+  up_ratios: [0.1, 3.0]
+  dt_factor: 0.05
+  frames: 60
+  bin_width: 1.0
+  stop_fraction: 0.8
+  energy_tolerance: 1.0e-3
+fronts:
+  window: [0.3, 0.75]
+  margin: 2.0
+resources:
+  threads: 1

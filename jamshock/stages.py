@@ -1,0 +1,156 @@
+"""The workflow's stages, one function each, and the command line the rules call:
+
+    python -m jamshock.stages packing --params JSON --output PACKING.nc
+    python -m jamshock.stages shock   --params JSON --input PACKING.nc --output RUN.nc
+    python -m jamshock.stages fronts  --params JSON --input RUN.nc --output FRONT.nc
+    python -m jamshock.stages collect --params JSON --input F1.nc P1.nc ... --output shocks.nc
+
+Progress goes to stderr, which the rules send to their log files.
+"""
+
+import argparse
+import json
+import logging
+import sys
+
+import numpy as np
+import xarray as xr
+
+from .io import packing_dataset, packing_from_dataset, read_dataset, write_dataset
+from .packing import make_packing, uniaxial_modulus
+from .piston import PistonParameters, run_piston
+from .profiles import measure_front
+
+log = logging.getLogger("jamshock")
+
+CROSSOVER_FACTOR = 2.25  # u_P* = (alpha - 1)^(1/(alpha - 2)) u* for Hertz (physics notes)
+
+
+def crossover_estimate(c_modulus, delta0, alpha):
+    """u_P*_est = (alpha-1)^(1/(alpha-2)) c_M delta0 / (2R - delta0), 2.25 c_M delta0/(1 - delta0)
+    for Hertz: the piston speed scale every u_P ratio of the config refers to."""
+    factor = (alpha - 1.0) ** (1.0 / (alpha - 2.0)) if alpha > 2.0 else 1.0
+    return factor * c_modulus * delta0 / (1.0 - delta0)
+
+
+def packing_stage(params, output):
+    packing, report = make_packing(
+        params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
+        alpha=params["alpha"], prefactor_form=params["prefactor_form"],
+        tolerance=params["tolerance"], log=log.info,
+    )
+    state = report.state
+    modulus, c_modulus = uniaxial_modulus(packing, state.mean_overlap, tolerance=params["tolerance"])
+    log.info("packing done: delta0=%.4e P=%.3e phi=%.4f Z=%.3f M=%.4e c_M=%.4e in %.1f s",
+             state.mean_overlap, state.pressure, state.packing_fraction, state.contact_number,
+             modulus, c_modulus, report.wall_time)
+    extra = {
+        "modulus": (modulus, "uniaxial (P-wave) modulus M along x", "E*"),
+        "c_modulus": (c_modulus, "linear sound speed c_M = sqrt(M / rho0)", "v_g"),
+        "density": (packing.packing_fraction, "mass per area rho0 (grain density 1)", "mass / diameter^2"),
+        "iterations": (report.iterations, "FIRE iterations", "1"),
+        "wall_time": (report.wall_time, "wall time of the minimisation", "s"),
+    }
+    write_dataset(packing_dataset(packing, state, extra), output, params)
+
+
+def shock_stage(params, packing_path, output):
+    pk = read_dataset(packing_path)
+    packing = packing_from_dataset(pk)
+    delta0 = float(pk.mean_overlap)
+    u_p = params["up_ratio"] * crossover_estimate(float(pk.c_modulus), delta0, packing.alpha)
+    log.info("shock: delta0=%.4e u_P/u_P*_est=%g u_P=%.4e", delta0, params["up_ratio"], u_p)
+    piston = PistonParameters(
+        u_p=u_p, dt_factor=params["dt_factor"], frames=params["frames"],
+        bin_width=params["bin_width"], stop_fraction=params["stop_fraction"],
+        energy_tolerance=params["energy_tolerance"],
+        snapshot_fronts=tuple(params.get("snapshot_fronts", (0.5,))),
+    )
+    ds = run_piston(packing, piston, delta0=delta0, log=log.info)
+    ds.attrs["up_ratio"] = params["up_ratio"]
+    write_dataset(ds, output, params)
+
+
+def fronts_stage(params, run_path, output):
+    run = read_dataset(run_path)
+    ds = measure_front(run, window=tuple(params["window"]), margin=params["margin"])
+    log.info("fronts: u_P=%.4e v_S=%.5f +- %.5f delta_S=%.4e", float(ds.u_p), float(ds.v_s),
+             float(ds.v_s_err), float(ds.delta_s))
+    ds.attrs["up_ratio"] = run.attrs["up_ratio"]
+    write_dataset(ds, output, params)
+
+
+SHOCK_VARIABLES = ("u_p", "v_s", "v_s_err", "v_s_integral", "delta_s", "piston_stress",
+                   "kinetic_energy", "potential_energy", "energy_error_max")
+PACKING_VARIABLES = {
+    "delta0_measured": ("mean_overlap", "measured mean contact overlap delta0", "diameter"),
+    "phi": ("packing_fraction", "packing fraction phi", "1"),
+    "z": ("contact_number", "contact number Z of non-rattlers", "1"),
+    "stress0": ("pressure", "initial pressure of the packing", "E*"),
+    "density0": ("density", "mass per area rho0 ahead of the front", "mass / diameter^2"),
+    "c_modulus": ("c_modulus", "linear sound speed c_M = sqrt(M / rho0)", "v_g"),
+    "modulus": ("modulus", "uniaxial modulus M", "E*"),
+}
+
+
+def collect_stage(params, fronts, packings, output):
+    """One dataset over (delta0, seed, up_ratio) from the per-run front and packing files.
+
+    fronts and packings are lists of (delta0, seed, up_ratio, path) and (delta0, seed, path).
+    """
+    delta0s = sorted({d for d, _, _ in packings})
+    seeds = sorted({s for _, s, _ in packings})
+    ratios = sorted({r for _, _, r, _ in fronts})
+    shape = (len(delta0s), len(seeds), len(ratios))
+    data = {name: np.full(shape, np.nan) for name in SHOCK_VARIABLES}
+    attrs = {}
+    for d, s, r, path in fronts:
+        ds = read_dataset(path)
+        index = (delta0s.index(d), seeds.index(s), ratios.index(r))
+        for name in SHOCK_VARIABLES:
+            data[name][index] = float(ds[name])
+            attrs[name] = dict(ds[name].attrs)
+    pdata = {name: np.full(shape[:2], np.nan) for name in PACKING_VARIABLES}
+    for d, s, path in packings:
+        ds = read_dataset(path)
+        for name, (source, _, _) in PACKING_VARIABLES.items():
+            pdata[name][delta0s.index(d), seeds.index(s)] = float(ds[source])
+    dims = ("delta0", "seed", "up_ratio")
+    out = xr.Dataset(
+        {name: (dims, value, attrs.get(name, {})) for name, value in data.items()}
+        | {name: (dims[:2], pdata[name], {"long_name": ln, "units": units})
+           for name, (_, ln, units) in PACKING_VARIABLES.items()},
+        coords={
+            "delta0": ("delta0", np.array(delta0s), {"long_name": "target mean overlap delta0", "units": "diameter"}),
+            "seed": ("seed", np.array(seeds), {"long_name": "packing seed", "units": "1"}),
+            "up_ratio": ("up_ratio", np.array(ratios),
+                         {"long_name": "u_P over u_P*_est = 2.25 c_M delta0 / (2R - delta0)", "units": "1"}),
+        },
+    )
+    write_dataset(out, output, params)
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m jamshock.stages")
+    parser.add_argument("stage", choices=["packing", "shock", "fronts", "collect"])
+    parser.add_argument("--params", required=True, help="JSON object of the stage's parameters")
+    parser.add_argument("--input", nargs="*", default=[])
+    parser.add_argument("--output", required=True)
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, stream=sys.stderr,
+                        format="%(asctime)s %(levelname)s %(message)s")
+    params = json.loads(args.params)
+    if args.stage == "packing":
+        packing_stage(params, args.output)
+    elif args.stage == "shock":
+        shock_stage(params, args.input[0], args.output)
+    elif args.stage == "fronts":
+        fronts_stage(params, args.input[0], args.output)
+    else:
+        fronts = [tuple(item) for item in params.pop("fronts")]
+        packings = [tuple(item) for item in params.pop("packings")]
+        collect_stage(params, fronts, packings, args.output)
+
+
+if __name__ == "__main__":
+    main()

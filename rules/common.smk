@@ -1,0 +1,124 @@
+"""Helpers shared by the rules: config validation, wildcards <-> values, code version, sizing."""
+
+import hashlib
+import json
+from pathlib import Path
+
+from snakemake.utils import validate
+
+
+validate(config, schema="../config/schema.yaml")
+
+PACKAGE = Path(workflow.basedir) / "jamshock"
+
+
+def code_version():
+    """Hash of the jamshock sources: a job reruns when the code behind it changes."""
+    digest = hashlib.sha256()
+    for path in sorted(PACKAGE.glob("*.py")):
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+CODE_VERSION = code_version()
+
+
+def label(value):
+    """How a number appears in a path: 0.001 -> '0.001', 100.0 -> '100'."""
+    return f"{value:.4g}"
+
+
+DELTA0 = {label(d): d for d in config["packing"]["delta0"]}
+SEEDS = {str(s): s for s in config["packing"]["seeds"]}
+UP_RATIOS = {label(r): r for r in config["shock"]["up_ratios"]}
+
+wildcard_constraints:
+    delta0="|".join(DELTA0),
+    seed="|".join(SEEDS),
+    up_ratio="|".join(UP_RATIOS),
+
+
+def to_json(params):
+    return json.dumps(params, sort_keys=True)
+
+
+def packing_params(wildcards):
+    p = config["packing"]
+    return to_json(
+        dict(
+            n=p["n"],
+            aspect=p["aspect"],
+            delta0=DELTA0[wildcards.delta0],
+            seed=SEEDS[wildcards.seed],
+            tolerance=p["tolerance"],
+            **config["model"],
+        )
+    )
+
+
+def shock_params(wildcards):
+    return to_json(dict(up_ratio=UP_RATIOS[wildcards.up_ratio], **config["shock"]))
+
+
+def fronts_params(wildcards):
+    return to_json(config["fronts"])
+
+
+def all_runs():
+    return [
+        (d, s, r) for d in DELTA0 for s in SEEDS for r in UP_RATIOS
+    ]
+
+
+def front_files(wildcards=None):
+    return [f"results/fronts/delta0_{d}/seed_{s}/up_{r}.nc" for d, s, r in all_runs()]
+
+
+def packing_files(wildcards=None):
+    return [f"results/packings/delta0_{d}/seed_{s}.nc" for d in DELTA0 for s in SEEDS]
+
+
+def collect_params(wildcards):
+    return to_json(
+        dict(
+            fronts=[
+                (DELTA0[d], SEEDS[s], UP_RATIOS[r], f"results/fronts/delta0_{d}/seed_{s}/up_{r}.nc")
+                for d, s, r in all_runs()
+            ],
+            packings=[
+                (DELTA0[d], SEEDS[s], f"results/packings/delta0_{d}/seed_{s}.nc")
+                for d in DELTA0
+                for s in SEEDS
+            ],
+        )
+    )
+
+
+THREADS = config["resources"]["threads"]
+N = config["packing"]["n"]
+
+
+def packing_runtime(wildcards):
+    """Minutes: FIRE's cost grows like N and about like delta0^-1/2 near jamming."""
+    return int(10 + 2e-3 * N * DELTA0[wildcards.delta0] ** -0.5 / THREADS)
+
+
+def shock_runtime(wildcards):
+    """Minutes: steps ~ L / (v_S dt), each ~ 1e-7 s per grain on one thread."""
+    return int(10 + 2e-4 * N ** 1.5 / THREADS)
+
+
+def memory_mb(wildcards=None):
+    """Frames of fields plus particle arrays: a few kB per grain, with headroom."""
+    return int(1000 + 0.05 * N)
+
+
+def stage_command(stage):
+    """Shell command of a stage, with Numba's threads and a node-local cache."""
+    return (
+        "export NUMBA_NUM_THREADS={threads} "
+        'NUMBA_CACHE_DIR="${{TMPDIR:-/tmp}}/jamshock-numba"; '
+        f"python -m jamshock.stages {stage} --params '{{params.args}}' "
+        "--input {input} --output {output} > {log} 2>&1"
+    )

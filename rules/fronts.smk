@@ -1,0 +1,18 @@
+rule fronts:
+    input:
+        run="results/shocks/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
+    output:
+        front="results/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
+    log:
+        "logs/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.log",
+    params:
+        args=fronts_params,
+        code=CODE_VERSION,
+    threads: 1
+    resources:
+        mem_mb=memory_mb,
+        runtime=10,
+    conda:
+        "envs/jamshock.yaml"
+    shell:
+        stage_command("fronts")

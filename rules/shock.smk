@@ -1,0 +1,18 @@
+rule shock:
+    input:
+        packing="results/packings/delta0_{delta0}/seed_{seed}.nc",
+    output:
+        run="results/shocks/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
+    log:
+        "logs/shock/delta0_{delta0}/seed_{seed}/up_{up_ratio}.log",
+    params:
+        args=shock_params,
+        code=CODE_VERSION,
+    threads: THREADS
+    resources:
+        mem_mb=memory_mb,
+        runtime=shock_runtime,
+    conda:
+        "envs/jamshock.yaml"
+    shell:
+        stage_command("shock")
