@@ -1,4 +1,4 @@
-"""jamshock: from a config to shock datasets (see README)."""
+# jamshock: from a config to shock datasets (see README).
 
 
 configfile: "config/config.yaml"
@@ -12,6 +12,6 @@ include: "rules/collect.smk"
 
 
 rule all:
+    default_target: True
     input:
         shocks="results/shocks.nc",
-    default_target: True

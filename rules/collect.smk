@@ -6,14 +6,14 @@ rule collect:
         shocks="results/shocks.nc",
     log:
         "logs/collect.log",
-    params:
-        args=collect_params,
-        code=CODE_VERSION,
+    conda:
+        "envs/jamshock.yaml"
     threads: 1
     resources:
         mem_mb=memory_mb,
         runtime=10,
-    conda:
-        "envs/jamshock.yaml"
+    params:
+        args=collect_params,
+        code=CODE_VERSION,
     shell:
         stage_command("collect")

@@ -1,11 +1,10 @@
-"""Helpers shared by the rules: config validation, wildcards <-> values, code version, sizing."""
+# Helpers shared by the rules: config validation, wildcards <-> values, code version, sizing.
 
 import hashlib
 import json
 from pathlib import Path
 
 from snakemake.utils import validate
-
 
 validate(config, schema="../config/schema.yaml")
 
@@ -32,6 +31,7 @@ def label(value):
 DELTA0 = {label(d): d for d in config["packing"]["delta0"]}
 SEEDS = {str(s): s for s in config["packing"]["seeds"]}
 UP_RATIOS = {label(r): r for r in config["shock"]["up_ratios"]}
+
 
 wildcard_constraints:
     delta0="|".join(DELTA0),
@@ -66,9 +66,7 @@ def fronts_params(wildcards):
 
 
 def all_runs():
-    return [
-        (d, s, r) for d in DELTA0 for s in SEEDS for r in UP_RATIOS
-    ]
+    return [(d, s, r) for d in DELTA0 for s in SEEDS for r in UP_RATIOS]
 
 
 def front_files(wildcards=None):
@@ -83,7 +81,12 @@ def collect_params(wildcards):
     return to_json(
         dict(
             fronts=[
-                (DELTA0[d], SEEDS[s], UP_RATIOS[r], f"results/fronts/delta0_{d}/seed_{s}/up_{r}.nc")
+                (
+                    DELTA0[d],
+                    SEEDS[s],
+                    UP_RATIOS[r],
+                    f"results/fronts/delta0_{d}/seed_{s}/up_{r}.nc",
+                )
                 for d, s, r in all_runs()
             ],
             packings=[
@@ -106,7 +109,7 @@ def packing_runtime(wildcards):
 
 def shock_runtime(wildcards):
     """Minutes: steps ~ L / (v_S dt), each ~ 1e-7 s per grain on one thread."""
-    return int(10 + 2e-4 * N ** 1.5 / THREADS)
+    return int(10 + 2e-4 * N**1.5 / THREADS)
 
 
 def memory_mb(wildcards=None):

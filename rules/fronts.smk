@@ -5,14 +5,14 @@ rule fronts:
         front="results/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
     log:
         "logs/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.log",
-    params:
-        args=fronts_params,
-        code=CODE_VERSION,
+    conda:
+        "envs/jamshock.yaml"
     threads: 1
     resources:
         mem_mb=memory_mb,
         runtime=10,
-    conda:
-        "envs/jamshock.yaml"
+    params:
+        args=fronts_params,
+        code=CODE_VERSION,
     shell:
         stage_command("fronts")

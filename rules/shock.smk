@@ -5,14 +5,14 @@ rule shock:
         run="results/shocks/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
     log:
         "logs/shock/delta0_{delta0}/seed_{seed}/up_{up_ratio}.log",
-    params:
-        args=shock_params,
-        code=CODE_VERSION,
+    conda:
+        "envs/jamshock.yaml"
     threads: THREADS
     resources:
         mem_mb=memory_mb,
         runtime=shock_runtime,
-    conda:
-        "envs/jamshock.yaml"
+    params:
+        args=shock_params,
+        code=CODE_VERSION,
     shell:
         stage_command("shock")
