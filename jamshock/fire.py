@@ -1,4 +1,5 @@
-"""FIRE 2.0 energy minimiser (Guénolé et al., Comput. Mater. Sci. 175, 109584, 2020).
+"""FIRE energy minimiser: FIRE 2.0's integrator (Guénolé et al., Comput. Mater. Sci. 175,
+109584, 2020) with the original FIRE's mixing (Bitzek et al., PRL 97, 170201, 2006).
 
 Semi-implicit Euler steps with unit masses, velocity mixing towards the force, a delay of
 N_delay downhill steps before the time step grows, and half a step back on every uphill move
@@ -15,7 +16,7 @@ import numba as nb
 import numpy as np
 
 from .forces import compute_forces, force_buffer
-from .neighbors import VerletList, refresh_verlet_lists
+from .neighbors import VerletList, fill_verlet_lists, minimum_image
 
 CONVERGED = 0
 NOT_CONVERGED = 1
@@ -24,27 +25,85 @@ LIST_OVERFLOW = 2
 
 @dataclass(frozen=True)
 class FireParameters:
-    """Parameters of FIRE 2.0 (defaults from Guénolé et al. 2020, Table 1)."""
+    """Parameters of FIRE.
+
+    The scheme is FIRE 2.0's (semi-implicit Euler, half step back when uphill); the mixing and
+    delay are the original FIRE values (alpha_start = 0.1, N_delay = 5), and dt_max is only 3
+    dt_start, because near jamming these converged in 2 to 10 times fewer iterations than FIRE
+    2.0's alpha_start = 0.25, N_delay = 20, dt_max = 10 dt (measured on 2000- and 4000-grain
+    packings at delta0 = 1e-3: a larger dt_max oversteps the stiff contacts and the uphill
+    resets then dominate).
+    """
 
     dt_start: float
-    dt_max_factor: float = 10.0
+    dt_max_factor: float = 3.0
     dt_min_factor: float = 0.02
-    n_delay: int = 20
+    n_delay: int = 5
     f_inc: float = 1.1
     f_dec: float = 0.5
-    alpha_start: float = 0.25
+    alpha_start: float = 0.1
     f_alpha: float = 0.99
     max_step: float = 0.05
 
 
-@nb.njit(cache=True)
-def _max_norm(forces):
-    largest = 0.0
-    for i in range(forces.shape[0]):
-        f2 = forces[i, 0] ** 2 + forces[i, 1] ** 2
-        if f2 > largest:
-            largest = f2
-    return math.sqrt(largest)
+@nb.njit(cache=True, parallel=True)
+def _reductions(forces, velocities, parts):
+    """(max_i |F_i|^2, P = F . v, |v|^2, |F|^2) in one pass."""
+    n = forces.shape[0]
+    partial = np.zeros((parts, 4))
+    for t in nb.prange(parts):
+        largest = 0.0
+        power = 0.0
+        v2 = 0.0
+        f2 = 0.0
+        for i in range(t * n // parts, (t + 1) * n // parts):
+            fx, fy = forces[i, 0], forces[i, 1]
+            vx, vy = velocities[i, 0], velocities[i, 1]
+            ff = fx * fx + fy * fy
+            largest = max(largest, ff)
+            power += fx * vx + fy * vy
+            v2 += vx * vx + vy * vy
+            f2 += ff
+        partial[t, 0] = largest
+        partial[t, 1] = power
+        partial[t, 2] = v2
+        partial[t, 3] = f2
+    return partial[:, 0].max(), partial[:, 1].sum(), partial[:, 2].sum(), partial[:, 3].sum()
+
+
+@nb.njit(cache=True, parallel=True)
+def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_step, retreat, parts):
+    """One FIRE 2.0 move for every grain: optional half step back (uphill), semi-implicit Euler
+    kick, mixing v <- keep v + scale F, and a drift capped at max_step per grain.
+
+    Returns the largest displacement from `reference` (for the Verlet-list test)."""
+    n = positions.shape[0]
+    partial = np.zeros(parts)
+    for t in nb.prange(parts):
+        largest = 0.0
+        for i in range(t * n // parts, (t + 1) * n // parts):
+            vx, vy = velocities[i, 0], velocities[i, 1]
+            if retreat:
+                positions[i, 0] -= 0.5 * dt * vx
+                positions[i, 1] -= 0.5 * dt * vy
+                vx = 0.0
+                vy = 0.0
+            vx = keep * (vx + dt * forces[i, 0]) + scale * forces[i, 0]
+            vy = keep * (vy + dt * forces[i, 1]) + scale * forces[i, 1]
+            velocities[i, 0] = vx
+            velocities[i, 1] = vy
+            dx, dy = dt * vx, dt * vy
+            length = math.sqrt(dx * dx + dy * dy)
+            if length > max_step:
+                dx *= max_step / length
+                dy *= max_step / length
+            positions[i, 0] += dx
+            positions[i, 1] = (positions[i, 1] + dy) % width
+            ddx = positions[i, 0] - reference[i, 0]
+            ddy = minimum_image(positions[i, 1] - reference[i, 1], width)
+            largest = max(largest, ddx * ddx + ddy * ddy)
+        partial[t] = largest
+    return math.sqrt(partial.max())
 
 
 @nb.njit(cache=True)
@@ -61,6 +120,7 @@ def fire_loop(
     the neighbour table and call again (the positions are then a valid intermediate state).
     """
     n = positions.shape[0]
+    parts = buffer.shape[0]
     velocities = np.zeros((n, 2))
     forces = np.zeros((n, 2))
     dt = dt_start
@@ -70,14 +130,13 @@ def fire_loop(
         positions, velocities, radii, neighbors, counts, width, alpha, form,
         0.0, 0.0, 0.0, length, 0.0, forces, buffer,
     )
+    fmax2 = 0.0
     for it in range(max_iterations):
-        fmax = _max_norm(forces)
-        if fmax < force_tolerance:
-            return CONVERGED, it, fmax
-        power = 0.0
-        for i in range(n):
-            power += forces[i, 0] * velocities[i, 0] + forces[i, 1] * velocities[i, 1]
-        if power > 0.0:
+        fmax2, power, v2, f2 = _reductions(forces, velocities, parts)
+        if fmax2 < force_tolerance * force_tolerance:
+            return CONVERGED, it, math.sqrt(fmax2)
+        retreat = power <= 0.0
+        if not retreat:
             downhill += 1
             if downhill > n_delay:
                 dt = min(dt * f_inc, dt_max)
@@ -87,40 +146,21 @@ def fire_loop(
             if it >= n_delay:
                 dt = max(dt * f_dec, dt_min)
                 mix = alpha_start
-            for i in range(n):
-                positions[i, 0] -= 0.5 * dt * velocities[i, 0]
-                positions[i, 1] -= 0.5 * dt * velocities[i, 1]
-                velocities[i, 0] = 0.0
-                velocities[i, 1] = 0.0
-        vnorm2 = 0.0
-        fnorm2 = 0.0
-        for i in range(n):
-            velocities[i, 0] += dt * forces[i, 0]
-            velocities[i, 1] += dt * forces[i, 1]
-            vnorm2 += velocities[i, 0] ** 2 + velocities[i, 1] ** 2
-            fnorm2 += forces[i, 0] ** 2 + forces[i, 1] ** 2
-        scale = mix * math.sqrt(vnorm2 / fnorm2) if fnorm2 > 0.0 else 0.0
-        vmax = 0.0
-        for i in range(n):
-            velocities[i, 0] = (1.0 - mix) * velocities[i, 0] + scale * forces[i, 0]
-            velocities[i, 1] = (1.0 - mix) * velocities[i, 1] + scale * forces[i, 1]
-            vmax = max(vmax, velocities[i, 0] ** 2 + velocities[i, 1] ** 2)
-        shrink = 1.0
-        if math.sqrt(vmax) * dt > max_step:
-            shrink = max_step / (math.sqrt(vmax) * dt)
-        for i in range(n):
-            positions[i, 0] += shrink * dt * velocities[i, 0]
-            positions[i, 1] = (positions[i, 1] + shrink * dt * velocities[i, 1]) % width
-        status = refresh_verlet_lists(
-            positions, reference, radii, width, skin, 0.0, length, cell_size, neighbors, counts
-        )
-        if status < 0:
-            return LIST_OVERFLOW, it + 1, fmax
+        # |v + dt F|^2 from the reductions, so the mixing needs no extra pass
+        kicked2 = dt * dt * f2 if retreat else v2 + 2.0 * dt * power + dt * dt * f2
+        scale = mix * math.sqrt(kicked2 / f2) if f2 > 0.0 else 0.0
+        moved = _step(positions, velocities, forces, reference, width, dt, 1.0 - mix, scale,
+                      max_step, retreat, parts)
+        if moved > 0.5 * skin:
+            if fill_verlet_lists(positions, radii, width, skin, 0.0, length, cell_size,
+                                 neighbors, counts):
+                return LIST_OVERFLOW, it + 1, math.sqrt(fmax2)
+            reference[:] = positions
         compute_forces(
             positions, velocities, radii, neighbors, counts, width, alpha, form,
             0.0, 0.0, 0.0, length, 0.0, forces, buffer,
         )
-    return NOT_CONVERGED, max_iterations, _max_norm(forces)
+    return NOT_CONVERGED, max_iterations, math.sqrt(_reductions(forces, velocities, parts)[0])
 
 
 @dataclass

@@ -201,13 +201,15 @@ def _estimated_contact_force(packing, overlap):
 
 def relax(packing, tolerance, overlap_scale, max_rounds=6):
     """Minimise until the residual (max |F_i| of non-rattlers over the mean contact force) is
-    below `tolerance`.  overlap_scale sets FIRE's time step and the first force tolerance.
+    below `tolerance`.  overlap_scale sets FIRE's time step; each round's force tolerance is
+    set by the mean contact force measured before it.
 
     Returns (PackingState, iterations, converged).
     """
     params = fire_parameters(packing, overlap_scale)
-    nl = VerletList(packing.radii, packing.width, 0.0, packing.length)
-    reference_force = _estimated_contact_force(packing, overlap_scale)
+    nl = packing.neighbor_list()
+    state = mechanical_state(packing, nl)
+    reference_force = state.mean_contact_force or _estimated_contact_force(packing, overlap_scale)
     iterations = 0
     for _ in range(max_rounds):
         result = minimise(packing.positions, packing.radii, packing.width, packing.length,
@@ -217,8 +219,9 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6):
         state = mechanical_state(packing, nl)
         if state.residual <= tolerance or state.mean_contact_force == 0.0:
             return state, iterations, result.converged
-        # The measured mean force sets the absolute tolerance of the next round.
-        reference_force = min(reference_force, state.mean_contact_force)
+        # Rattlers are excluded from the residual but not from FIRE's max |F_i|: aim a little
+        # below the measured mean force so the next round ends inside the tolerance.
+        reference_force = 0.5 * state.mean_contact_force
     return state, iterations, False
 
 
@@ -241,7 +244,7 @@ class PackingReport:
 
 
 def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
-                 prefactor_form="paper", tolerance=1e-6, target_accuracy=2e-3,
+                 prefactor_form="paper", tolerance=1e-6, target_accuracy=5e-3,
                  max_rescalings=40, log=None):
     """A mechanically stable packing of n disks at a target mean overlap delta0 or pressure.
 
@@ -265,11 +268,13 @@ def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
     history = []  # (phi, value) of jammed states
     phi = PHI_START
     unjammed_phi = None
+    value = None
     for rescaling in range(max_rescalings):
+        # Loose minimisations while the secant searches; the full tolerance near the target.
         close = history and abs(history[-1][1] - target) < 5 * target_accuracy * target
         tol = tolerance if close else max(tolerance, 1e-3)
-        state, its, converged = relax(packing, tol, max(overlap_scale, 1e-4) if not history
-                                      else overlap_scale)
+        # Before the first jammed state, the overlap at phi ~ 0.9 is a few percent.
+        state, its, converged = relax(packing, tol, overlap_scale if history else 0.55 * (phi - 0.842))
         iterations += its
         value = _target_value(state, target_kind)
         if log:

@@ -1,0 +1,88 @@
+"""The workflow end to end on the smoke config, and its rules one at a time."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from tests.rules.conftest import copy_workflow, snakemake
+
+SHOCK_VARS = ["u_p", "v_s", "v_s_err", "delta_s", "piston_stress", "kinetic_energy", "potential_energy"]
+PACKING_VARS = ["delta0_measured", "phi", "z", "stress0", "density0", "c_modulus"]
+
+
+def test_smoke_contract(smoke_run):
+    ds = xr.open_dataset(smoke_run / "results" / "shocks.nc")
+    assert set(ds.dims) == {"delta0", "seed", "up_ratio"}
+    for name in SHOCK_VARS:
+        assert ds[name].dims == ("delta0", "seed", "up_ratio"), name
+    for name in PACKING_VARS:
+        assert ds[name].dims == ("delta0", "seed"), name
+    for name in SHOCK_VARS + PACKING_VARS:
+        assert {"units", "long_name"} <= set(ds[name].attrs), name
+    # physical bounds: supersonic fronts faster than the piston, compression behind them
+    assert np.all(ds.v_s > 10 * ds.u_p)
+    assert np.all(ds.delta_s > ds.delta0_measured)
+    np.testing.assert_allclose(ds.delta0_measured, ds.delta0.broadcast_like(ds.delta0_measured), rtol=0.01)
+    # weak fronts travel near the linear sound speed c_M (a 150-grain box: within 20 %)
+    weak = ds.v_s.isel(up_ratio=0) / ds.c_modulus
+    assert np.all(np.abs(weak - 1) < 0.2)
+    # stronger pistons drive faster fronts
+    assert np.all(ds.v_s.isel(up_ratio=-1) > ds.v_s.isel(up_ratio=0))
+    # momentum across the front: piston stress - initial stress = rho0 v_S u_P, to 15 %
+    jump = ds.piston_stress - ds.stress0
+    np.testing.assert_allclose(jump, ds.density0 * ds.v_s * ds.u_p, rtol=0.15)
+    assert "git_commit" in ds.attrs and "jamshock_version" in ds.attrs
+
+
+def test_nothing_to_do_on_second_call(smoke_run):
+    result = snakemake(smoke_run, "--configfile", "config/smoke.yaml", "-n")
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_rerun_gives_the_same_numbers(smoke_run, tmp_path):
+    workdir = copy_workflow(tmp_path)
+    snakemake(workdir, "--configfile", "config/smoke.yaml")
+    a = xr.open_dataset(smoke_run / "results" / "shocks.nc")
+    b = xr.open_dataset(workdir / "results" / "shocks.nc")
+    xr.testing.assert_identical(a.drop_attrs(), b.drop_attrs())
+
+
+def test_changed_parameter_reruns_only_what_depends_on_it(smoke_run):
+    workdir = smoke_run
+    config = (workdir / "config" / "smoke.yaml").read_text()
+    changed = config.replace("margin: 2.0", "margin: 2.5")
+    (workdir / "changed.yaml").write_text(changed)
+    result = snakemake(workdir, "--configfile", "changed.yaml", "-n")
+    jobs = _job_counts(result.stdout + result.stderr)
+    assert jobs.get("fronts") == 8 and jobs.get("collect") == 1
+    assert "packing" not in jobs and "shock" not in jobs
+
+
+def _job_counts(dry_run_output):
+    """{rule: count} from the 'Job stats' table of a dry run."""
+    lines = dry_run_output[dry_run_output.index("Job stats:"):].splitlines()[3:]
+    counts = {}
+    for line in lines:
+        parts = line.split()
+        if len(parts) != 2 or parts[0] == "total":
+            break
+        counts[parts[0]] = int(parts[1])
+    return counts
+
+
+def test_packing_rule_alone(tmp_path):
+    workdir = copy_workflow(tmp_path)
+    target = "results/packings/delta0_0.01/seed_1.nc"
+    snakemake(workdir, "--configfile", "config/smoke.yaml", target)
+    ds = xr.open_dataset(workdir / target)
+    assert float(ds.mean_overlap) == pytest.approx(0.01, rel=0.01)
+    assert float(ds.contact_number) > 4.0
+    assert float(ds.residual) < 1e-5
+    assert 0 < float(ds.c_modulus) < 1
+    assert (workdir / "logs/packing/delta0_0.01/seed_1.log").read_text().count("packing:") >= 1
+    assert not (workdir / "results" / "shocks").exists()
+
+
+def test_logs_report_progress(smoke_run):
+    log = (smoke_run / "logs/shock/delta0_0.01/seed_1/up_3.log").read_text()
+    assert "done:" in log and "ns per particle-step" in log
