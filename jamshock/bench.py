@@ -1,5 +1,6 @@
 """Benchmarks (not tests): `python -m jamshock.bench md --n N --threads T` and
-`python -m jamshock.bench packing --n N --delta0 D`.  Each prints one JSON object.
+`python -m jamshock.bench packing --n N --delta0 D`; `python -m jamshock.bench lammps --n N`
+runs the same packing in LAMMPS (Debian's `lammps`) for comparison.  Each prints one JSON object.
 
 md: ns per particle-step of the piston integrator (median of repeats, compilation excluded),
 on a packing at delta0 (a 10 000-grain packing tiled along the periodic y for larger N).
@@ -64,6 +65,56 @@ def bench_md(n, threads, delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=
             "repeats_s": timings}
 
 
+LAMMPS_INPUT = """\
+dimension 2
+units lj
+atom_style sphere
+boundary p p p
+comm_modify vel yes
+read_data {data}
+pair_style gran/hertz/history {kn} 0.0 0.0 0.0 0.0 0
+pair_coeff * *
+neighbor {skin} bin
+neigh_modify delay 0 every 1 check yes
+fix 1 all nve/sphere
+fix 2 all enforce2d
+timestep {dt}
+velocity all create 1e-6 1 loop geom
+run 10
+run {steps}
+"""
+
+
+def bench_lammps(n, delta0=1e-2, steps=2000, seed=0, executable="lmp"):
+    """The same packing in LAMMPS (pair gran/hertz/history, no damping or friction, nve/sphere,
+    enforce2d, one process), periodic in x and y; ns per atom-step from its loop time."""
+    import re
+    import subprocess
+    import tempfile
+
+    import numpy as np
+
+    packing = _packing_for_md(n, delta0, seed)
+    with tempfile.TemporaryDirectory() as tmp:
+        data = os.path.join(tmp, "packing.data")
+        with open(data, "w") as f:
+            f.write(f"jamshock packing\n\n{packing.n} atoms\n1 atom types\n\n"
+                    f"0 {packing.length} xlo xhi\n0 {packing.width} ylo yhi\n-0.5 0.5 zlo zhi\n\n"
+                    "Atoms # sphere\n\n")
+            for i, ((x, y), r) in enumerate(zip(packing.positions, packing.radii)):
+                # density so that mass = pi R^2 for a sphere of diameter 2R: rho = 3 / (4 R)
+                f.write(f"{i + 1} 1 {2 * r:.10f} {0.75 / r:.10f} {x:.10f} {y:.10f} 0.0\n")
+        inp = os.path.join(tmp, "in.bench")
+        with open(inp, "w") as f:
+            f.write(LAMMPS_INPUT.format(data=data, kn=1.0, skin=0.2, dt=0.05, steps=steps))
+        out = subprocess.run([executable, "-in", inp, "-log", "none"], capture_output=True,
+                             text=True, check=True, env={**os.environ, "OMP_NUM_THREADS": "1"}).stdout
+    loop = re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for (\d+) steps with (\d+) atoms", out)
+    seconds, done, atoms = float(loop[-1][0]), int(loop[-1][1]), int(loop[-1][2])
+    return {"benchmark": "lammps", "n": atoms, "steps": done, "delta0": delta0,
+            "ns_per_atom_step": 1e9 * seconds / (done * atoms)}
+
+
 def bench_packing(n, delta0, aspect=1.0, seed=0, tolerance=1e-6):
     from .packing import make_packing
 
@@ -87,6 +138,10 @@ def main(argv=None):
     md.add_argument("--delta0", type=float, default=1e-2)
     md.add_argument("--steps", type=int, default=2000)
     md.add_argument("--repeats", type=int, default=3)
+    lm = sub.add_parser("lammps", help="the same packing in LAMMPS, for comparison")
+    lm.add_argument("--n", type=int, default=10_000)
+    lm.add_argument("--delta0", type=float, default=1e-2)
+    lm.add_argument("--steps", type=int, default=2000)
     pk = sub.add_parser("packing", help="FIRE packing: wall time and iterations")
     pk.add_argument("--n", type=int, default=4000)
     pk.add_argument("--delta0", type=float, default=1e-3)
@@ -95,6 +150,8 @@ def main(argv=None):
     if args.which == "md":
         os.environ.setdefault("NUMBA_NUM_THREADS", str(args.threads))
         result = bench_md(args.n, args.threads, args.delta0, steps=args.steps, repeats=args.repeats)
+    elif args.which == "lammps":
+        result = bench_lammps(args.n, args.delta0, steps=args.steps)
     else:
         result = bench_packing(args.n, args.delta0, tolerance=args.tolerance)
     json.dump(result, sys.stdout)

@@ -120,14 +120,14 @@ def fire_loop(
     the neighbour table and call again (the positions are then a valid intermediate state).
     """
     n = positions.shape[0]
-    parts = buffer.shape[0]
+    parts = buffer.shape[0] + 1  # the threads: thread 0 has no slice (see force_buffer)
     velocities = np.zeros((n, 2))
     forces = np.zeros((n, 2))
     dt = dt_start
     mix = alpha_start
     downhill = 0
     compute_forces(
-        positions, velocities, radii, neighbors, counts, width, alpha, form,
+        positions, None, radii, neighbors, counts, width, alpha, form,
         0.0, 0.0, 0.0, length, 0.0, forces, buffer,
     )
     fmax2 = 0.0
@@ -157,7 +157,7 @@ def fire_loop(
                 return LIST_OVERFLOW, it + 1, math.sqrt(fmax2)
             reference[:] = positions
         compute_forces(
-            positions, velocities, radii, neighbors, counts, width, alpha, form,
+            positions, None, radii, neighbors, counts, width, alpha, form,
             0.0, 0.0, 0.0, length, 0.0, forces, buffer,
         )
     return NOT_CONVERGED, max_iterations, math.sqrt(_reductions(forces, velocities, parts)[0])

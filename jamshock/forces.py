@@ -39,8 +39,9 @@ def piston_face(y, piston_x, amplitude, wavenumber):
 
 
 def force_buffer(n, threads=None):
-    """Per-thread accumulation buffer (threads, N, 2) for `compute_forces`."""
-    return np.zeros((threads or nb.get_num_threads(), n, 2))
+    """Accumulation buffers (threads - 1, N, 2) for `compute_forces`: thread 0 accumulates
+    straight into the force array, every other thread into its own slice."""
+    return np.zeros(((threads or nb.get_num_threads()) - 1, n, 2))
 
 
 @nb.njit(cache=True, inline="always")
@@ -56,18 +57,21 @@ def compute_forces(
     """Total force on every grain, written into `forces` (N, 2).
 
     Each pair of the half Verlet list is evaluated once, by the thread that owns row i, and
-    accumulated into that thread's slice of `buffer` (threads, N, 2); a second parallel pass sums
-    the slices and adds the wall forces.
+    accumulated into `forces` (thread 0) or that thread's slice of `buffer` (threads - 1, N, 2);
+    a second parallel pass sums the slices and adds the wall forces.
+
+    velocities=None compiles the undamped kernel: the dashpot code is then pruned away, which
+    keeps the hot loop lean (passing damping=0 with an array works too, but runs slower).
 
     Returns (piston_force, wall_force, dissipation): the x force the piston exerts on the grains
     (>= 0), the x force the grains exert on the right wall (>= 0), and the power dissipated by
     the dashpots (>= 0).
     """
     n = positions.shape[0]
-    parts = buffer.shape[0]
+    parts = buffer.shape[0] + 1
     partial = np.zeros((parts, 3))
     for t in nb.prange(parts):
-        acc = buffer[t]
+        acc = forces if t == 0 else buffer[t - 1]
         acc[:, :] = 0.0
         lo, hi = _chunk(t, parts, n)
         dissipation = 0.0
@@ -87,9 +91,8 @@ def compute_forces(
                 # test is a coin toss for Verlet neighbours and mispredicts cost more than sqrt.
                 delta = max(reach - dist, 0.0)
                 f = pair_prefactor(ri, radii[j], form) * _power(delta, alpha - 1.0)
-                if damping > 0.0:
-                    # only damped runs pay for this test, undamped ones predict it perfectly
-                    if delta > 0.0:
+                if velocities is not None:
+                    if delta > 0.0 and damping > 0.0:
                         vn = (
                             (velocities[i, 0] - velocities[j, 0]) * dx
                             + (velocities[i, 1] - velocities[j, 1]) * dy
@@ -109,9 +112,9 @@ def compute_forces(
         pushed = 0.0
         resisted = 0.0
         for i in range(lo, hi):
-            fx = 0.0
-            fy = 0.0
-            for s in range(parts):
+            fx = forces[i, 0]
+            fy = forces[i, 1]
+            for s in range(parts - 1):
                 fx += buffer[s, i, 0]
                 fy += buffer[s, i, 1]
             ri = radii[i]

@@ -165,7 +165,7 @@ def mechanical_state(packing, nl=None):
             packing.alpha, packing.form)
     forces = np.zeros_like(packing.positions)
     left, right, _ = compute_forces(
-        packing.positions, np.zeros_like(packing.positions), *args[1:],
+        packing.positions, None, *args[1:],
         0.0, 0.0, 0.0, packing.length, 0.0, forces, force_buffer(packing.n),
     )
     _, virial, _, wall_contacts, _ = contact_observables(

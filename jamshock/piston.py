@@ -163,10 +163,17 @@ def verlet_steps(
         if status < 0:
             return -1, piston_force, dissipation, wall_force, work, dissipated, rebuilds
         rebuilds += status
-        new_force, wall_force, new_dissipation = compute_forces(
-            positions, velocities, radii, neighbors, counts, width, alpha, form,
-            u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, damping, forces, buffer,
-        )
+        piston_x = u_p * (t0 + (s + 1) * dt)
+        if damping > 0.0:
+            new_force, wall_force, new_dissipation = compute_forces(
+                positions, velocities, radii, neighbors, counts, width, alpha, form,
+                piston_x, amplitude, wavenumber, wall_x, damping, forces, buffer,
+            )
+        else:
+            new_force, wall_force, new_dissipation = compute_forces(
+                positions, None, radii, neighbors, counts, width, alpha, form,
+                piston_x, amplitude, wavenumber, wall_x, 0.0, forces, buffer,
+            )
         _kick(velocities, forces, inv_masses, 0.5 * dt)
         work += 0.5 * (piston_force + new_force) * u_p * dt
         dissipated += 0.5 * (dissipation + new_dissipation) * dt
