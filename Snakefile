@@ -9,9 +9,12 @@ include: "rules/packing.smk"
 include: "rules/shock.smk"
 include: "rules/fronts.smk"
 include: "rules/collect.smk"
+include: "rules/scaling.smk"
+include: "rules/figures.smk"
+include: "rules/report.smk"
 
 
 rule all:
     default_target: True
     input:
-        shocks="results/shocks.nc",
+        report="results/report/index.html",

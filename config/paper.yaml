@@ -18,5 +18,14 @@ shock:
 fronts:
   window: [0.3, 0.75]
   margin: 3.0
+scaling:
+  weak_max: 0.1
+  strong_min: 10.0
+  bootstrap_samples: 2000
+figures:
+  delta0: 0.001
+  seed: 1
+  snapshot_up_ratio: 100.0
+  profile_up_ratio: 1.0
 resources:
   threads: 4

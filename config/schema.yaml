@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the jamshock workflow (reduced units, see README).
 type: object
 additionalProperties: false
-required: [model, packing, shock, fronts, resources]
+required: [model, packing, shock, fronts, scaling, figures, resources]
 properties:
   model:
     description: The contact law, Eq. 1 of the paper.
@@ -110,6 +110,46 @@ properties:
         description: Distance (diameters) kept from the piston and the front when averaging behind it.
         type: number
         minimum: 0
+  scaling:
+    description: Scaling analysis of the collected front speeds.
+    type: object
+    additionalProperties: false
+    required: [weak_max, strong_min, bootstrap_samples]
+    properties:
+      weak_max:
+        description: Runs with u_P ratio at most this form the weak branch that v_S(0) is extrapolated from.
+        type: number
+        exclusiveMinimum: 0
+      strong_min:
+        description: Runs with u_P ratio at least this are the strong shocks (1/5 law, energies).
+        type: number
+        exclusiveMinimum: 0
+      bootstrap_samples:
+        description: Bootstrap resamplings over seeds for the 95 % intervals.
+        type: integer
+        minimum: 10
+  figures:
+    description: Which runs Figs. 1 and 2a show (values must appear in packing.delta0, packing.seeds, shock.up_ratios).
+    type: object
+    additionalProperties: false
+    required: [delta0, seed, snapshot_up_ratio, profile_up_ratio]
+    properties:
+      delta0:
+        description: delta0 of the runs shown.
+        type: number
+        exclusiveMinimum: 0
+      seed:
+        description: Seed of the runs shown.
+        type: integer
+        minimum: 0
+      snapshot_up_ratio:
+        description: u_P ratio of the strong-shock snapshot (Fig. 1).
+        type: number
+        exclusiveMinimum: 0
+      profile_up_ratio:
+        description: u_P ratio of the velocity profiles (Fig. 2a).
+        type: number
+        exclusiveMinimum: 0
   resources:
     description: Threads and sizing of the jobs (also what a SLURM profile asks for).
     type: object

@@ -5,11 +5,11 @@ model:
 packing:
   n: 150
   aspect: 12.0
-  delta0: [0.003, 0.01]
+  delta0: [0.001, 0.004]
   seeds: [1, 2]
   tolerance: 1.0e-5
 shock:
-  up_ratios: [0.1, 3.0]
+  up_ratios: [0.03, 1.0, 20.0]
   dt_factor: 0.05
   frames: 60
   bin_width: 1.0
@@ -18,5 +18,14 @@ shock:
 fronts:
   window: [0.3, 0.75]
   margin: 2.0
+scaling:
+  weak_max: 0.1
+  strong_min: 10.0
+  bootstrap_samples: 200
+figures:
+  delta0: 0.004
+  seed: 1
+  snapshot_up_ratio: 20.0
+  profile_up_ratio: 1.0
 resources:
   threads: 1

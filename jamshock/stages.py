@@ -4,6 +4,11 @@
     python -m jamshock.stages shock   --params JSON --input PACKING.nc --output RUN.nc
     python -m jamshock.stages fronts  --params JSON --input RUN.nc --output FRONT.nc
     python -m jamshock.stages collect --params JSON --input F1.nc P1.nc ... --output shocks.nc
+    python -m jamshock.stages scaling --params JSON --input shocks.nc --output scaling.nc
+    python -m jamshock.stages figures --params JSON --input shocks.nc scaling.nc SNAP.nc PROF.nc
+                                      --output FIGURE_DIR
+    python -m jamshock.stages report  --params JSON --input shocks.nc scaling.nc FIGURE_DIR
+                                      --output index.html
 
 Progress goes to stderr, which the rules send to their log files.
 """
@@ -130,9 +135,54 @@ def collect_stage(params, fronts, packings, output):
     write_dataset(out, output, params)
 
 
+def scaling_stage(params, shocks_path, output):
+    from .scaling import scaling_dataset
+
+    shocks = read_dataset(shocks_path)
+    ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["bootstrap_samples"],
+                         alpha=params["alpha"])
+    for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong", "slope_energy"):
+        log.info("%s = %.4f [%.4f, %.4f] (paper %s)", name, float(ds[name]), float(ds[name + "_low"]),
+                 float(ds[name + "_high"]), ds[name].attrs["paper"])
+    write_dataset(ds, output, params)
+
+
+def figures_stage(params, shocks_path, scaling_path, snapshot_path, profile_path, output):
+    import json as _json
+    from pathlib import Path
+
+    from . import figures
+
+    shocks, scaling = read_dataset(shocks_path), read_dataset(scaling_path)
+    out = Path(output)
+    figures.snapshot(read_dataset(snapshot_path), out / "fig1")
+    _, widths = figures.profiles(read_dataset(profile_path), out / "fig2a")
+    figures.speed_vs_piston(shocks, scaling, out / "fig3a")
+    figures.collapse(scaling, out / "fig3b")
+    figures.pressure_scaling(scaling, out / "fig3c")
+    figures.energies(shocks, scaling, out / "fig3d")
+    (out / "fig2a_widths.json").write_text(_json.dumps([float(w) for w in widths]))
+    log.info("figures written to %s", out)
+
+
+def report_stage(params, shocks_path, scaling_path, figure_dir, output):
+    import json as _json
+    from pathlib import Path
+
+    from .report import render
+
+    figure_dir = Path(figure_dir)
+    figs = {stem: figure_dir / f"{stem}.png" for stem in ("fig1", "fig2a", "fig3a", "fig3b", "fig3c", "fig3d")}
+    widths = _json.loads((figure_dir / "fig2a_widths.json").read_text())
+    render(read_dataset(scaling_path), read_dataset(shocks_path), figs, widths, params["config"],
+           output, params["benchmarks"], [shocks_path, scaling_path], params["templates"])
+    log.info("report written to %s", output)
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m jamshock.stages")
-    parser.add_argument("stage", choices=["packing", "shock", "fronts", "collect"])
+    parser.add_argument("stage", choices=["packing", "shock", "fronts", "collect", "scaling",
+                                          "figures", "report"])
     parser.add_argument("--params", required=True, help="JSON object of the stage's parameters")
     parser.add_argument("--input", nargs="*", default=[])
     parser.add_argument("--output", required=True)
@@ -146,6 +196,12 @@ def main(argv=None):
         shock_stage(params, args.input[0], args.output)
     elif args.stage == "fronts":
         fronts_stage(params, args.input[0], args.output)
+    elif args.stage == "scaling":
+        scaling_stage(params, args.input[0], args.output)
+    elif args.stage == "figures":
+        figures_stage(params, *args.input[:4], args.output)
+    elif args.stage == "report":
+        report_stage(params, *args.input[:3], args.output)
     else:
         fronts = [tuple(item) for item in params.pop("fronts")]
         packings = [tuple(item) for item in params.pop("packings")]

@@ -6,6 +6,8 @@ rule collect:
         shocks="results/shocks.nc",
     log:
         "logs/collect.log",
+    benchmark:
+        "results/benchmarks/collect/collect.tsv"
     conda:
         "envs/jamshock.yaml"
     threads: 1

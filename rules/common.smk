@@ -117,11 +117,50 @@ def memory_mb(wildcards=None):
     return int(1000 + 0.05 * N)
 
 
-def stage_command(stage):
+def stage_command(stage, inputs="{input}", output="{output}"):
     """Shell command of a stage, with Numba's threads and a node-local cache."""
     return (
         "export NUMBA_NUM_THREADS={threads} "
         'NUMBA_CACHE_DIR="${{TMPDIR:-/tmp}}/jamshock-numba"; '
         f"python -m jamshock.stages {stage} --params '{{params.args}}' "
-        "--input {input} --output {output} > {log} 2>&1"
+        f"--input {inputs} --output {output} > {{log}} 2>&1"
+    )
+
+
+def check_choice(section, key, allowed):
+    """A config value that must be one of the values listed elsewhere in the config."""
+    value = config[section][key]
+    if label(value) not in allowed:
+        raise ValueError(
+            f"config {section}.{key}={value!r} is not allowed; use one of {sorted(allowed)}"
+        )
+    return label(value)
+
+
+FIG_DELTA0 = check_choice("figures", "delta0", DELTA0)
+FIG_SEED = str(config["figures"]["seed"])
+if FIG_SEED not in SEEDS:
+    raise ValueError(
+        f"config figures.seed={config['figures']['seed']!r} is not allowed; use one of {sorted(SEEDS)}"
+    )
+FIG_SNAPSHOT = check_choice("figures", "snapshot_up_ratio", UP_RATIOS)
+FIG_PROFILE = check_choice("figures", "profile_up_ratio", UP_RATIOS)
+FIGURES = ["fig1", "fig2a", "fig3a", "fig3b", "fig3c", "fig3d"]
+
+
+def run_file(up_ratio):
+    return f"results/shocks/delta0_{FIG_DELTA0}/seed_{FIG_SEED}/up_{up_ratio}.nc"
+
+
+def scaling_params(wildcards):
+    return to_json(dict(alpha=config["model"]["alpha"], **config["scaling"]))
+
+
+def report_params(wildcards):
+    return to_json(
+        dict(
+            config=config,
+            benchmarks="results/benchmarks",
+            templates=str(Path(workflow.basedir) / "report" / "templates"),
+        )
     )

@@ -5,6 +5,8 @@ rule fronts:
         front="results/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
     log:
         "logs/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.log",
+    benchmark:
+        "results/benchmarks/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.tsv"
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -3,6 +3,8 @@ rule packing:
         packing="results/packings/delta0_{delta0}/seed_{seed}.nc",
     log:
         "logs/packing/delta0_{delta0}/seed_{seed}.log",
+    benchmark:
+        "results/benchmarks/packing/delta0_{delta0}/seed_{seed}.tsv"
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

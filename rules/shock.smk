@@ -5,6 +5,8 @@ rule shock:
         run="results/shocks/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
     log:
         "logs/shock/delta0_{delta0}/seed_{seed}/up_{up_ratio}.log",
+    benchmark:
+        "results/benchmarks/shock/delta0_{delta0}/seed_{seed}/up_{up_ratio}.tsv"
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

@@ -1,0 +1,190 @@
+"""The paper's figures from the workflow's datasets (matplotlib, Agg).  Each function draws one
+figure and saves it as PNG (for the page) and SVG (for print) from the same Figure object."""
+
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.collections import EllipseCollection  # noqa: E402
+from scipy.optimize import curve_fit  # noqa: E402
+
+from .fronts import front_position  # noqa: E402
+
+plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 10})
+
+
+def save(fig, stem):
+    """Write stem.png and stem.svg; returns the PNG path."""
+    stem = Path(stem)
+    stem.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(stem.with_suffix(".png"), bbox_inches="tight")
+    fig.savefig(stem.with_suffix(".svg"), bbox_inches="tight")
+    plt.close(fig)
+    return stem.with_suffix(".png")
+
+
+def _colors(n):
+    return plt.cm.viridis(np.linspace(0.0, 0.85, n))
+
+
+def snapshot(run, stem):
+    """Fig. 1: grains coloured by their pressure, the piston and the front marked."""
+    k = run.sizes["snapshot"] - 1
+    pos = run.snapshot_position.values[k]
+    pressure = run.snapshot_pressure.values[k]
+    t = float(run.snapshot_time.values[k])
+    u_p = float(run.attrs["u_p"])
+    ratio = run.attrs["box_length"] / run.attrs["box_width"]
+    fig, ax = plt.subplots(figsize=(10, max(10 / ratio + 1.0, 2.0)))
+    d = 2 * run.radius.values
+    coll = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=pos,
+                             offset_transform=ax.transData, cmap="inferno",
+                             norm=matplotlib.colors.LogNorm(vmin=max(np.percentile(pressure[pressure > 0], 5), 1e-12),
+                                                            vmax=pressure.max()))
+    coll.set_array(np.where(pressure > 0, pressure, np.nan))
+    ax.add_collection(coll)
+    piston = u_p * t
+    profile_t = int(np.argmin(np.abs(run.time.values - t)))
+    front = front_position(run.x.values, run.velocity_x.values[profile_t], u_p)
+    ax.axvline(piston, color="tab:blue", lw=3, label=f"piston, $u_P$ = {u_p:.2e}")
+    ax.axvline(front, color="tab:green", ls="--", lw=1.5, label="front ($u = u_P/2$)")
+    ax.set_xlim(min(0, piston) - 1, run.attrs["box_length"] + 1)
+    ax.set_ylim(0, run.attrs["box_width"])
+    ax.set_aspect("equal")
+    ax.set_xlabel("$x$ (diameters)")
+    ax.set_ylabel("$y$")
+    ax.set_title(f"t = {t:.1f}, $\\delta_0$ = {run.attrs['delta0']:.1e}")
+    fig.colorbar(coll, ax=ax, label="grain pressure ($E^*$)", shrink=0.8)
+    ax.legend(loc="upper right", fontsize=8)
+    return save(fig, stem)
+
+
+def _tanh_front(x, x_f, width, u_p):
+    return 0.5 * u_p * (1.0 - np.tanh((x - x_f) / width))
+
+
+def profiles(run, stem, count=6):
+    """Fig. 2a: y-averaged velocity profiles at several times, each with a fitted front shape
+    u = u_P/2 [1 - tanh((x - x_f)/w)] (the empirical fit formula; parameters x_f and w)."""
+    u_p = float(run.attrs["u_p"])
+    x = run.x.values
+    fronts = np.array([front_position(x, u, u_p) for u in run.velocity_x.values])
+    ok = np.flatnonzero(np.isfinite(fronts) & (fronts > 0.1 * run.attrs["box_length"]))
+    frames = ok[np.linspace(0, ok.size - 1, min(count, ok.size)).astype(int)]
+    fig, ax = plt.subplots(figsize=(7, 4))
+    widths = []
+    for colour, k in zip(_colors(frames.size), frames):
+        u = run.velocity_x.values[k]
+        good = np.isfinite(u) & (x > run.piston_position.values[k] + 1)
+        ax.plot(x[good], u[good] / u_p, "o", ms=2.5, color=colour, label=f"t = {run.time.values[k]:.0f}")
+        try:
+            (x_f, w), _ = curve_fit(lambda xx, a, b: _tanh_front(xx, a, b, u_p), x[good], u[good],
+                                    p0=(fronts[k], 3.0))
+            widths.append(abs(w))
+            ax.plot(x[good], _tanh_front(x[good], x_f, w, u_p) / u_p, "-", color="tab:red", lw=1)
+        except RuntimeError:
+            pass
+    ax.set_xlabel("$x$ (diameters)")
+    ax.set_ylabel("$u / u_P$")
+    ax.set_title(f"$\\delta_0$ = {run.attrs['delta0']:.1e}, $u_P$ = {u_p:.2e} (red: tanh fits)")
+    ax.legend(fontsize=7, ncol=2)
+    return save(fig, stem), widths
+
+
+def _mean_sem(values):
+    mean = np.nanmean(values, axis=1)
+    n = np.isfinite(values).sum(axis=1)
+    sem = np.nanstd(values, axis=1, ddof=1) / np.sqrt(np.maximum(n, 1)) if values.shape[1] > 1 else np.zeros_like(mean)
+    return mean, sem
+
+
+def speed_vs_piston(shocks, scaling, stem):
+    """Fig. 3a: v_S against u_P for every delta0, v_S(0) and u_P* marked."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for i, colour in enumerate(_colors(shocks.sizes["delta0"])):
+        u = np.nanmean(shocks.u_p.values[i], axis=0)
+        v, err = _mean_sem(shocks.v_s.values[i].T)
+        ax.errorbar(u, v, yerr=err, fmt="o-", ms=4, color=colour,
+                    label=f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
+        ax.axhline(float(scaling.v_s0[i]), color=colour, ls=":", lw=0.8)
+        ax.plot(float(scaling.u_p_star[i]), float(scaling.v_s0[i]), "v", color=colour, ms=9, mec="k")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("$u_P$ ($v_g$)")
+    ax.set_ylabel("$v_S$ ($v_g$)")
+    ax.set_title("dotted: $v_S(0)$; triangles: $u_P^*$")
+    ax.legend(fontsize=8)
+    return save(fig, stem)
+
+
+def collapse(scaling, stem):
+    """Fig. 3b: v_S/v_S(0) against u_P/u_P*, the 1/5 law and the model (Eqs. 2 and 5)."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    for i, colour in enumerate(_colors(scaling.sizes["delta0"])):
+        ax.plot(scaling.data_u_p_ratio.values[i].ravel(), scaling.data_v_s_ratio.values[i].ravel(),
+                "o", ms=4, color=colour, alpha=0.8, label=f"$\\delta_0$ = {float(scaling.delta0[i]):.1e}")
+    ax.plot(scaling.theory_u_p_ratio, scaling.theory_v_s_ratio, "k-", lw=1.5, label="model, Eqs. 2 + 5")
+    grid = np.logspace(0, 3, 50)
+    ax.plot(grid, grid**0.2, "k--", lw=1, label="$(u_P/u_P^*)^{1/5}$")
+    ax.set_xlim(np.nanmin(scaling.data_u_p_ratio.values) / 2, np.nanmax(scaling.data_u_p_ratio.values) * 2)
+    ax.set_ylim(np.nanmin(scaling.data_v_s_ratio.values) / 1.2, np.nanmax(scaling.data_v_s_ratio.values) * 1.2)
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("$u_P / u_P^*$")
+    ax.set_ylabel("$v_S / v_S(0)$")
+    ax.legend(fontsize=8)
+    return save(fig, stem)
+
+
+def pressure_scaling(scaling, stem):
+    """Fig. 3c: v_S(0) and u_P* against delta0 with the 1/4 and 5/4 laws and the fits."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    d = scaling.delta0.values
+    for name, colour, paper, marker in (("v_s0", "tab:red", 0.25, "o"), ("u_p_star", "tab:blue", 1.25, "s")):
+        y = scaling[name].values
+        ax.errorbar(d, y, yerr=scaling[name + "_err"].values, fmt=marker, color=colour, ms=6,
+                    label={"v_s0": "$v_S(0)$", "u_p_star": "$u_P^*$"}[name])
+        anchor = np.exp(np.nanmean(np.log(y) - paper * np.log(d)))
+        ax.plot(d, anchor * d**paper, "-", color=colour, lw=1, label=f"$\\delta_0^{{{paper:g}}}$ (paper)")
+        key = "exponent_" + name
+        fit = float(scaling[key])
+        anchor_fit = np.exp(np.nanmean(np.log(y) - fit * np.log(d)))
+        ax.plot(d, anchor_fit * d**fit, "--", color=colour, lw=1,
+                label=f"fit {fit:.3f} [{float(scaling[key + '_low']):.3f}, {float(scaling[key + '_high']):.3f}]")
+    if "c_modulus_mean" in scaling:
+        ax.plot(d, scaling.c_modulus_mean.values, "x", color="tab:red", ms=8, label="$c_M$ (modulus)")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("$\\delta_0$ (diameters)")
+    ax.set_ylabel("speed ($v_g$)")
+    ax.legend(fontsize=7)
+    return save(fig, stem)
+
+
+def energies(shocks, scaling, stem):
+    """Fig. 3d: kinetic against potential energy per grain behind the front."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    strong_min = scaling.attrs["strong_min"]
+    for i, colour in enumerate(_colors(shocks.sizes["delta0"])):
+        pe = shocks.potential_energy.values[i].ravel()
+        ke = shocks.kinetic_energy.values[i].ravel()
+        strong = np.broadcast_to(shocks.up_ratio.values >= strong_min, shocks.u_p.values[i].shape).ravel()
+        ax.plot(pe[~strong], ke[~strong], "o", mfc="none", color=colour, ms=4)
+        ax.plot(pe[strong], ke[strong], "o", color=colour, ms=5, label=f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
+    pe_all = shocks.potential_energy.values
+    good = pe_all[np.isfinite(pe_all) & (pe_all > 0)]
+    if good.size:
+        grid = np.logspace(np.log10(good.min()), np.log10(good.max()), 20)
+        ke_all = shocks.kinetic_energy.values
+        ratio = np.nanmedian((ke_all / pe_all)[:, :, shocks.up_ratio.values >= strong_min])
+        ax.plot(grid, ratio * grid, "k--", lw=1, label=f"K = {ratio:.2f} U")
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel("potential energy per grain behind the front ($E^*$ diameter$^2$)")
+    ax.set_ylabel("kinetic energy per grain")
+    ax.set_title(f"filled: strong runs ($u_P/u_{{P,est}}^* \\geq$ {strong_min:g}); slope {float(scaling.slope_energy):.3f}")
+    ax.legend(fontsize=8)
+    return save(fig, stem)

@@ -1,0 +1,97 @@
+"""The static HTML report: jinja2 over `report/templates/index.html.j2`, from the scaling and
+shock datasets, the figures, the config and the provenance.  Works offline from the file system."""
+
+import csv
+import json
+import os
+from pathlib import Path
+
+import jinja2
+import numpy as np
+import yaml
+
+from .io import provenance
+from .scaling import PAPER_EXPONENTS
+
+EXPONENT_ROWS = [
+    ("exponent_v_s0", "v_S(0) ~ δ0^a", "1/4"),
+    ("exponent_u_p_star", "u_P* ~ δ0^b", "5/4"),
+    ("exponent_strong", "v_S ~ u_P^s (strong runs, free slope)", "1/5"),
+    ("slope_energy", "K ~ U^k behind strong fronts", "1 (linear)"),
+]
+PAPER_KEYS = {"exponent_v_s0": "v_s0", "exponent_u_p_star": "u_p_star",
+              "exponent_strong": "strong", "slope_energy": "energy"}
+
+
+def exponent_table(scaling):
+    rows = []
+    for name, law, paper_text in EXPONENT_ROWS:
+        value, low, high = (float(scaling[name]), float(scaling[name + "_low"]), float(scaling[name + "_high"]))
+        paper = PAPER_EXPONENTS[PAPER_KEYS[name]]
+        inside = low <= paper <= high
+        rows.append(dict(law=law, paper=paper_text, value=value, low=low, high=high,
+                         verdict="agrees (paper value inside the 95 % interval)" if inside else
+                         f"disagrees: paper value outside [{low:.3f}, {high:.3f}], off by {value - paper:+.3f}"))
+    return rows
+
+
+def deviation_table(scaling):
+    rows = []
+    for label in ("weak", "crossover", "strong"):
+        rows.append(dict(range=label, runs=int(scaling[f"runs_{label}"]),
+                         median=float(scaling[f"deviation_median_{label}"]),
+                         worst=float(scaling[f"deviation_worst_{label}"])))
+    return rows
+
+
+def rule_times(benchmark_dir):
+    """Total and largest wall time per rule from Snakemake's benchmark files."""
+    times = {}
+    for path in sorted(Path(benchmark_dir).rglob("*.tsv")):
+        rule = path.relative_to(benchmark_dir).parts[0]
+        with open(path) as f:
+            row = next(csv.DictReader(f, delimiter="\t"))
+        times.setdefault(rule, []).append(float(row["s"]))
+    return [dict(rule=r, jobs=len(v), total=sum(v), largest=max(v)) for r, v in times.items()]
+
+
+def render(scaling, shocks, figures, widths, config, output, benchmark_dir, data_files, template_dir):
+    """Write the report to `output` (index.html); figure and data paths are made relative."""
+    output = Path(output)
+    out_dir = output.parent
+    rel = lambda p: os.path.relpath(p, out_dir)  # noqa: E731
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_dir), autoescape=True,
+                             undefined=jinja2.StrictUndefined)
+    env.filters["g"] = lambda v, digits=3: "n/a" if v is None or not np.isfinite(v) else f"{v:.{digits}g}"
+    context = dict(
+        exponents=exponent_table(scaling),
+        deviations=deviation_table(scaling),
+        delta0=[float(d) for d in scaling.delta0.values],
+        v_s0=scaling.v_s0.values.tolist(), v_s0_err=scaling.v_s0_err.values.tolist(),
+        u_p_star=scaling.u_p_star.values.tolist(), u_p_star_err=scaling.u_p_star_err.values.tolist(),
+        c_modulus=scaling.c_modulus_mean.values.tolist(),
+        v_s0_over_c=scaling.v_s0_over_c_modulus.values.tolist(),
+        delta_s_over_eq2=[dict(up_ratio=float(r), median=float(np.nanmedian(scaling.delta_s_over_eq2.sel(up_ratio=r))))
+                          for r in scaling.up_ratio.values],
+        momentum=float(np.nanmedian((shocks.piston_stress - shocks.stress0) / (shocks.density0 * shocks.v_s * shocks.u_p))),
+        energy_error=float(np.nanmax(shocks.energy_error_max)),
+        front_widths=widths,
+        figures={k: rel(v) for k, v in figures.items()},
+        data_files=[dict(name=Path(p).name, path=rel(p)) for p in data_files],
+        config_yaml=yaml.safe_dump(config, sort_keys=False),
+        provenance=provenance(),
+        rule_times=rule_times(benchmark_dir) if benchmark_dir and Path(benchmark_dir).exists() else [],
+        runs=int(np.isfinite(shocks.v_s.values).sum()), runs_total=int(shocks.v_s.size),
+        weak_max=scaling.attrs["weak_max"], strong_min=scaling.attrs["strong_min"],
+        n_grains=config["packing"]["n"], aspect=config["packing"]["aspect"],
+        alpha=config["model"]["alpha"], prefactor_form=config["model"]["prefactor_form"],
+        dt_factor=config["shock"]["dt_factor"],
+    )
+    html = env.get_template("index.html.j2").render(**context)
+    output.parent.mkdir(parents=True, exist_ok=True)
+    tmp = output.with_suffix(".tmp")
+    tmp.write_text(html)
+    os.replace(tmp, output)
+    (out_dir / "summary.json").write_text(json.dumps(
+        {"exponents": context["exponents"], "deviations": context["deviations"]}, indent=1))
+    return output

@@ -1,0 +1,36 @@
+rule figures:
+    input:
+        shocks="results/shocks.nc",
+        scaling="results/scaling.nc",
+        snapshot=run_file(FIG_SNAPSHOT),
+        profile=run_file(FIG_PROFILE),
+    output:
+        **{
+            name: report(
+                f"results/figures/{name}.png",
+                caption=f"../report/captions/{name}.rst",
+                category="Figures",
+            )
+            for name in FIGURES
+        },
+        vector=expand("results/figures/{name}.svg", name=FIGURES),
+        widths="results/figures/fig2a_widths.json",
+    log:
+        "logs/figures.log",
+    benchmark:
+        "results/benchmarks/figures/figures.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: 1
+    resources:
+        mem_mb=memory_mb,
+        runtime=10,
+    params:
+        args=lambda wildcards: to_json({}),
+        code=CODE_VERSION,
+    shell:
+        stage_command(
+            "figures",
+            "{input.shocks} {input.scaling} {input.snapshot} {input.profile}",
+            "results/figures",
+        )

@@ -1,0 +1,25 @@
+rule report:
+    input:
+        shocks="results/shocks.nc",
+        scaling="results/scaling.nc",
+        figures=expand("results/figures/{name}.png", name=FIGURES),
+        widths="results/figures/fig2a_widths.json",
+        template="report/templates/index.html.j2",
+    output:
+        html="results/report/index.html",
+        summary="results/report/summary.json",
+    log:
+        "logs/report.log",
+    conda:
+        "envs/jamshock.yaml"
+    threads: 1
+    resources:
+        mem_mb=memory_mb,
+        runtime=10,
+    params:
+        args=report_params,
+        code=CODE_VERSION,
+    shell:
+        stage_command(
+            "report", "{input.shocks} {input.scaling} results/figures", "{output.html}"
+        )

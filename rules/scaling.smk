@@ -1,0 +1,20 @@
+rule scaling:
+    input:
+        shocks="results/shocks.nc",
+    output:
+        scaling="results/scaling.nc",
+    log:
+        "logs/scaling.log",
+    benchmark:
+        "results/benchmarks/scaling/scaling.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: 1
+    resources:
+        mem_mb=memory_mb,
+        runtime=10,
+    params:
+        args=scaling_params,
+        code=CODE_VERSION,
+    shell:
+        stage_command("scaling")
