@@ -104,7 +104,7 @@ N = config["packing"]["n"]
 
 def packing_runtime(wildcards):
     """Minutes: FIRE's cost grows like N and about like delta0^-1/2 near jamming."""
-    return int(10 + 2e-3 * N * DELTA0[wildcards.delta0] ** -0.5 / THREADS)
+    return int(10 + 1e-3 * N * (DELTA0[wildcards.delta0] / 1e-3) ** -0.5 / THREADS)
 
 
 def shock_runtime(wildcards):

@@ -1,0 +1,80 @@
+"""The report on the smoke results: valid HTML, every image there, and a real browser shows it."""
+
+import html.parser
+import shutil
+from pathlib import Path
+
+import pytest
+
+from tests.rules.conftest import snakemake
+
+VOID = {"meta", "img", "br", "hr", "link", "input"}
+
+
+class _Checker(html.parser.HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.stack, self.errors, self.images, self.links = [], [], [], []
+
+    def handle_starttag(self, tag, attrs):
+        attrs = dict(attrs)
+        if tag == "img":
+            self.images.append(attrs.get("src"))
+            if not attrs.get("alt"):
+                self.errors.append(f"img without alt: {attrs.get('src')}")
+        if tag == "a":
+            self.links.append(attrs.get("href"))
+        if tag not in VOID:
+            self.stack.append(tag)
+
+    def handle_endtag(self, tag):
+        if not self.stack or self.stack[-1] != tag:
+            self.errors.append(f"unbalanced </{tag}> (open: {self.stack[-3:]})")
+        else:
+            self.stack.pop()
+
+
+def test_html_is_valid_and_complete(smoke_run):
+    page = smoke_run / "results" / "report" / "index.html"
+    text = page.read_text()
+    assert text.startswith("<!DOCTYPE html>")
+    checker = _Checker()
+    checker.feed(text)
+    assert not checker.errors and not checker.stack, (checker.errors, checker.stack)
+    assert len(checker.images) == 6
+    for src in checker.images + checker.links:
+        assert (page.parent / src).exists(), src
+    assert "http://" not in text and "https://" not in text  # works offline
+    for word in ("exponent", "1/4", "5/4", "1/5", "Provenance", "git_commit"):
+        assert word in text
+
+
+def test_snakemake_report(smoke_run):
+    snakemake(smoke_run, "--configfile", "config/smoke.yaml", "--report", "report.zip")
+    assert (smoke_run / "report.zip").stat().st_size > 10_000
+
+
+@pytest.mark.skipif(shutil.which("chromium") is None or shutil.which("chromedriver") is None,
+                    reason="needs Debian's chromium and chromium-driver (.ci/run installs them)")
+def test_page_in_headless_chromium(smoke_run):
+    from selenium import webdriver
+
+    options = webdriver.ChromeOptions()
+    for flag in ("--headless=new", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                 "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                 "--disable-sync", "--allow-file-access-from-files"):
+        options.add_argument(flag)
+    options.binary_location = shutil.which("chromium")
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    service = webdriver.ChromeService(executable_path=shutil.which("chromedriver"))
+    driver = webdriver.Chrome(options=options, service=service)
+    try:
+        driver.get(Path(smoke_run / "results" / "report" / "index.html").as_uri())
+        sizes = driver.execute_script(
+            "return Array.from(document.images).map(i => [i.complete, i.naturalWidth, i.naturalHeight]);")
+        errors = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]
+    finally:
+        driver.quit()
+    assert len(sizes) == 6
+    assert all(done and w > 0 and h > 0 for done, w, h in sizes), sizes
+    assert not errors, errors
