@@ -16,7 +16,7 @@ import numba as nb
 import numpy as np
 
 from .forces import compute_forces, force_buffer
-from .neighbors import VerletList, fill_verlet_lists, minimum_image
+from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 
 CONVERGED = 0
 NOT_CONVERGED = 1
@@ -99,9 +99,7 @@ def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_
                 dy *= max_step / length
             positions[i, 0] += dx
             positions[i, 1] = (positions[i, 1] + dy) % width
-            ddx = positions[i, 0] - reference[i, 0]
-            ddy = minimum_image(positions[i, 1] - reference[i, 1], width)
-            largest = max(largest, ddx * ddx + ddy * ddy)
+            largest = max(largest, squared_displacement(positions, reference, i, width))
         partial[t] = largest
     return math.sqrt(partial.max())
 
@@ -151,11 +149,10 @@ def fire_loop(
         scale = mix * math.sqrt(kicked2 / f2) if f2 > 0.0 else 0.0
         moved = _step(positions, velocities, forces, reference, width, dt, 1.0 - mix, scale,
                       max_step, retreat, parts)
-        if moved > 0.5 * skin:
-            if fill_verlet_lists(positions, radii, width, skin, 0.0, length, cell_size,
-                                 neighbors, counts):
-                return LIST_OVERFLOW, it + 1, math.sqrt(fmax2)
-            reference[:] = positions
+        if moved > 0.5 * skin and rebuild_verlet_lists(
+            positions, reference, radii, width, skin, 0.0, length, cell_size, neighbors, counts
+        ):
+            return LIST_OVERFLOW, it + 1, math.sqrt(fmax2)
         compute_forces(
             positions, None, radii, neighbors, counts, width, alpha, form,
             0.0, 0.0, 0.0, length, 0.0, forces, buffer,

@@ -113,35 +113,35 @@ def fill_verlet_lists(positions, radii, width, skin, x_lo, x_hi, cell_size, neig
     return overflow > 0
 
 
+@nb.njit(cache=True, inline="always")
+def squared_displacement(positions, reference, i, width):
+    """|x_i - x_i(reference)|^2 with the periodic image in y."""
+    dx = positions[i, 0] - reference[i, 0]
+    dy = minimum_image(positions[i, 1] - reference[i, 1], width)
+    return dx * dx + dy * dy
+
+
 @nb.njit(cache=True)
 def max_displacement(positions, reference, width):
     """Largest displacement of any particle from its position at the last list build."""
-    n = positions.shape[0]
     largest = 0.0
-    for i in range(n):
-        dx = positions[i, 0] - reference[i, 0]
-        dy = minimum_image(positions[i, 1] - reference[i, 1], width)
-        d2 = dx * dx + dy * dy
-        if d2 > largest:
-            largest = d2
+    for i in range(positions.shape[0]):
+        largest = max(largest, squared_displacement(positions, reference, i, width))
     return np.sqrt(largest)
 
 
 @nb.njit(cache=True)
-def refresh_verlet_lists(
+def rebuild_verlet_lists(
     positions, reference, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts
 ):
-    """Rebuild the lists if some particle moved more than skin / 2 since `reference`.
+    """Rebuild the lists at `positions` inside a compiled loop and make them the reference.
 
-    For use inside compiled loops.  Returns 0 (no rebuild), 1 (rebuilt) or -1 (a row overflowed:
-    the caller must leave the loop and enlarge the table with `VerletList.build`).
-    """
-    if max_displacement(positions, reference, width) <= 0.5 * skin:
-        return 0
+    Returns True if a row overflowed: the caller must leave the loop and enlarge the table
+    (`VerletList.build`)."""
     if fill_verlet_lists(positions, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts):
-        return -1
+        return True
     reference[:] = positions
-    return 1
+    return False
 
 
 class VerletList:
@@ -173,13 +173,6 @@ class VerletList:
             self.neighbors = np.zeros((self.radii.size, 2 * self.neighbors.shape[1]), dtype=np.int32)
         self.reference[:] = positions
         self.builds += 1
-
-    def arrays(self):
-        """The arguments `refresh_verlet_lists` takes after positions, in its order."""
-        return (
-            self.reference, self.radii, self.width, self.skin, self.x_lo, self.x_hi,
-            self.cell_size, self.neighbors, self.counts,
-        )
 
     def update(self, positions):
         if max_displacement(positions, self.reference, self.width) > 0.5 * self.skin:

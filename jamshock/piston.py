@@ -27,7 +27,7 @@ from .contact import (
 )
 from .forces import compute_forces, contact_observables, contact_pairs, force_buffer
 from .fronts import front_position
-from .neighbors import VerletList, refresh_verlet_lists
+from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 from .theory import chain_sound_speed, compression_ratio, crossover_speed, front_speed_ratio
 
 
@@ -125,15 +125,24 @@ def _kick(velocities, forces, inv_masses, h):
 
 
 @nb.njit(cache=True, parallel=True)
-def _drift(positions, velocities, dt, width):
-    for i in nb.prange(positions.shape[0]):
-        positions[i, 0] += dt * velocities[i, 0]
-        y = positions[i, 1] + dt * velocities[i, 1]
-        if y >= width:
-            y -= width
-        elif y < 0.0:
-            y += width
-        positions[i, 1] = y
+def _drift(positions, velocities, dt, width, reference, parts):
+    """x += dt v (y wrapped) in `parts` chunks; returns the largest displacement from
+    `reference`."""
+    n = positions.shape[0]
+    partial = np.zeros(parts)
+    for t in nb.prange(parts):
+        largest = 0.0
+        for i in range(t * n // parts, (t + 1) * n // parts):
+            positions[i, 0] += dt * velocities[i, 0]
+            y = positions[i, 1] + dt * velocities[i, 1]
+            if y >= width:
+                y -= width
+            elif y < 0.0:
+                y += width
+            positions[i, 1] = y
+            largest = max(largest, squared_displacement(positions, reference, i, width))
+        partial[t] = largest
+    return math.sqrt(partial.max())
 
 
 @nb.njit(cache=True)
@@ -150,19 +159,19 @@ def verlet_steps(
     step (the first two carry the trapezoid rule into the next call); the work done by the
     piston and the energy dissipated over these steps (trapezoid rule).
     """
+    parts = buffer.shape[0] + 1  # the threads (see forces.force_buffer)
     wall_force = 0.0
     work = 0.0
     dissipated = 0.0
     rebuilds = 0
     for s in range(steps):
         _kick(velocities, forces, inv_masses, 0.5 * dt)
-        _drift(positions, velocities, dt, width)
-        status = refresh_verlet_lists(
-            positions, reference, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts
-        )
-        if status < 0:
-            return -1, piston_force, dissipation, wall_force, work, dissipated, rebuilds
-        rebuilds += status
+        if _drift(positions, velocities, dt, width, reference, parts) > 0.5 * skin:
+            if rebuild_verlet_lists(
+                positions, reference, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts
+            ):
+                return -1, piston_force, dissipation, wall_force, work, dissipated, rebuilds
+            rebuilds += 1
         piston_x = u_p * (t0 + (s + 1) * dt)
         if damping > 0.0:
             new_force, wall_force, new_dissipation = compute_forces(
@@ -384,10 +393,10 @@ def run_piston(packing, params, delta0=None, log=None):
         if log and now - last_log > params.progress_seconds:
             last_log = now
             progress = (front if np.isfinite(front) else 0.0) / (params.stop_fraction * packing.length)
-            rate = (now - wall_start) / max(progress, 1e-9)
+            elapsed = now - wall_start
+            left = f"about {elapsed * (1 / progress - 1):.0f} s left" if progress > 0.02 else "time left unknown yet"
             log(f"step {step} t={t:.4g} front={front:.2f} of {packing.length:.1f} "
-                f"({100 * progress:.0f} %), energy error {error:.1e}, "
-                f"about {max(rate - (now - wall_start), 0):.0f} s left")
+                f"({100 * progress:.0f} %), energy error {error:.1e}, {left}")
         if np.isfinite(front) and front >= params.stop_fraction * packing.length:
             stop_reason = "front reached stop_fraction"
             break

@@ -8,13 +8,12 @@ from snakemake.utils import validate
 
 validate(config, schema="../config/schema.yaml")
 
-PACKAGE = Path(workflow.basedir) / "jamshock"
-
-
 def code_version():
-    """Hash of the jamshock sources: a job reruns when the code behind it changes."""
+    """Hash of the jamshock sources that the jobs import: a job reruns when they change."""
+    import jamshock
+
     digest = hashlib.sha256()
-    for path in sorted(PACKAGE.glob("*.py")):
+    for path in sorted(Path(jamshock.__file__).parent.glob("*.py")):
         digest.update(path.name.encode())
         digest.update(path.read_bytes())
     return digest.hexdigest()[:16]

@@ -9,8 +9,9 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def copy_workflow(target):
-    """A runnable copy of the workflow (Snakefile, rules, config, package sources) in target."""
-    for name in ("Snakefile", "rules", "config", "jamshock", "report"):
+    """A runnable copy of the workflow (Snakefile, rules, config, report templates) in target;
+    the jobs import the installed jamshock package."""
+    for name in ("Snakefile", "rules", "config", "report"):
         source = ROOT / name
         if source.is_dir():
             shutil.copytree(source, target / name, ignore=shutil.ignore_patterns("__pycache__"))
