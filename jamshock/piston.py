@@ -99,6 +99,9 @@ def mean_pair_prefactor(form):
 def expected_front(packing, delta0, u_p):
     """1D-chain estimates (speed, overlap behind) of the front a piston at u_p drives into a
     packing of mean overlap delta0 (Eqs. 2 and 5 with the chain's sound speed)."""
+    # Zero precompression (the lattice of Fig. 2b) is the sonic vacuum: the strong limit, which
+    # a vanishing but positive delta0 reproduces.
+    delta0 = max(delta0, 1e-9)
     c = chain_sound_speed(delta0, mean_pair_prefactor(packing.form), np.pi / 4, packing.alpha)
     x = compression_ratio(u_p / crossover_speed(c, delta0), packing.alpha)
     return c * float(front_speed_ratio(x, packing.alpha)), x * delta0

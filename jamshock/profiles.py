@@ -95,3 +95,17 @@ def measure_front(run, window=(0.3, 0.75), margin=3.0):
     ds.attrs.update({"window": np.asarray(window, dtype=float), "margin": margin,
                      "delta0": delta0, "box_length": length, "box_width": width})
     return ds
+
+
+def velocity_overshoot(run, window=(0.3, 0.75), margin=3.0):
+    """Peak of u/u_P - 1 behind the front over the steady window: how far the y-averaged
+    velocity rises above the piston's (0 for a monotonic front)."""
+    x = run.x.values
+    u_p = float(run.attrs["u_p"])
+    velocity = run.velocity_x.values
+    crossing = np.array([front_position(x, u, u_p) for u in velocity])
+    steady = steady_window(crossing, float(run.attrs["box_length"]), window)
+    peaks = [np.nanmax(velocity[k][_behind(x, run.piston_position.values[k], crossing[k], margin)])
+             for k in np.flatnonzero(steady)
+             if _behind(x, run.piston_position.values[k], crossing[k], margin).any()]
+    return float(np.max(peaks) / u_p - 1.0) if peaks else np.nan

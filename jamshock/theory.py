@@ -51,3 +51,42 @@ def chain_sound_speed(delta0, eps, mass, alpha=2.5, diameter=1.0):
 def crossover_speed(c, delta0, diameter=1.0):
     """u* = c delta0 / (2R - delta0), the piston speed scale of Eqs. 2 and 5."""
     return c * delta0 / (diameter - delta0)
+
+
+def effective_potential(delta, delta0, v_s, eps, mass, alpha=2.5, radius=0.5):
+    """W(delta) of Eq. 4, as the paper writes it:
+
+    W = 24 eps/(m alpha v_S^2) (delta^alpha - delta0^alpha) - 3/R^2 (delta^2 - delta0^2)
+        - 24 delta0 (eps delta0^(alpha-2)/(m v_S^2) - 1/(4 R^2)) (delta - delta0)
+
+    Integrating Eq. 3 twice for delta(x - v_S t) gives delta'' = -W'(delta)/2, i.e. the
+    conservation law delta'^2 + W = 0: Eq. 4 is twice the potential of the paper's
+    "1/2 delta'^2 + W = 0".  The stationary points, and so Eq. 5, do not depend on the factor.
+    """
+    delta = np.asarray(delta, dtype=float)
+    k = eps / (mass * v_s**2)
+    return (24.0 * k / alpha * (delta**alpha - delta0**alpha)
+            - 3.0 / radius**2 * (delta**2 - delta0**2)
+            - 24.0 * delta0 * (k * delta0 ** (alpha - 2.0) - 1.0 / (4.0 * radius**2)) * (delta - delta0))
+
+
+def effective_force(delta, delta0, v_s, eps, mass, alpha=2.5, radius=0.5):
+    """-dW/d delta / 2: the force on the effective particle (delta'' = -W'/2)."""
+    delta = np.asarray(delta, dtype=float)
+    k = eps / (mass * v_s**2)
+    return -(12.0 * k * (delta ** (alpha - 1.0) - delta0 ** (alpha - 1.0))
+             - 3.0 / radius**2 * (delta - delta0))
+
+
+def viscous_rate(damping, mass, v_s, radius=0.5):
+    """nu in delta'' = -W'/2 - nu delta' for a chain with dashpots gamma between neighbours:
+    nu = 12 gamma / (m v_S) (Eq. 3 with the viscous term gamma (2R)^2/m delta_txx)."""
+    return 12.0 * damping / (mass * v_s)
+
+
+def critical_damping(delta_s, delta0, v_s, eps, mass, alpha=2.5, radius=0.5):
+    """gamma at which the linearised effective particle is critically damped at delta_S:
+    nu_c = 2 sqrt(W''(delta_S)/2), gamma_c = nu_c m v_S / 12."""
+    k = eps / (mass * v_s**2)
+    curvature = 12.0 * k * (alpha - 1.0) * delta_s ** (alpha - 2.0) - 3.0 / radius**2
+    return 2.0 * np.sqrt(max(curvature, 0.0)) * mass * v_s / 12.0

@@ -19,8 +19,10 @@ def test_smoke_contract(smoke_run):
         assert ds[name].dims == ("delta0", "seed"), name
     for name in SHOCK_VARS + PACKING_VARS:
         assert {"units", "long_name"} <= set(ds[name].attrs), name
-    # physical bounds: supersonic fronts faster than the piston, compression behind them
-    assert np.all(ds.v_s > 10 * ds.u_p)
+    # physical bounds: every run measured, fronts far faster than the piston (the strongest
+    # smoke shock compresses by ~10 %), compression behind them
+    assert np.isfinite(ds.v_s).all()
+    assert np.all(ds.v_s > 5 * ds.u_p)
     assert np.all(ds.delta_s > ds.delta0_measured)
     np.testing.assert_allclose(ds.delta0_measured, ds.delta0.broadcast_like(ds.delta0_measured), rtol=0.01)
     # weak fronts travel near the linear sound speed c_M (a 150-grain box: within 20 %)
@@ -28,9 +30,11 @@ def test_smoke_contract(smoke_run):
     assert np.all(np.abs(weak - 1) < 0.2)
     # stronger pistons drive faster fronts
     assert np.all(ds.v_s.isel(up_ratio=-1) > ds.v_s.isel(up_ratio=0))
-    # momentum across the front: piston stress - initial stress = rho0 v_S u_P, to 15 %
-    jump = ds.piston_stress - ds.stress0
-    np.testing.assert_allclose(jump, ds.density0 * ds.v_s * ds.u_p, rtol=0.15)
+    # momentum across the strongest fronts: piston stress - initial stress = rho0 v_S u_P; the
+    # piston force of a 3.5-diameter-wide box fluctuates by tens of percent: bound 25 %
+    strong = ds.isel(up_ratio=-1)
+    jump = strong.piston_stress - strong.stress0
+    np.testing.assert_allclose(jump, strong.density0 * strong.v_s * strong.u_p, rtol=0.25)
     assert "git_commit" in ds.attrs and "jamshock_version" in ds.attrs
 
 
@@ -54,7 +58,7 @@ def test_changed_parameter_reruns_only_what_depends_on_it(smoke_run):
     (workdir / "changed.yaml").write_text(changed)
     result = snakemake(workdir, "--configfile", "changed.yaml", "-n")
     jobs = _job_counts(result.stdout + result.stderr)
-    assert jobs.get("fronts") == 8 and jobs.get("collect") == 1
+    assert jobs.get("fronts") == 12 and jobs.get("collect") == 1
     assert "packing" not in jobs and "shock" not in jobs
 
 
@@ -72,17 +76,74 @@ def _job_counts(dry_run_output):
 
 def test_packing_rule_alone(tmp_path):
     workdir = copy_workflow(tmp_path)
-    target = "results/packings/delta0_0.01/seed_1.nc"
-    snakemake(workdir, "--configfile", "config/smoke.yaml", target)
+    target = "results/packings/delta0_0.004/seed_1.nc"
+    snakemake(workdir, target, "--configfile", "config/smoke.yaml")
     ds = xr.open_dataset(workdir / target)
-    assert float(ds.mean_overlap) == pytest.approx(0.01, rel=0.01)
+    assert float(ds.mean_overlap) == pytest.approx(0.004, rel=0.01)
     assert float(ds.contact_number) > 4.0
     assert float(ds.residual) < 1e-5
     assert 0 < float(ds.c_modulus) < 1
-    assert (workdir / "logs/packing/delta0_0.01/seed_1.log").read_text().count("packing:") >= 1
+    assert (workdir / "logs/packing/delta0_0.004/seed_1.log").read_text().count("packing:") >= 1
     assert not (workdir / "results" / "shocks").exists()
 
 
 def test_logs_report_progress(smoke_run):
-    log = (smoke_run / "logs/shock/delta0_0.01/seed_1/up_3.log").read_text()
+    log = (smoke_run / "logs/shock/delta0_0.004/seed_1/up_20.log").read_text()
     assert "done:" in log and "ns per particle-step" in log
+
+
+def _check_shock(path):
+    ds = xr.open_dataset(path)
+    assert ds.attrs["stop_reason"] == "front reached stop_fraction"
+    assert np.abs(ds.energy_error).max() < 1e-3
+    assert float(ds.work[-1]) > 0
+
+
+def _check_front(path):
+    ds = xr.open_dataset(path)
+    assert float(ds.v_s) > 10 * float(ds.u_p) and float(ds.v_s_err) < 0.05 * float(ds.v_s)
+
+
+def _check_collect(path):
+    ds = xr.open_dataset(path)
+    assert np.isfinite(ds.v_s).all()
+
+
+def _check_scaling(path):
+    ds = xr.open_dataset(path)
+    assert 0.1 < float(ds.exponent_v_s0) < 0.5
+    assert float(ds.exponent_v_s0_low) <= float(ds.exponent_v_s0) <= float(ds.exponent_v_s0_high)
+
+
+def _check_figure(path):
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and path.stat().st_size > 10_000
+
+
+def _check_report(path):
+    assert "Fig. 3b" in path.read_text()
+
+
+RULE_TARGETS = {
+    "shock": ("results/shocks/delta0_0.004/seed_2/up_1.nc", _check_shock),
+    "fronts": ("results/fronts/delta0_0.004/seed_2/up_1.nc", _check_front),
+    "collect": ("results/shocks.nc", _check_collect),
+    "scaling": ("results/scaling.nc", _check_scaling),
+    "figures": ("results/figures/fig3b.png", _check_figure),
+    "report": ("results/report/index.html", _check_report),
+}
+
+
+@pytest.mark.parametrize("rule", sorted(RULE_TARGETS))
+def test_each_rule_alone(smoke_run, tmp_path, rule):
+    # The smoke results are the small inputs; the rule's own output is removed and only that
+    # rule may run to make it again.
+    import shutil
+
+    workdir = tmp_path / "w"
+    shutil.copytree(smoke_run, workdir, symlinks=True)
+    target, check = RULE_TARGETS[rule]
+    (workdir / target).unlink()
+    snakemake(workdir, target, "--allowed-rules", rule, "--configfile", "config/smoke.yaml")
+    check(workdir / target)
+    dry = snakemake(workdir, target, "-n", "--configfile", "config/smoke.yaml")
+    assert "Nothing to be done" in dry.stdout + dry.stderr

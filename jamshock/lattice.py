@@ -1,0 +1,30 @@
+"""The ordered reference of Fig. 2b: a triangular (hexagonal) lattice of equal grains that just
+touch (zero initial overlap), crystal planes perpendicular to the piston's motion."""
+
+import numpy as np
+
+from .packing import MEAN_RADIUS, Packing
+
+
+def triangular_lattice(planes, rows, alpha=2.5, prefactor_form="paper"):
+    """`planes` crystal planes along x, spaced sqrt(3)/2, each of `rows` grains spaced 1 along y
+    (every other plane shifted by 1/2); the walls touch the first and last plane.  rows must be
+    even for the lattice to be periodic in y."""
+    if planes < 2 or rows < 4 or rows % 2:
+        raise ValueError(f"planes={planes!r}, rows={rows!r} are not allowed; need planes >= 2 "
+                         "and an even rows >= 4")
+    r = MEAN_RADIUS
+    spacing = np.sqrt(3.0) / 2.0
+    x = r + spacing * np.repeat(np.arange(planes), rows)
+    y = (np.tile(np.arange(rows), planes) + 0.5 * (np.repeat(np.arange(planes), rows) % 2) + 0.25) % rows
+    positions = np.column_stack([x, y])
+    length = r + spacing * (planes - 1) + r
+    return Packing(positions, np.full(positions.shape[0], r), float(rows), float(length), float(alpha),
+                   prefactor_form)
+
+
+def plane_velocities(run_snapshots_x, run_snapshots_v, spacing=np.sqrt(3.0) / 2.0):
+    """Mean x velocity of each crystal plane (grains grouped by their initial plane index)."""
+    index = np.rint((run_snapshots_x - 0.5) / spacing).astype(int)
+    counts = np.bincount(index)
+    return np.bincount(index, weights=run_snapshots_v) / np.maximum(counts, 1)
