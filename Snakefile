@@ -11,6 +11,7 @@ include: "rules/fronts.smk"
 include: "rules/collect.smk"
 include: "rules/scaling.smk"
 include: "rules/figures.smk"
+include: "rules/extras.smk"
 include: "rules/report.smk"
 
 

@@ -27,5 +27,19 @@ figures:
   seed: 1
   snapshot_up_ratio: 100.0
   profile_up_ratio: 1.0
+chain:
+  n: 800
+  delta0: 0.001
+  up_ratios: [0.5, 1.0, 2.0, 5.0, 10.0]
+  dampings: [0.02, 0.3]
+  scan_dampings: [0.005, 0.01, 0.015, 0.02, 0.03, 0.04, 0.05, 0.07, 0.1]
+  scan_up_ratio: 5.0
+  margin: 30.0
+  overshoot_threshold: 0.01
+ordered:
+  planes: 600
+  rows: 20
+  u_p: 0.002
+  frames: 200
 resources:
   threads: 4

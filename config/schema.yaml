@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the jamshock workflow (reduced units, see README).
 type: object
 additionalProperties: false
-required: [model, packing, shock, fronts, scaling, figures, resources]
+required: [model, packing, shock, fronts, scaling, figures, chain, ordered, resources]
 properties:
   model:
     description: The contact law, Eq. 1 of the paper.
@@ -150,6 +150,42 @@ properties:
         description: u_P ratio of the velocity profiles (Fig. 2a).
         type: number
         exclusiveMinimum: 0
+  chain:
+    description: The 1D chain with dashpots (Fig. 4).
+    type: object
+    additionalProperties: false
+    required: [n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, margin, overshoot_threshold]
+    properties:
+      n: {description: Grains in the chain., type: integer, minimum: 50}
+      delta0: {description: Precompression overlap of the chain., type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.2}
+      up_ratios:
+        description: Piston speeds as ratios to the chain's u* = c delta0 / (2R - delta0).
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+      dampings:
+        description: Dashpot coefficients gamma of the Rankine-Hugoniot runs (smallest and largest make Fig. 4).
+        type: array
+        minItems: 2
+        items: {type: number, exclusiveMinimum: 0}
+      scan_dampings:
+        description: Ascending gamma values scanned for the onset of a monotonic front.
+        type: array
+        minItems: 2
+        items: {type: number, exclusiveMinimum: 0}
+      scan_up_ratio: {description: u_P / u* of the damping scan., type: number, exclusiveMinimum: 0}
+      margin: {description: Diameters kept from piston and front when averaging delta_S., type: number, minimum: 0}
+      overshoot_threshold: {description: Peak u/u_P - 1 below which a front counts as monotonic., type: number, exclusiveMinimum: 0}
+  ordered:
+    description: The triangular lattice at zero overlap (Fig. 2b) against the disordered packing of the smallest delta0.
+    type: object
+    additionalProperties: false
+    required: [planes, rows, u_p, frames]
+    properties:
+      planes: {description: Crystal planes along x (spacing sqrt(3)/2)., type: integer, minimum: 10}
+      rows: {description: Grains per plane along y (even)., type: integer, minimum: 4, multipleOf: 2}
+      u_p: {description: Piston speed of both runs (v_g)., type: number, exclusiveMinimum: 0}
+      frames: {description: Frames recorded per run., type: integer, minimum: 10}
   resources:
     description: Threads and sizing of the jobs (also what a SLURM profile asks for).
     type: object

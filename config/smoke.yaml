@@ -27,5 +27,19 @@ figures:
   seed: 1
   snapshot_up_ratio: 20.0
   profile_up_ratio: 1.0
+chain:
+  n: 200
+  delta0: 0.001
+  up_ratios: [0.5, 5.0]
+  dampings: [0.02, 0.3]
+  scan_dampings: [0.01, 0.03, 0.1]
+  scan_up_ratio: 5.0
+  margin: 20.0
+  overshoot_threshold: 0.01
+ordered:
+  planes: 120
+  rows: 6
+  u_p: 0.002
+  frames: 60
 resources:
   threads: 1

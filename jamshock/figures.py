@@ -188,3 +188,60 @@ def energies(shocks, scaling, stem):
     ax.set_title(f"filled: strong runs ($u_P/u_{{P,est}}^* \\geq$ {strong_min:g}); slope {float(scaling.slope_energy):.3f}")
     ax.legend(fontsize=8)
     return save(fig, stem)
+
+
+def ordered_profile(ordered, stem):
+    """Fig. 2b: the lattice's oscillatory velocity profile against a disordered packing's, same
+    u_P; inset: the x velocity of successive crystal planes (in-phase motion)."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for name, colour in (("lattice", "tab:red"), ("disordered", "tab:gray")):
+        x = ordered[f"{name}_x"].values - float(ordered[f"{name}_front"])
+        ax.plot(x, ordered[f"{name}_velocity"].values, "-", color=colour, lw=1,
+                label=f"{name}: overshoot {float(ordered[name + '_overshoot']):.2f}")
+    ax.set_xlim(-60, 10)
+    ax.set_xlabel("$x - x_{front}$ (diameters)")
+    ax.set_ylabel("$u / u_P$")
+    ax.legend(fontsize=8, loc="lower left")
+    inset = ax.inset_axes([0.62, 0.55, 0.35, 0.4])
+    plane = ordered.plane_velocity.values
+    inset.plot(np.arange(plane.size), plane, ".-", ms=3, color="tab:red", lw=0.6)
+    inset.set_xlabel("plane", fontsize=7)
+    inset.set_ylabel("$u/u_P$", fontsize=7)
+    inset.tick_params(labelsize=6)
+    return save(fig, stem)
+
+
+def chain_profiles(chain, stem):
+    """Fig. 4a: the chain's overlap profile behind the front, small and large viscosity."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for label, colour in (("small", "black"), ("large", "tab:green")):
+        x = chain[f"profile_x_{label}"].values
+        ax.plot(x, chain[f"profile_overlap_{label}"].values / chain.attrs["delta0"], "-", color=colour,
+                lw=1, label=chain[f"profile_overlap_{label}"].attrs["long_name"])
+    ax.set_xlim(-80, 10)
+    ax.set_xlabel("$x - x_{front}$ (diameters)")
+    ax.set_ylabel("$\\delta / \\delta_0$")
+    ax.legend(fontsize=8)
+    return save(fig, stem)
+
+
+def effective_particle(chain, stem):
+    """Fig. 4b: W(delta) of Eq. 4 and the effective particle's path for both viscosities."""
+    fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
+    d0 = chain.attrs["delta0"]
+    left.plot(chain.w_delta / d0, chain.w, "r-", lw=1.5, label="W(δ), Eq. 4")
+    w_of = lambda d: np.interp(d, chain.w_delta.values, chain.w.values)  # noqa: E731
+    for label, colour in (("small", "black"), ("large", "tab:green")):
+        d = chain[f"trajectory_delta_{label}"].values
+        left.plot(d / d0, w_of(d), ".", ms=1.5, color=colour)
+        right.plot(chain[f"trajectory_s_{label}"], d / d0, "-", color=colour, lw=1,
+                   label=chain[f"trajectory_delta_{label}"].attrs["long_name"])
+    left.axvline(chain.attrs["delta_s_model"] / d0, color="gray", ls=":", lw=1)
+    left.set_xlabel("$\\delta / \\delta_0$")
+    left.set_ylabel("W")
+    left.legend(fontsize=8)
+    right.set_xlim(0, 400)
+    right.set_xlabel("$s = v_S t - x$ (diameters)")
+    right.set_ylabel("$\\delta / \\delta_0$")
+    right.legend(fontsize=7)
+    return save(fig, stem)

@@ -97,15 +97,28 @@ def measure_front(run, window=(0.3, 0.75), margin=3.0):
     return ds
 
 
-def velocity_overshoot(run, window=(0.3, 0.75), margin=3.0):
-    """Peak of u/u_P - 1 behind the front over the steady window: how far the y-averaged
-    velocity rises above the piston's (0 for a monotonic front)."""
+def comoving_profile(run, window=(0.3, 0.75), behind=40.0, spacing=0.25):
+    """u/u_P against xi = x - x_front, averaged over the frames of the steady window.
+
+    Averaging in the front's frame keeps what moves with the front (the coherent oscillation of
+    a lattice's planes) and washes out grain-scale noise.  Returns (xi, mean u/u_P); xi spans
+    [-behind, 5] diameters.
+    """
     x = run.x.values
     u_p = float(run.attrs["u_p"])
     velocity = run.velocity_x.values
     crossing = np.array([front_position(x, u, u_p) for u in velocity])
     steady = steady_window(crossing, float(run.attrs["box_length"]), window)
-    peaks = [np.nanmax(velocity[k][_behind(x, run.piston_position.values[k], crossing[k], margin)])
-             for k in np.flatnonzero(steady)
-             if _behind(x, run.piston_position.values[k], crossing[k], margin).any()]
-    return float(np.max(peaks) / u_p - 1.0) if peaks else np.nan
+    xi = np.arange(-behind, 5.0 + spacing, spacing)
+    rows = []
+    for k in np.flatnonzero(steady):
+        ok = np.isfinite(velocity[k]) & (x > run.piston_position.values[k])
+        rows.append(np.interp(xi + crossing[k], x[ok], velocity[k][ok] / u_p, left=np.nan, right=0.0))
+    return xi, (np.nanmean(rows, axis=0) if rows else np.full(xi.size, np.nan))
+
+
+def velocity_overshoot(run, window=(0.3, 0.75), margin=1.0, behind=40.0):
+    """Peak of the co-moving mean u/u_P behind the front, minus 1 (0 for a monotonic front)."""
+    xi, mean = comoving_profile(run, window, behind)
+    rear = xi < -margin
+    return float(np.nanmax(mean[rear]) - 1.0) if np.isfinite(mean[rear]).any() else np.nan

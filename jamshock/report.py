@@ -55,7 +55,8 @@ def rule_times(benchmark_dir):
     return [dict(rule=r, jobs=len(v), total=sum(v), largest=max(v)) for r, v in times.items()]
 
 
-def render(scaling, shocks, figures, widths, config, output, benchmark_dir, data_files, template_dir):
+def render(scaling, shocks, chain, ordered, figures, widths, config, output, benchmark_dir,
+           data_files, template_dir):
     """Write the report to `output` (index.html); figure and data paths are made relative."""
     output = Path(output)
     out_dir = output.parent
@@ -86,6 +87,19 @@ def render(scaling, shocks, figures, widths, config, output, benchmark_dir, data
         n_grains=config["packing"]["n"], aspect=config["packing"]["aspect"],
         alpha=config["model"]["alpha"], prefactor_form=config["model"]["prefactor_form"],
         dt_factor=config["shock"]["dt_factor"],
+        chain=dict(
+            eq2_max=float(np.nanmax(np.abs(chain.eq2_error))), eq5_max=float(np.nanmax(np.abs(chain.eq5_error))),
+            rows=[dict(damping=float(g), up_ratio=float(r), v_s=float(chain.v_s.sel(damping=g, up_ratio=r)),
+                       eq2=float(chain.eq2_error.sel(damping=g, up_ratio=r)),
+                       eq5=float(chain.eq5_error.sel(damping=g, up_ratio=r)),
+                       overshoot=float(chain.overshoot.sel(damping=g, up_ratio=r)))
+                  for g in chain.damping.values for r in chain.up_ratio.values],
+            gamma_critical=float(chain.gamma_critical), gamma_model=float(chain.gamma_critical_model),
+            scan=list(zip(chain.scan_damping.values.tolist(), chain.scan_overshoot.values.tolist())),
+            delta0=chain.attrs["delta0"], n=int(chain.attrs["n_grains"]), threshold=chain.attrs["overshoot_threshold"],
+        ),
+        ordered=dict(lattice=float(ordered.lattice_overshoot), disordered=float(ordered.disordered_overshoot),
+                     u_p=ordered.attrs["u_p"], delta0=ordered.attrs["disordered_delta0"]),
     )
     html = env.get_template("index.html.j2").render(**context)
     output.parent.mkdir(parents=True, exist_ok=True)

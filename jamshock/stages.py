@@ -147,7 +147,8 @@ def scaling_stage(params, shocks_path, output):
     write_dataset(ds, output, params)
 
 
-def figures_stage(params, shocks_path, scaling_path, snapshot_path, profile_path, output):
+def figures_stage(params, shocks_path, scaling_path, snapshot_path, profile_path, chain_path,
+                  ordered_path, output):
     import json as _json
     from pathlib import Path
 
@@ -161,28 +162,34 @@ def figures_stage(params, shocks_path, scaling_path, snapshot_path, profile_path
     figures.collapse(scaling, out / "fig3b")
     figures.pressure_scaling(scaling, out / "fig3c")
     figures.energies(shocks, scaling, out / "fig3d")
+    chain = read_dataset(chain_path)
+    figures.ordered_profile(read_dataset(ordered_path), out / "fig2b")
+    figures.chain_profiles(chain, out / "fig4a")
+    figures.effective_particle(chain, out / "fig4b")
     (out / "fig2a_widths.json").write_text(_json.dumps([float(w) for w in widths]))
     log.info("figures written to %s", out)
 
 
-def report_stage(params, shocks_path, scaling_path, figure_dir, output):
+def report_stage(params, shocks_path, scaling_path, chain_path, ordered_path, figure_dir, output):
     import json as _json
     from pathlib import Path
 
     from .report import render
 
     figure_dir = Path(figure_dir)
-    figs = {stem: figure_dir / f"{stem}.png" for stem in ("fig1", "fig2a", "fig3a", "fig3b", "fig3c", "fig3d")}
+    figs = {stem: figure_dir / f"{stem}.png"
+            for stem in ("fig1", "fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b")}
     widths = _json.loads((figure_dir / "fig2a_widths.json").read_text())
-    render(read_dataset(scaling_path), read_dataset(shocks_path), figs, widths, params["config"],
-           output, params["benchmarks"], [shocks_path, scaling_path], params["templates"])
+    render(read_dataset(scaling_path), read_dataset(shocks_path), read_dataset(chain_path),
+           read_dataset(ordered_path), figs, widths, params["config"], output, params["benchmarks"],
+           [shocks_path, scaling_path, chain_path, ordered_path], params["templates"])
     log.info("report written to %s", output)
 
 
-def main(argv=None):
+def main(argv=None):  # noqa: C901 (one branch per stage)
     parser = argparse.ArgumentParser(prog="python -m jamshock.stages")
     parser.add_argument("stage", choices=["packing", "shock", "fronts", "collect", "scaling",
-                                          "figures", "report"])
+                                          "figures", "report", "chain", "ordered"])
     parser.add_argument("--params", required=True, help="JSON object of the stage's parameters")
     parser.add_argument("--input", nargs="*", default=[])
     parser.add_argument("--output", required=True)
@@ -196,16 +203,68 @@ def main(argv=None):
         shock_stage(params, args.input[0], args.output)
     elif args.stage == "fronts":
         fronts_stage(params, args.input[0], args.output)
+    elif args.stage == "chain":
+        chain_stage(params, args.output)
+    elif args.stage == "ordered":
+        ordered_stage(params, args.input[0], args.output)
     elif args.stage == "scaling":
         scaling_stage(params, args.input[0], args.output)
     elif args.stage == "figures":
-        figures_stage(params, *args.input[:4], args.output)
+        figures_stage(params, *args.input[:6], args.output)
     elif args.stage == "report":
-        report_stage(params, *args.input[:3], args.output)
+        report_stage(params, *args.input[:5], args.output)
     else:
         fronts = [tuple(item) for item in params.pop("fronts")]
         packings = [tuple(item) for item in params.pop("packings")]
         collect_stage(params, fronts, packings, args.output)
+
+
+
+def chain_stage(params, output):
+    from .chainstudy import chain_study
+
+    ds = chain_study(params["n"], params["delta0"], params["up_ratios"], params["dampings"],
+                     params["scan_dampings"], params["scan_up_ratio"], params["margin"],
+                     overshoot_threshold=params["overshoot_threshold"], log=log.info)
+    log.info("chain: largest |Eq. 2 error| %.2e, |Eq. 5 error| %.2e; gamma_c measured %.4g, model %.4g",
+             float(np.abs(ds.eq2_error).max()), float(np.abs(ds.eq5_error).max()),
+             float(ds.gamma_critical), float(ds.gamma_critical_model))
+    write_dataset(ds, output, params)
+
+
+def ordered_stage(params, packing_path, output):
+    """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
+    from .lattice import triangular_lattice
+    from .profiles import velocity_overshoot
+
+    lattice = triangular_lattice(params["planes"], params["rows"])
+    disordered = read_dataset(packing_path)
+    u_p = params["u_p"]
+    piston = dict(u_p=u_p, frames=params["frames"], snapshot_fronts=(0.6,))
+    run_lattice = run_piston(lattice, PistonParameters(bin_width=np.sqrt(3) / 2, **piston),
+                             delta0=0.0, log=log.info)
+    run_disordered = run_piston(packing_from_dataset(disordered), PistonParameters(**piston),
+                                delta0=float(disordered.mean_overlap), log=log.info)
+    overshoot = {name: velocity_overshoot(run)
+                 for name, run in (("lattice", run_lattice), ("disordered", run_disordered))}
+    log.info("overshoot of u/u_P behind the front: lattice %.3f, disordered %.3f",
+             overshoot["lattice"], overshoot["disordered"])
+    out = xr.Dataset()
+    for name, run in (("lattice", run_lattice), ("disordered", run_disordered)):
+        k = run.sizes["time"] - 1
+        out[f"{name}_x"] = (f"{name}_bin", run.x.values, {"long_name": f"bin centre ({name})", "units": "diameter"})
+        out[f"{name}_velocity"] = (f"{name}_bin", run.velocity_x.values[k] / u_p,
+                                   {"long_name": f"u/u_P at the last frame ({name})", "units": "1"})
+        out[f"{name}_front"] = ((), float(run.front_position_online.values[k]),
+                                {"long_name": f"front position at the last frame ({name})", "units": "diameter"})
+        out[f"{name}_overshoot"] = ((), overshoot[name], {"long_name": f"peak u/u_P - 1 behind the front ({name})", "units": "1"})
+    # inset: x velocity of a few crystal planes against time, from the lattice snapshots' frames
+    planes = np.rint((lattice.positions[:, 0] - 0.5) / (np.sqrt(3) / 2)).astype(int)
+    out["plane_velocity"] = (("plane",), np.bincount(planes, weights=run_lattice.snapshot_velocity.values[-1][:, 0])
+                             / np.bincount(planes) / u_p,
+                             {"long_name": "mean x velocity of each crystal plane over u_P (snapshot)", "units": "1"})
+    out.attrs.update({"u_p": u_p, "disordered_delta0": float(disordered.mean_overlap)})
+    write_dataset(out, output, params)
 
 
 if __name__ == "__main__":

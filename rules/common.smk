@@ -8,6 +8,7 @@ from snakemake.utils import validate
 
 validate(config, schema="../config/schema.yaml")
 
+
 def code_version():
     """Hash of the jamshock sources that the jobs import: a job reruns when they change."""
     import jamshock
@@ -144,7 +145,17 @@ if FIG_SEED not in SEEDS:
     )
 FIG_SNAPSHOT = check_choice("figures", "snapshot_up_ratio", UP_RATIOS)
 FIG_PROFILE = check_choice("figures", "profile_up_ratio", UP_RATIOS)
-FIGURES = ["fig1", "fig2a", "fig3a", "fig3b", "fig3c", "fig3d"]
+FIGURES = [
+    "fig1",
+    "fig2a",
+    "fig2b",
+    "fig3a",
+    "fig3b",
+    "fig3c",
+    "fig3d",
+    "fig4a",
+    "fig4b",
+]
 
 
 def run_file(up_ratio):

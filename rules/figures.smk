@@ -4,6 +4,8 @@ rule figures:
         scaling="results/scaling.nc",
         snapshot=run_file(FIG_SNAPSHOT),
         profile=run_file(FIG_PROFILE),
+        chain="results/chain.nc",
+        ordered="results/ordered.nc",
     output:
         **{
             name: report(
@@ -31,6 +33,6 @@ rule figures:
     shell:
         stage_command(
             "figures",
-            "{input.shocks} {input.scaling} {input.snapshot} {input.profile}",
+            "{input.shocks} {input.scaling} {input.snapshot} {input.profile} {input.chain} {input.ordered}",
             "results/figures",
         )

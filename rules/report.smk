@@ -2,6 +2,8 @@ rule report:
     input:
         shocks="results/shocks.nc",
         scaling="results/scaling.nc",
+        chain="results/chain.nc",
+        ordered="results/ordered.nc",
         figures=expand("results/figures/{name}.png", name=FIGURES),
         widths="results/figures/fig2a_widths.json",
         template="report/templates/index.html.j2",
@@ -21,5 +23,7 @@ rule report:
         code=CODE_VERSION,
     shell:
         stage_command(
-            "report", "{input.shocks} {input.scaling} results/figures", "{output.html}"
+            "report",
+            "{input.shocks} {input.scaling} {input.chain} {input.ordered} results/figures",
+            "{output.html}",
         )

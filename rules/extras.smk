@@ -1,0 +1,40 @@
+rule chain:
+    output:
+        chain="results/chain.nc",
+    log:
+        "logs/chain.log",
+    benchmark:
+        "results/benchmarks/chain/chain.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: 1
+    resources:
+        mem_mb=memory_mb,
+        runtime=60,
+    params:
+        args=lambda wildcards: to_json(config["chain"]),
+        code=CODE_VERSION,
+    shell:
+        stage_command("chain", "")
+
+
+rule ordered:
+    input:
+        packing=f"results/packings/delta0_{label(min(config['packing']['delta0']))}/seed_{FIG_SEED}.nc",
+    output:
+        ordered="results/ordered.nc",
+    log:
+        "logs/ordered.log",
+    benchmark:
+        "results/benchmarks/ordered/ordered.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: THREADS
+    resources:
+        mem_mb=memory_mb,
+        runtime=60,
+    params:
+        args=lambda wildcards: to_json(config["ordered"]),
+        code=CODE_VERSION,
+    shell:
+        stage_command("ordered")
