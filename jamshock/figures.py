@@ -26,6 +26,15 @@ def save(fig, stem):
     return stem.with_suffix(".png")
 
 
+def _log_axes(ax, xlabel, ylabel, legend_size=8):
+    """Log-log axes with their labels and legend."""
+    ax.set_xscale("log")
+    ax.set_yscale("log")
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=legend_size)
+
+
 def _colors(n):
     return plt.cm.viridis(np.linspace(0.0, 0.85, n))
 
@@ -111,12 +120,8 @@ def speed_vs_piston(shocks, scaling, stem):
                     label=f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
         ax.axhline(float(scaling.v_s0[i]), color=colour, ls=":", lw=0.8)
         ax.plot(float(scaling.u_p_star[i]), float(scaling.v_s0[i]), "v", color=colour, ms=9, mec="k")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("$u_P$ ($v_g$)")
-    ax.set_ylabel("$v_S$ ($v_g$)")
     ax.set_title("dotted: $v_S(0)$; triangles: $u_P^*$")
-    ax.legend(fontsize=8)
+    _log_axes(ax, "$u_P$ ($v_g$)", "$v_S$ ($v_g$)")
     return save(fig, stem)
 
 
@@ -131,11 +136,7 @@ def collapse(scaling, stem):
     ax.plot(grid, grid**0.2, "k--", lw=1, label="$(u_P/u_P^*)^{1/5}$")
     ax.set_xlim(np.nanmin(scaling.data_u_p_ratio.values) / 2, np.nanmax(scaling.data_u_p_ratio.values) * 2)
     ax.set_ylim(np.nanmin(scaling.data_v_s_ratio.values) / 1.2, np.nanmax(scaling.data_v_s_ratio.values) * 1.2)
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("$u_P / u_P^*$")
-    ax.set_ylabel("$v_S / v_S(0)$")
-    ax.legend(fontsize=8)
+    _log_axes(ax, "$u_P / u_P^*$", "$v_S / v_S(0)$")
     return save(fig, stem)
 
 
@@ -156,11 +157,7 @@ def pressure_scaling(scaling, stem):
                 label=f"fit {fit:.3f} [{float(scaling[key + '_low']):.3f}, {float(scaling[key + '_high']):.3f}]")
     if "c_modulus_mean" in scaling:
         ax.plot(d, scaling.c_modulus_mean.values, "x", color="tab:red", ms=8, label="$c_M$ (modulus)")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("$\\delta_0$ (diameters)")
-    ax.set_ylabel("speed ($v_g$)")
-    ax.legend(fontsize=7)
+    _log_axes(ax, "$\\delta_0$ (diameters)", "speed ($v_g$)", legend_size=7)
     return save(fig, stem)
 
 
@@ -181,12 +178,9 @@ def energies(shocks, scaling, stem):
         ke_all = shocks.kinetic_energy.values
         ratio = np.nanmedian((ke_all / pe_all)[:, :, shocks.up_ratio.values >= strong_min])
         ax.plot(grid, ratio * grid, "k--", lw=1, label=f"K = {ratio:.2f} U")
-    ax.set_xscale("log")
-    ax.set_yscale("log")
-    ax.set_xlabel("potential energy per grain behind the front ($E^*$ diameter$^2$)")
-    ax.set_ylabel("kinetic energy per grain")
     ax.set_title(f"filled: strong runs ($u_P/u_{{P,est}}^* \\geq$ {strong_min:g}); slope {float(scaling.slope_energy):.3f}")
-    ax.legend(fontsize=8)
+    _log_axes(ax, "potential energy per grain behind the front ($E^*$ diameter$^2$)",
+              "kinetic energy per grain")
     return save(fig, stem)
 
 

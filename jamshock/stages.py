@@ -38,7 +38,7 @@ def crossover_estimate(c_modulus, delta0, alpha):
     return factor * c_modulus * delta0 / (1.0 - delta0)
 
 
-def packing_stage(params, output):
+def packing_stage(params, inputs, output):
     packing, report = make_packing(
         params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
         alpha=params["alpha"], prefactor_form=params["prefactor_form"],
@@ -59,8 +59,8 @@ def packing_stage(params, output):
     write_dataset(packing_dataset(packing, state, extra), output, params)
 
 
-def shock_stage(params, packing_path, output):
-    pk = read_dataset(packing_path)
+def shock_stage(params, inputs, output):
+    pk = read_dataset(inputs[0])
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
     u_p = params["up_ratio"] * crossover_estimate(float(pk.c_modulus), delta0, packing.alpha)
@@ -76,8 +76,8 @@ def shock_stage(params, packing_path, output):
     write_dataset(ds, output, params)
 
 
-def fronts_stage(params, run_path, output):
-    run = read_dataset(run_path)
+def fronts_stage(params, inputs, output):
+    run = read_dataset(inputs[0])
     ds = measure_front(run, window=tuple(params["window"]), margin=params["margin"])
     log.info("fronts: u_P=%.4e v_S=%.5f +- %.5f delta_S=%.4e", float(ds.u_p), float(ds.v_s),
              float(ds.v_s_err), float(ds.delta_s))
@@ -98,11 +98,15 @@ PACKING_VARIABLES = {
 }
 
 
-def collect_stage(params, fronts, packings, output):
+def collect_stage(params, inputs, output):
     """One dataset over (delta0, seed, up_ratio) from the per-run front and packing files.
 
-    fronts and packings are lists of (delta0, seed, up_ratio, path) and (delta0, seed, path).
+    params["fronts"] and params["packings"] list (delta0, seed, up_ratio, path) and
+    (delta0, seed, path); the other keys are kept as provenance.
     """
+    params = dict(params)
+    fronts = [tuple(item) for item in params.pop("fronts")]
+    packings = [tuple(item) for item in params.pop("packings")]
     delta0s = sorted({d for d, _, _ in packings})
     seeds = sorted({s for _, s, _ in packings})
     ratios = sorted({r for _, _, r, _ in fronts})
@@ -135,10 +139,10 @@ def collect_stage(params, fronts, packings, output):
     write_dataset(out, output, params)
 
 
-def scaling_stage(params, shocks_path, output):
+def scaling_stage(params, inputs, output):
     from .scaling import scaling_dataset
 
-    shocks = read_dataset(shocks_path)
+    shocks = read_dataset(inputs[0])
     ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["bootstrap_samples"],
                          alpha=params["alpha"])
     for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong", "slope_energy"):
@@ -147,8 +151,8 @@ def scaling_stage(params, shocks_path, output):
     write_dataset(ds, output, params)
 
 
-def figures_stage(params, shocks_path, scaling_path, snapshot_path, profile_path, chain_path,
-                  ordered_path, output):
+def figures_stage(params, inputs, output):
+    shocks_path, scaling_path, snapshot_path, profile_path, chain_path, ordered_path = inputs[:6]
     import json as _json
     from pathlib import Path
 
@@ -170,7 +174,8 @@ def figures_stage(params, shocks_path, scaling_path, snapshot_path, profile_path
     log.info("figures written to %s", out)
 
 
-def report_stage(params, shocks_path, scaling_path, chain_path, ordered_path, figure_dir, output):
+def report_stage(params, inputs, output):
+    shocks_path, scaling_path, chain_path, ordered_path, figure_dir = inputs[:5]
     import json as _json
     from pathlib import Path
 
@@ -186,41 +191,7 @@ def report_stage(params, shocks_path, scaling_path, chain_path, ordered_path, fi
     log.info("report written to %s", output)
 
 
-def main(argv=None):  # noqa: C901 (one branch per stage)
-    parser = argparse.ArgumentParser(prog="python -m jamshock.stages")
-    parser.add_argument("stage", choices=["packing", "shock", "fronts", "collect", "scaling",
-                                          "figures", "report", "chain", "ordered"])
-    parser.add_argument("--params", required=True, help="JSON object of the stage's parameters")
-    parser.add_argument("--input", nargs="*", default=[])
-    parser.add_argument("--output", required=True)
-    args = parser.parse_args(argv)
-    logging.basicConfig(level=logging.INFO, stream=sys.stderr,
-                        format="%(asctime)s %(levelname)s %(message)s")
-    params = json.loads(args.params)
-    if args.stage == "packing":
-        packing_stage(params, args.output)
-    elif args.stage == "shock":
-        shock_stage(params, args.input[0], args.output)
-    elif args.stage == "fronts":
-        fronts_stage(params, args.input[0], args.output)
-    elif args.stage == "chain":
-        chain_stage(params, args.output)
-    elif args.stage == "ordered":
-        ordered_stage(params, args.input[0], args.output)
-    elif args.stage == "scaling":
-        scaling_stage(params, args.input[0], args.output)
-    elif args.stage == "figures":
-        figures_stage(params, *args.input[:6], args.output)
-    elif args.stage == "report":
-        report_stage(params, *args.input[:5], args.output)
-    else:
-        fronts = [tuple(item) for item in params.pop("fronts")]
-        packings = [tuple(item) for item in params.pop("packings")]
-        collect_stage(params, fronts, packings, args.output)
-
-
-
-def chain_stage(params, output):
+def chain_stage(params, inputs, output):
     from .chainstudy import chain_study
 
     ds = chain_study(params["n"], params["delta0"], params["up_ratios"], params["dampings"],
@@ -232,8 +203,9 @@ def chain_stage(params, output):
     write_dataset(ds, output, params)
 
 
-def ordered_stage(params, packing_path, output):
+def ordered_stage(params, inputs, output):
     """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
+    packing_path = inputs[0]
     from .lattice import triangular_lattice
     from .profiles import velocity_overshoot
 
@@ -265,6 +237,25 @@ def ordered_stage(params, packing_path, output):
                              {"long_name": "mean x velocity of each crystal plane over u_P (snapshot)", "units": "1"})
     out.attrs.update({"u_p": u_p, "disordered_delta0": float(disordered.mean_overlap)})
     write_dataset(out, output, params)
+
+
+STAGES = {
+    "packing": packing_stage, "shock": shock_stage, "fronts": fronts_stage,
+    "collect": collect_stage, "scaling": scaling_stage, "figures": figures_stage,
+    "report": report_stage, "chain": chain_stage, "ordered": ordered_stage,
+}
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m jamshock.stages")
+    parser.add_argument("stage", choices=sorted(STAGES))
+    parser.add_argument("--params", required=True, help="JSON object of the stage's parameters")
+    parser.add_argument("--input", nargs="*", default=[])
+    parser.add_argument("--output", required=True)
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, stream=sys.stderr,
+                        format="%(asctime)s %(levelname)s %(message)s")
+    STAGES[args.stage](json.loads(args.params), args.input, args.output)
 
 
 if __name__ == "__main__":
