@@ -74,7 +74,8 @@ def render(scaling, shocks, chain, ordered, figures, widths, config, output, ben
         v_s0_over_c=scaling.v_s0_over_c_modulus.values.tolist(),
         delta_s_over_eq2=[dict(up_ratio=float(r), median=float(np.nanmedian(scaling.delta_s_over_eq2.sel(up_ratio=r))))
                           for r in scaling.up_ratio.values],
-        momentum=float(np.nanmedian((shocks.piston_stress - shocks.stress0) / (shocks.density0 * shocks.v_s * shocks.u_p))),
+        momentum=[float(np.nanmedian(((shocks.piston_stress - shocks.stress0_xx) / (shocks.density0 * shocks.v_s * shocks.u_p)).sel(up_ratio=r)))
+                  for r in shocks.up_ratio.values],
         energy_error=float(np.nanmax(shocks.energy_error_max)),
         front_widths=widths,
         figures={k: rel(v) for k, v in figures.items()},

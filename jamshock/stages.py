@@ -88,13 +88,15 @@ def fronts_stage(params, inputs, output):
 SHOCK_VARIABLES = ("u_p", "v_s", "v_s_err", "v_s_integral", "delta_s", "piston_stress",
                    "kinetic_energy", "potential_energy", "energy_error_max")
 PACKING_VARIABLES = {
-    "delta0_measured": ("mean_overlap", "measured mean contact overlap delta0", "diameter"),
-    "phi": ("packing_fraction", "packing fraction phi", "1"),
-    "z": ("contact_number", "contact number Z of non-rattlers", "1"),
-    "stress0": ("pressure", "initial pressure of the packing", "E*"),
-    "density0": ("density", "mass per area rho0 ahead of the front", "mass / diameter^2"),
-    "c_modulus": ("c_modulus", "linear sound speed c_M = sqrt(M / rho0)", "v_g"),
-    "modulus": ("modulus", "uniaxial modulus M", "E*"),
+    "delta0_measured": (lambda ds: ds.mean_overlap, "measured mean contact overlap delta0", "diameter"),
+    "phi": (lambda ds: ds.packing_fraction, "packing fraction phi", "1"),
+    "z": (lambda ds: ds.contact_number, "contact number Z of non-rattlers", "1"),
+    "stress0": (lambda ds: ds.pressure, "initial pressure of the packing", "E*"),
+    "stress0_xx": (lambda ds: ds.stress.sel(stress_component="xx"),
+                   "initial stress sigma_xx of the packing (along the piston's motion)", "E*"),
+    "density0": (lambda ds: ds.density, "mass per area rho0 ahead of the front", "mass / diameter^2"),
+    "c_modulus": (lambda ds: ds.c_modulus, "linear sound speed c_M = sqrt(M / rho0)", "v_g"),
+    "modulus": (lambda ds: ds.modulus, "uniaxial modulus M", "E*"),
 }
 
 
@@ -123,7 +125,7 @@ def collect_stage(params, inputs, output):
     for d, s, path in packings:
         ds = read_dataset(path)
         for name, (source, _, _) in PACKING_VARIABLES.items():
-            pdata[name][delta0s.index(d), seeds.index(s)] = float(ds[source])
+            pdata[name][delta0s.index(d), seeds.index(s)] = float(source(ds))
     dims = ("delta0", "seed", "up_ratio")
     out = xr.Dataset(
         {name: (dims, value, attrs.get(name, {})) for name, value in data.items()}

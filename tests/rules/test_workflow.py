@@ -7,7 +7,7 @@ import xarray as xr
 from tests.rules.conftest import copy_workflow, snakemake
 
 SHOCK_VARS = ["u_p", "v_s", "v_s_err", "delta_s", "piston_stress", "kinetic_energy", "potential_energy"]
-PACKING_VARS = ["delta0_measured", "phi", "z", "stress0", "density0", "c_modulus"]
+PACKING_VARS = ["delta0_measured", "phi", "z", "stress0", "stress0_xx", "density0", "c_modulus"]
 
 
 def test_smoke_contract(smoke_run):
@@ -33,7 +33,7 @@ def test_smoke_contract(smoke_run):
     # momentum across the strongest fronts: piston stress - initial stress = rho0 v_S u_P; the
     # piston force of a 3.5-diameter-wide box fluctuates by tens of percent: bound 25 %
     strong = ds.isel(up_ratio=-1)
-    jump = strong.piston_stress - strong.stress0
+    jump = strong.piston_stress - strong.stress0_xx
     np.testing.assert_allclose(jump, strong.density0 * strong.v_s * strong.u_p, rtol=0.25)
     assert "git_commit" in ds.attrs and "jamshock_version" in ds.attrs
 
