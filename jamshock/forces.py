@@ -1,6 +1,6 @@
 """Forces and per-particle contact observables of a disk system between two walls.
 
-The box: a left wall (the piston) whose face sits at x_w(y) = piston_x + A sin(q y), a flat right
+The box: a left wall (the piston) whose face sits at x_w(y) = piston_x + A (sin(q y) - 1), a flat right
 wall at x = wall_x, periodic y of width W.  A grain touching the left wall has overlap
 delta = R_i - (x_i - x_w(y_i)); its energy eps/alpha delta**alpha is differentiated in both x and
 y, so a curved piston pushes sideways too and the force stays conservative.  A = 0 gives the
@@ -29,12 +29,16 @@ from .neighbors import minimum_image
 
 @nb.njit(cache=True, inline="always")
 def piston_face(y, piston_x, amplitude, wavenumber):
-    """x position of the piston face at height y, and its slope dx_w/dy."""
+    """x position of the piston face at height y, and its slope dx_w/dy.
+
+    The face is piston_x + A (sin(q y) - 1): its most advanced point sits at piston_x, so a
+    curved piston starts behind a packing made against a flat wall instead of inside it.
+    Written with numpy functions so that `piston_face.py_func` also takes arrays of y."""
     if amplitude == 0.0:
         return piston_x, 0.0
     return (
-        piston_x + amplitude * math.sin(wavenumber * y),
-        amplitude * wavenumber * math.cos(wavenumber * y),
+        piston_x + amplitude * (np.sin(wavenumber * y) - 1.0),
+        amplitude * wavenumber * np.cos(wavenumber * y),
     )
 
 

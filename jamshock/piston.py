@@ -25,7 +25,7 @@ from .contact import (
     pair_prefactor,
     wall_prefactor,
 )
-from .forces import compute_forces, contact_observables, contact_pairs, force_buffer
+from .forces import compute_forces, contact_observables, contact_pairs, force_buffer, piston_face
 from .fronts import front_position
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 from .theory import chain_sound_speed, compression_ratio, crossover_speed, front_speed_ratio
@@ -268,9 +268,10 @@ class _Recorder:
         return xr.Dataset(data, coords=coords)
 
 
-def _max_overlap(positions, radii, pair_max, piston_x, wall_x):
-    """Largest overlap: grain pairs (given) or either wall (flat-face estimate)."""
-    wall = max(np.max(radii - (positions[:, 0] - piston_x)), np.max(radii - (wall_x - positions[:, 0])))
+def _max_overlap(positions, radii, pair_max, piston, wall_x):
+    """Largest overlap: grain pairs (given) or either wall; piston = (x, amplitude, wavenumber)."""
+    face = piston_face.py_func(positions[:, 1], *piston)[0]
+    wall = max(np.max(radii - (positions[:, 0] - face)), np.max(radii - (wall_x - positions[:, 0])))
     return max(pair_max, wall)
 
 
@@ -309,7 +310,7 @@ def run_piston(packing, params, delta0=None, log=None):
     obs0 = observables(0.0)
     if delta0 is None:
         delta0 = float(obs0[4].sum() / max(obs0[2].sum(), 1))
-    initial_max = _max_overlap(positions, packing.radii, 0.0, 0.0, wall_x)
+    initial_max = _max_overlap(positions, packing.radii, 0.0, (0.0, amplitude, wavenumber), wall_x)
     v_front, delta_s = expected_front(packing, delta0, params.u_p)
     dt = params.dt or time_step(
         packing, expected_max_overlap(packing, delta0, params.u_p, initial_max), params.dt_factor
@@ -368,7 +369,7 @@ def run_piston(packing, params, delta0=None, log=None):
         pair_overlaps = contact_pairs(positions, packing.radii, nl.neighbors, nl.counts,
                                       packing.width, packing.alpha, packing.form)[2]
         max_overlap = _max_overlap(positions, packing.radii, pair_overlaps.max(initial=0.0),
-                                   params.u_p * t, wall_x)
+                                   (params.u_p * t, amplitude, wavenumber), wall_x)
         if max_overlap > packing.radii.min():
             raise SimulationError(
                 f"an overlap of {max_overlap:.3g} exceeds the smallest grain radius "

@@ -120,3 +120,15 @@ def test_box_too_narrow_for_periodic_images():
     chain = precompressed_chain(10, 1e-3, width=1.1)
     with pytest.raises(ValueError, match="width"):
         run_piston(chain, PistonParameters(u_p=1e-3))
+
+
+def test_curved_piston_runs_and_conserves_energy(small_packing):
+    # The face x_w = u_P t + A (sin(2 pi y / lambda) - 1) starts behind the packing; the overlap
+    # check follows the real face (no false alarm where the face is recessed).
+    packing, report = small_packing
+    ds = run_piston(packing, PistonParameters(u_p=5e-3, amplitude=1.0, wavelength=packing.width,
+                                              frames=30, snapshot_fronts=()),
+                    delta0=report.state.mean_overlap)
+    assert ds.attrs["stop_reason"] == "front reached stop_fraction"
+    assert np.abs(ds.energy_error).max() < 1e-4
+    assert float(ds.max_overlap.max()) < 0.1
