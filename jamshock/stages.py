@@ -17,6 +17,7 @@ import argparse
 import json
 import logging
 import sys
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
@@ -155,9 +156,6 @@ def scaling_stage(params, inputs, output):
 
 def figures_stage(params, inputs, output):
     shocks_path, scaling_path, snapshot_path, profile_path, chain_path, ordered_path = inputs[:6]
-    import json as _json
-    from pathlib import Path
-
     from . import figures
 
     shocks, scaling = read_dataset(shocks_path), read_dataset(scaling_path)
@@ -172,21 +170,18 @@ def figures_stage(params, inputs, output):
     figures.ordered_profile(read_dataset(ordered_path), out / "fig2b")
     figures.chain_profiles(chain, out / "fig4a")
     figures.effective_particle(chain, out / "fig4b")
-    (out / "fig2a_widths.json").write_text(_json.dumps([float(w) for w in widths]))
+    (out / "fig2a_widths.json").write_text(json.dumps([float(w) for w in widths]))
     log.info("figures written to %s", out)
 
 
 def report_stage(params, inputs, output):
     shocks_path, scaling_path, chain_path, ordered_path, figure_dir = inputs[:5]
-    import json as _json
-    from pathlib import Path
-
     from .report import render
 
     figure_dir = Path(figure_dir)
     figs = {stem: figure_dir / f"{stem}.png"
             for stem in ("fig1", "fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b")}
-    widths = _json.loads((figure_dir / "fig2a_widths.json").read_text())
+    widths = json.loads((figure_dir / "fig2a_widths.json").read_text())
     render(read_dataset(scaling_path), read_dataset(shocks_path), read_dataset(chain_path),
            read_dataset(ordered_path), figs, widths, params["config"], output, params["benchmarks"],
            [shocks_path, scaling_path, chain_path, ordered_path], params["templates"])
