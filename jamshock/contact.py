@@ -22,7 +22,6 @@ PREFACTOR_FORMS = {"paper": PAPER, "textbook": TEXTBOOK}
 
 ALPHA_MIN = 2.0
 ALPHA_MAX = 4.0
-HERTZ = 2.5
 
 
 def prefactor_form_code(name):

@@ -23,8 +23,8 @@ def triangular_lattice(planes, rows, alpha=2.5, prefactor_form="paper"):
                    prefactor_form)
 
 
-def plane_velocities(run_snapshots_x, run_snapshots_v, spacing=np.sqrt(3.0) / 2.0):
-    """Mean x velocity of each crystal plane (grains grouped by their initial plane index)."""
-    index = np.rint((run_snapshots_x - 0.5) / spacing).astype(int)
-    counts = np.bincount(index)
-    return np.bincount(index, weights=run_snapshots_v) / np.maximum(counts, 1)
+def plane_velocities(initial_x, velocity_x, spacing=np.sqrt(3.0) / 2.0):
+    """Mean x velocity of each crystal plane: grains grouped by the plane their initial x
+    position (N,) puts them in; velocity_x (N,) at some later time."""
+    index = np.rint((initial_x - MEAN_RADIUS) / spacing).astype(int)
+    return np.bincount(index, weights=velocity_x) / np.maximum(np.bincount(index), 1)

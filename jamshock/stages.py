@@ -29,9 +29,6 @@ from .profiles import measure_front
 
 log = logging.getLogger("jamshock")
 
-CROSSOVER_FACTOR = 2.25  # u_P* = (alpha - 1)^(1/(alpha - 2)) u* for Hertz (physics notes)
-
-
 def crossover_estimate(c_modulus, delta0, alpha):
     """u_P*_est = (alpha-1)^(1/(alpha-2)) c_M delta0 / (2R - delta0), 2.25 c_M delta0/(1 - delta0)
     for Hertz: the piston speed scale every u_P ratio of the config refers to."""
@@ -203,7 +200,7 @@ def chain_stage(params, inputs, output):
 def ordered_stage(params, inputs, output):
     """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
     packing_path = inputs[0]
-    from .lattice import triangular_lattice
+    from .lattice import plane_velocities, triangular_lattice
     from .profiles import velocity_overshoot
 
     lattice = triangular_lattice(params["planes"], params["rows"])
@@ -228,9 +225,8 @@ def ordered_stage(params, inputs, output):
                                 {"long_name": f"front position at the last frame ({name})", "units": "diameter"})
         out[f"{name}_overshoot"] = ((), overshoot[name], {"long_name": f"peak u/u_P - 1 behind the front ({name})", "units": "1"})
     # inset: x velocity of a few crystal planes against time, from the lattice snapshots' frames
-    planes = np.rint((lattice.positions[:, 0] - 0.5) / (np.sqrt(3) / 2)).astype(int)
-    out["plane_velocity"] = (("plane",), np.bincount(planes, weights=run_lattice.snapshot_velocity.values[-1][:, 0])
-                             / np.bincount(planes) / u_p,
+    out["plane_velocity"] = (("plane",), plane_velocities(lattice.positions[:, 0],
+                                                          run_lattice.snapshot_velocity.values[-1][:, 0]) / u_p,
                              {"long_name": "mean x velocity of each crystal plane over u_P (snapshot)", "units": "1"})
     out.attrs.update({"u_p": u_p, "disordered_delta0": float(disordered.mean_overlap)})
     write_dataset(out, output, params)

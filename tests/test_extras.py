@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from jamshock.effective import trajectory
-from jamshock.lattice import triangular_lattice
+from jamshock.lattice import plane_velocities, triangular_lattice
 from jamshock.packing import mechanical_state
 from jamshock.piston import PistonParameters, run_piston
 from jamshock.profiles import velocity_overshoot
@@ -61,3 +61,9 @@ def test_lattice_touches_without_overlap_and_oscillates():
     # coherent plane oscillations: the co-moving mean velocity behind the front rises well above
     # the piston's (measured ~0.6; bound 0.3)
     assert velocity_overshoot(run) > 0.3
+
+
+def test_plane_velocities_group_grains_by_plane():
+    lattice = triangular_lattice(12, 4)
+    plane = np.repeat(np.arange(12), 4).astype(float)
+    np.testing.assert_allclose(plane_velocities(lattice.positions[:, 0], plane), np.arange(12.0))
