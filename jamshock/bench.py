@@ -32,13 +32,16 @@ def bench_md(n, threads, delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=
     import numpy as np
 
     numba.set_num_threads(threads)
+    from .contact import mean_pair_prefactor
     from .forces import compute_forces, force_buffer
+    from .packing import MEAN_GRAIN_MASS
     from .neighbors import VerletList
     from .piston import expected_max_overlap, time_step, verlet_steps
     from .theory import chain_sound_speed, crossover_speed
 
     packing = _packing_for_md(n, delta0, seed)
-    u_p = up_ratio * crossover_speed(chain_sound_speed(delta0, 1 / 3, np.pi / 4), delta0)
+    eps = mean_pair_prefactor(packing.form)
+    u_p = up_ratio * crossover_speed(chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS), delta0)
     dt = time_step(packing, expected_max_overlap(packing, delta0, u_p, 0.0), 0.05)
     timings = []
     for repeat in range(repeats + 1):  # the first run compiles
@@ -91,8 +94,6 @@ def bench_lammps(n, delta0=1e-2, steps=2000, seed=0, executable="lmp"):
     import re
     import subprocess
     import tempfile
-
-    import numpy as np
 
     packing = _packing_for_md(n, delta0, seed)
     with tempfile.TemporaryDirectory() as tmp:

@@ -5,7 +5,8 @@ import numpy as np
 import xarray as xr
 
 from .chain import precompressed_chain
-from .contact import pair_prefactor
+from .contact import PAPER, mean_pair_prefactor
+from .packing import MEAN_GRAIN_MASS
 from .effective import trajectory
 from .piston import PistonParameters, run_piston
 from .profiles import measure_front, velocity_overshoot
@@ -18,13 +19,13 @@ from .theory import (
     front_speed_ratio,
 )
 
-MASS = np.pi / 4  # a grain of diameter 1
+MASS = MEAN_GRAIN_MASS  # a grain of diameter 1
 
 
 def chain_run(n, delta0, up_ratio, damping, frames=300, dt_factor=0.05):
     """One piston run into the chain; returns (run dataset, u_P, c)."""
     chain = precompressed_chain(n, delta0)
-    c = chain_sound_speed(delta0, pair_prefactor(0.5, 0.5, chain.form), MASS)
+    c = chain_sound_speed(delta0, mean_pair_prefactor(chain.form), MASS)
     u_p = up_ratio * crossover_speed(c, delta0)
     run = run_piston(chain, PistonParameters(u_p=u_p, damping=damping, frames=frames,
                                              dt_factor=dt_factor, snapshot_fronts=()), delta0=delta0)
@@ -37,7 +38,7 @@ def chain_study(n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, ma
     """Everything of Fig. 4 as one Dataset.  margin: distance kept from piston and front when
     averaging delta_S (past the oscillating wake); overshoot_margin: the same for the peak
     velocity, which sits right behind the front."""
-    eps = pair_prefactor(0.5, 0.5, 0)
+    eps = mean_pair_prefactor(PAPER)
     shape = (len(dampings), len(up_ratios))
     out = {k: np.full(shape, np.nan) for k in ("u_p", "v_s", "v_s_err", "delta_s", "eq2_error",
                                                 "eq5_error", "overshoot")}

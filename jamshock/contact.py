@@ -57,6 +57,11 @@ def pair_prefactor(radius_i, radius_j, form):
     return 4.0 / 3.0 * reduced
 
 
+def mean_pair_prefactor(form):
+    """eps of two grains of the mean radius R = 1/2."""
+    return pair_prefactor(0.5, 0.5, form)
+
+
 @nb.njit(cache=True, inline="always")
 def wall_prefactor(radius_i, form):
     """eps of a disk of radius R_i against a flat wall (R_j -> infinity in eps_ij)."""

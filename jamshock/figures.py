@@ -12,6 +12,7 @@ from matplotlib.collections import EllipseCollection  # noqa: E402
 from scipy.optimize import curve_fit  # noqa: E402
 
 from .fronts import front_position  # noqa: E402
+from .scaling import mean_and_error  # noqa: E402
 
 plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 10})
 
@@ -103,19 +104,12 @@ def profiles(run, stem, count=6):
     return save(fig, stem), widths
 
 
-def _mean_sem(values):
-    mean = np.nanmean(values, axis=1)
-    n = np.isfinite(values).sum(axis=1)
-    sem = np.nanstd(values, axis=1, ddof=1) / np.sqrt(np.maximum(n, 1)) if values.shape[1] > 1 else np.zeros_like(mean)
-    return mean, sem
-
-
 def speed_vs_piston(shocks, scaling, stem):
     """Fig. 3a: v_S against u_P for every delta0, v_S(0) and u_P* marked."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for i, colour in enumerate(_colors(shocks.sizes["delta0"])):
         u = np.nanmean(shocks.u_p.values[i], axis=0)
-        v, err = _mean_sem(shocks.v_s.values[i].T)
+        v, err = mean_and_error(shocks.v_s.values[i], axis=0)
         ax.errorbar(u, v, yerr=err, fmt="o-", ms=4, color=colour,
                     label=f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
         ax.axhline(float(scaling.v_s0[i]), color=colour, ls=":", lw=0.8)

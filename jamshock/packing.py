@@ -15,7 +15,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .contact import check_alpha, contact_stiffness, prefactor_form_code, wall_prefactor
+from .contact import (
+    check_alpha,
+    contact_force,
+    contact_stiffness,
+    mean_pair_prefactor,
+    prefactor_form_code,
+    wall_prefactor,
+)
 from .fire import FireParameters, minimise
 from .forces import compute_forces, contact_observables, contact_pairs, force_buffer
 from .neighbors import VerletList
@@ -25,6 +32,7 @@ RADIUS_SPREAD = (0.8, 1.2)
 MIN_GRAINS_ACROSS = 3.0
 DELTA0_MAX = 0.2
 PHI_START = 0.90
+MEAN_GRAIN_MASS = np.pi * MEAN_RADIUS**2
 
 
 def check_packing_parameters(n, delta0=None, pressure=None, aspect=1.0, alpha=2.5):
@@ -195,8 +203,7 @@ def mechanical_state(packing, nl=None):
 
 
 def _estimated_contact_force(packing, overlap):
-    eps = 4.0 / 3.0 * (0.25 if packing.prefactor_form == "paper" else 0.5)
-    return eps * overlap ** (packing.alpha - 1.0)
+    return contact_force(mean_pair_prefactor(packing.form), overlap, packing.alpha)
 
 
 def relax(packing, tolerance, overlap_scale, max_rounds=6):

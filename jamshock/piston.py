@@ -13,21 +13,17 @@ budget error above `energy_tolerance` stop it with a `SimulationError` saying wh
 
 import math
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass
 
 import numba as nb
 import numpy as np
 import xarray as xr
 
-from .contact import (
-    check_alpha,
-    contact_stiffness,
-    pair_prefactor,
-    wall_prefactor,
-)
+from .contact import check_alpha, contact_stiffness, mean_pair_prefactor, wall_prefactor
 from .forces import compute_forces, contact_observables, contact_pairs, force_buffer, piston_face
 from .fronts import front_position
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
+from .packing import MEAN_GRAIN_MASS
 from .theory import chain_sound_speed, compression_ratio, crossover_speed, front_speed_ratio
 
 
@@ -91,18 +87,13 @@ class PistonParameters:
                 raise ValueError(f"{name}={getattr(self, name)!r} is not allowed; it must be {allowed}")
 
 
-def mean_pair_prefactor(form):
-    """eps of two grains of the mean radius 1/2."""
-    return pair_prefactor(0.5, 0.5, form)
-
-
 def expected_front(packing, delta0, u_p):
     """1D-chain estimates (speed, overlap behind) of the front a piston at u_p drives into a
     packing of mean overlap delta0 (Eqs. 2 and 5 with the chain's sound speed)."""
     # Zero precompression (the lattice of Fig. 2b) is the sonic vacuum: the strong limit, which
     # a vanishing but positive delta0 reproduces.
     delta0 = max(delta0, 1e-9)
-    c = chain_sound_speed(delta0, mean_pair_prefactor(packing.form), np.pi / 4, packing.alpha)
+    c = chain_sound_speed(delta0, mean_pair_prefactor(packing.form), MEAN_GRAIN_MASS, packing.alpha)
     x = compression_ratio(u_p / crossover_speed(c, delta0), packing.alpha)
     return c * float(front_speed_ratio(x, packing.alpha)), x * delta0
 

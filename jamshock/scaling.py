@@ -15,7 +15,7 @@
 import numpy as np
 import xarray as xr
 
-from .theory import front_speed_ratio, piston_speed_ratio
+from .theory import crossover_factor, front_speed_ratio, piston_speed_ratio
 
 PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "energy": 1.0}
 RANGES = {"weak": (0.0, 0.3), "crossover": (0.3, 3.0), "strong": (3.0, np.inf)}
@@ -97,8 +97,7 @@ def bootstrap_exponents(shocks, weak_max, strong_min, samples=1000, seed=0):
 def master_curve(alpha=2.5, points=400):
     """(u_P/u_P*, v_S/v_S(0)) of Eqs. 2 + 5 with u_P* = (alpha-1)^(1/(alpha-2)) u*, v_S(0) = c."""
     x = 1.0 + np.logspace(-4, 3, points)
-    crossover = (alpha - 1.0) ** (1.0 / (alpha - 2.0))
-    return piston_speed_ratio(x, alpha) / crossover, front_speed_ratio(x, alpha)
+    return piston_speed_ratio(x, alpha) / crossover_factor(alpha), front_speed_ratio(x, alpha)
 
 
 def model_ratio(up_over_star, alpha=2.5):
@@ -107,7 +106,8 @@ def model_ratio(up_over_star, alpha=2.5):
     return np.exp(np.interp(np.log(up_over_star), np.log(grid_u), np.log(grid_v)))
 
 
-def _mean_err(values, axis=1):
+def mean_and_error(values, axis=1):
+    """Mean over seeds (axis) and its standard error (0 with a single seed), NaNs ignored."""
     n = np.isfinite(values).sum(axis=axis)
     mean = np.nanmean(values, axis=axis)
     err = np.nanstd(values, axis=axis, ddof=1) / np.sqrt(np.maximum(n, 1)) if values.shape[axis] > 1 else np.zeros_like(mean)
@@ -117,8 +117,8 @@ def _mean_err(values, axis=1):
 def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, samples=1000, alpha=2.5):
     """Everything `results/scaling.nc` holds, as a Dataset."""
     v_s0, prefactor, u_p_star = per_seed(shocks, weak_max, strong_min)
-    v_s0_mean, v_s0_err = _mean_err(v_s0)
-    star_mean, star_err = _mean_err(u_p_star)
+    v_s0_mean, v_s0_err = mean_and_error(v_s0)
+    star_mean, star_err = mean_and_error(u_p_star)
     fits = bootstrap_exponents(shocks, weak_max, strong_min, samples)
     # data against the model, run by run, with each seed's own v_S(0) and u_P*
     up_ratio = shocks.u_p.values / u_p_star[:, :, None]

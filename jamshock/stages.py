@@ -26,14 +26,14 @@ from .io import packing_dataset, packing_from_dataset, read_dataset, write_datas
 from .packing import make_packing, uniaxial_modulus
 from .piston import PistonParameters, run_piston
 from .profiles import measure_front
+from .theory import crossover_factor, crossover_speed
 
 log = logging.getLogger("jamshock")
 
 def crossover_estimate(c_modulus, delta0, alpha):
     """u_P*_est = (alpha-1)^(1/(alpha-2)) c_M delta0 / (2R - delta0), 2.25 c_M delta0/(1 - delta0)
     for Hertz: the piston speed scale every u_P ratio of the config refers to."""
-    factor = (alpha - 1.0) ** (1.0 / (alpha - 2.0)) if alpha > 2.0 else 1.0
-    return factor * c_modulus * delta0 / (1.0 - delta0)
+    return crossover_factor(alpha) * crossover_speed(c_modulus, delta0)
 
 
 def packing_stage(params, inputs, output):

@@ -48,6 +48,12 @@ def chain_sound_speed(delta0, eps, mass, alpha=2.5, diameter=1.0):
     return (diameter - delta0) * np.sqrt(k / mass)
 
 
+def crossover_factor(alpha=2.5):
+    """u_P* / u* = (alpha - 1)^(1/(alpha - 2)) from matching the weak and strong asymptotes
+    (2.25 for Hertz); 1 for the linear contact, which has no strong regime."""
+    return (alpha - 1.0) ** (1.0 / (alpha - 2.0)) if alpha > 2.0 else 1.0
+
+
 def crossover_speed(c, delta0, diameter=1.0):
     """u* = c delta0 / (2R - delta0), the piston speed scale of Eqs. 2 and 5."""
     return c * delta0 / (diameter - delta0)
