@@ -42,7 +42,8 @@ def bench_md(n, threads, delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=
     packing = _packing_for_md(n, delta0, seed)
     eps = mean_pair_prefactor(packing.form)
     u_p = up_ratio * crossover_speed(chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS), delta0)
-    dt = time_step(packing, expected_max_overlap(packing, delta0, u_p, 0.0), 0.05)
+    grains = (packing.alpha, packing.form)
+    dt = time_step(packing.radii, expected_max_overlap(delta0, u_p, 0.0, *grains), 0.05, *grains)
     timings = []
     for repeat in range(repeats + 1):  # the first run compiles
         positions = packing.positions.copy()

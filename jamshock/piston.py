@@ -87,28 +87,29 @@ class PistonParameters:
                 raise ValueError(f"{name}={getattr(self, name)!r} is not allowed; it must be {allowed}")
 
 
-def expected_front(packing, delta0, u_p):
+def expected_front(delta0, u_p, alpha=2.5, form="paper"):
     """1D-chain estimates (speed, overlap behind) of the front a piston at u_p drives into a
     packing of mean overlap delta0 (Eqs. 2 and 5 with the chain's sound speed)."""
     # Zero precompression (the lattice of Fig. 2b) is the sonic vacuum: the strong limit, which
     # a vanishing but positive delta0 reproduces.
     delta0 = max(delta0, 1e-9)
-    c = chain_sound_speed(delta0, mean_pair_prefactor(packing.form), MEAN_GRAIN_MASS, packing.alpha)
-    x = compression_ratio(u_p / crossover_speed(c, delta0), packing.alpha)
-    return c * float(front_speed_ratio(x, packing.alpha)), x * delta0
+    c = chain_sound_speed(delta0, mean_pair_prefactor(form), MEAN_GRAIN_MASS, alpha)
+    x = compression_ratio(u_p / crossover_speed(c, delta0), alpha)
+    return c * float(front_speed_ratio(x, alpha)), x * delta0
 
 
-def expected_max_overlap(packing, delta0, u_p, initial_max):
+def expected_max_overlap(delta0, u_p, initial_max, alpha=2.5, form="paper"):
     """Largest overlap to size the time step for: three times the chain's delta_S (contact
     forces are broadly distributed), and never less than the packing's own largest overlap."""
-    return max(3.0 * expected_front(packing, delta0, u_p)[1], initial_max)
+    return max(3.0 * expected_front(delta0, u_p, alpha, form)[1], initial_max)
 
 
-def time_step(packing, overlap, dt_factor):
-    """dt = f sqrt(m_min / k_max): k_max is the wall stiffness of the largest grain at `overlap`,
-    the stiffest contact there is (a wall's eps = 4/3 R_i exceeds any pair's)."""
-    k_max = contact_stiffness(wall_prefactor(packing.radii.max(), packing.form), overlap, packing.alpha)
-    return dt_factor * math.sqrt(np.pi * packing.radii.min() ** 2 / k_max)
+def time_step(radii, overlap, dt_factor, alpha=2.5, form="paper"):
+    """dt = f sqrt(m_min / k_max) for grains of these radii: k_max is the wall stiffness of the
+    largest grain at `overlap`, the stiffest contact there is (a wall's eps = 4/3 R_i exceeds
+    any pair's)."""
+    k_max = contact_stiffness(wall_prefactor(np.max(radii), form), overlap, alpha)
+    return dt_factor * math.sqrt(np.pi * np.min(radii) ** 2 / k_max)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -302,9 +303,11 @@ def run_piston(packing, params, delta0=None, log=None):
     if delta0 is None:
         delta0 = float(obs0[4].sum() / max(obs0[2].sum(), 1))
     initial_max = _max_overlap(positions, packing.radii, 0.0, (0.0, amplitude, wavenumber), wall_x)
-    v_front, delta_s = expected_front(packing, delta0, params.u_p)
+    grains = (packing.alpha, packing.form)
+    v_front, delta_s = expected_front(delta0, params.u_p, *grains)
     dt = params.dt or time_step(
-        packing, expected_max_overlap(packing, delta0, params.u_p, initial_max), params.dt_factor
+        packing.radii, expected_max_overlap(delta0, params.u_p, initial_max, *grains),
+        params.dt_factor, *grains,
     )
     t_expected = params.stop_fraction * packing.length / v_front
     frame_interval = params.frame_interval or t_expected / params.frames

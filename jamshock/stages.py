@@ -16,6 +16,7 @@ Progress goes to stderr, which the rules send to their log files.
 import argparse
 import json
 import logging
+import signal
 import sys
 from pathlib import Path
 
@@ -239,7 +240,15 @@ STAGES = {
 }
 
 
+def _stop_on_signal(signum, frame):
+    # SystemExit unwinds through write_dataset, which removes its temporary file: a job killed
+    # by scancel or its time limit (SIGTERM before SIGKILL) leaves no output behind.
+    raise SystemExit(f"stopped by {signal.Signals(signum).name} (scancel, or the job's time "
+                     "limit): no output written; rerun the workflow to finish the work")
+
+
 def main(argv=None):
+    signal.signal(signal.SIGTERM, _stop_on_signal)
     parser = argparse.ArgumentParser(prog="python -m jamshock.stages")
     parser.add_argument("stage", choices=sorted(STAGES))
     parser.add_argument("--params", required=True, help="JSON object of the stage's parameters")

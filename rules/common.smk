@@ -6,6 +6,8 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
+from jamshock import sizing
+
 validate(config, schema="../config/schema.yaml")
 
 
@@ -100,21 +102,74 @@ def collect_params(wildcards):
 
 THREADS = config["resources"]["threads"]
 N = config["packing"]["n"]
+MODEL = dict(alpha=config["model"]["alpha"], form=config["model"]["prefactor_form"])
+
+
+def shock_steps(wildcards):
+    p = config["packing"]
+    return sizing.shock_steps(
+        p["n"],
+        p["aspect"],
+        DELTA0[wildcards.delta0],
+        UP_RATIOS[wildcards.up_ratio],
+        config["shock"]["dt_factor"],
+        config["shock"]["stop_fraction"],
+        **MODEL,
+    )
 
 
 def packing_runtime(wildcards):
-    """Minutes: FIRE's cost grows like N and about like delta0^-1/2 near jamming."""
-    return int(10 + 1e-3 * N * (DELTA0[wildcards.delta0] / 1e-3) ** -0.5 / THREADS)
+    """Minutes for FIRE to jam N grains at delta0 (jamshock.sizing)."""
+    return sizing.packing_minutes(N, DELTA0[wildcards.delta0], THREADS)
 
 
 def shock_runtime(wildcards):
-    """Minutes: steps ~ L / (v_S dt), each ~ 1e-7 s per grain on one thread."""
-    return int(10 + 2e-4 * N**1.5 / THREADS)
+    """Minutes for the expected MD steps of this run (jamshock.sizing)."""
+    return sizing.minutes(sizing.md_seconds(shock_steps(wildcards), N, THREADS))
+
+
+def chain_runtime(wildcards):
+    """Minutes for every chain run of the study, one thread."""
+    c = config["chain"]
+    ratios = c["up_ratios"] * len(c["dampings"]) + [c["scan_up_ratio"]] * len(
+        c["scan_dampings"]
+    )
+    steps = [sizing.chain_steps(c["n"], c["delta0"], r, **MODEL) for r in ratios]
+    return sizing.minutes(sum(sizing.md_seconds(s, c["n"], 1) for s in steps))
+
+
+def ordered_runtime(wildcards):
+    """Minutes for the lattice run (zero overlap) and the disordered packing's, same u_P."""
+    o = config["ordered"]
+    lattice_n = o["planes"] * o["rows"]
+    lattice = sizing.piston_steps(
+        o["planes"] * 3**0.5 / 2, 0.0, o["u_p"], [0.5], **MODEL
+    )
+    disordered = sizing.piston_steps(
+        sizing.box_length(N, config["packing"]["aspect"]),
+        min(DELTA0.values()),
+        o["u_p"],
+        sizing.EXTREME_RADII,
+        speed_ratio=sizing.SOUND_SPEED_RATIO,
+        **MODEL,
+    )
+    return sizing.minutes(
+        sizing.md_seconds(lattice, lattice_n, THREADS)
+        + sizing.md_seconds(disordered, N, THREADS)
+    )
+
+
+def shock_memory_mb(wildcards):
+    """MB for the grains and the recorded fields (frames x bins along x)."""
+    bins = (
+        sizing.box_length(N, config["packing"]["aspect"]) / config["shock"]["bin_width"]
+    )
+    return sizing.memory_mb(N, config["shock"]["frames"], int(bins) + 1)
 
 
 def memory_mb(wildcards=None):
-    """Frames of fields plus particle arrays: a few kB per grain, with headroom."""
-    return int(1000 + 0.05 * N)
+    """MB for a job holding the packing's grains (jamshock.sizing)."""
+    return sizing.memory_mb(N)
 
 
 def stage_command(stage, inputs="{input}", output="{output}"):

@@ -10,7 +10,7 @@ rule chain:
     threads: 1
     resources:
         mem_mb=memory_mb,
-        runtime=60,
+        runtime=chain_runtime,
     params:
         args=lambda wildcards: to_json(config["chain"]),
         code=CODE_VERSION,
@@ -32,7 +32,7 @@ rule ordered:
     threads: THREADS
     resources:
         mem_mb=memory_mb,
-        runtime=60,
+        runtime=ordered_runtime,
     params:
         args=lambda wildcards: to_json(config["ordered"]),
         code=CODE_VERSION,

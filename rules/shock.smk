@@ -11,7 +11,7 @@ rule shock:
         "envs/jamshock.yaml"
     threads: THREADS
     resources:
-        mem_mb=memory_mb,
+        mem_mb=shock_memory_mb,
         runtime=shock_runtime,
     params:
         args=shock_params,

@@ -33,7 +33,7 @@ def test_nve_energy_conservation(small_packing):
             packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length, 0.0, forces, buffer)
     compute_forces(*args)
     e0 = _energy(packing, positions, velocities, nl)
-    dt = time_step(packing, 3 * report.state.mean_overlap, 0.05)
+    dt = time_step(packing.radii, 3 * report.state.mean_overlap, 0.05, packing.alpha, packing.form)
     energies = []
     for _ in range(20):
         status, *_ = verlet_steps(

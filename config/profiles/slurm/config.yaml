@@ -12,4 +12,3 @@ printshellcmds: true
 default-resources:
   mem_mb: 2000
   runtime: 60
-set-resources: {}

@@ -1,0 +1,103 @@
+"""What a job needs, from the config alone: MD steps, FIRE iterations, minutes and memory.
+
+The workflow asks a scheduler for `runtime` (minutes) and `mem_mb` before the packing exists, so
+these estimates use only N, the box's aspect ratio, delta0, the u_P ratio and the time-step
+factor, through the same front and time-step estimates the piston run uses (`piston`).  They
+are sized to be generous, not tight: a job killed by its time limit costs more than a job that
+asked for too much.
+
+Measured on the 2-core development machine (README, Performance): 51 ns per particle-step of
+MD at N = 10 000 on one thread, 70 ns per particle-iteration of FIRE; peak memory of a stage is
+~250 MB, nearly all of it the interpreter, Numba and xarray.
+"""
+
+import math
+
+import numpy as np
+
+from .contact import mean_pair_prefactor
+from .packing import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
+from .piston import expected_front, expected_max_overlap, time_step
+from .theory import chain_sound_speed, crossover_factor, crossover_speed
+
+#: jammed packing fraction of the bidisperse-like 2D packings, for the box length
+PHI_JAMMED = 0.84
+#: c_M / c_chain: the packings' linear sound speed over a chain's at the same delta0 (0.61-0.67
+#: measured for delta0 = 1e-3 .. 4e-3), to turn u_P ratios into speeds before c_M is known
+SOUND_SPEED_RATIO = 0.65
+#: seconds per particle-step and per particle-iteration on one thread: twice the measured
+#: figures, for slower cluster cores and the denser contact network behind a front
+MD_SECONDS = 1.0e-7
+FIRE_SECONDS = 1.5e-7
+#: seconds of fixed cost per MD step (thread launches, the wall pass) and per job (imports,
+#: Numba compiling into an empty cache, writing netCDF)
+STEP_SECONDS = 2.0e-5
+JOB_SECONDS = 300.0
+#: requested time over estimated time
+SAFETY = 3.0
+#: bytes per grain (positions, velocities, forces, neighbour table, per-thread buffers) and per
+#: recorded field value (fields over time x bins), and the interpreter's own footprint in MB
+GRAIN_BYTES = 2000
+FIELD_BYTES = 8 * 12
+BASE_MB = 600
+
+
+#: smallest and largest radius of the polydisperse packings
+EXTREME_RADII = MEAN_RADIUS * np.asarray(RADIUS_SPREAD)
+
+
+def box_length(n, aspect):
+    """L along the piston's motion (diameters) of a box of n grains near jamming."""
+    return float(box_size(n, PHI_JAMMED, aspect)[1])
+
+
+def piston_steps(length, delta0, u_p, radii, dt_factor=0.05, stop_fraction=0.8, alpha=2.5,
+                 form="paper", speed_ratio=1.0):
+    """Expected MD steps of a piston run: the front's travel stop_fraction * length at
+    speed_ratio times the chain's v_S (Eqs. 2, 5) over the time step the run will choose."""
+    v_front = speed_ratio * expected_front(delta0, u_p, alpha, form)[0]
+    overlap = expected_max_overlap(delta0, u_p, 0.0, alpha, form)
+    dt = time_step(radii, overlap, dt_factor, alpha, form)
+    return int(math.ceil(stop_fraction * length / v_front / dt))
+
+
+def shock_steps(n, aspect, delta0, up_ratio, dt_factor, stop_fraction, alpha=2.5, form="paper"):
+    """Expected MD steps of a run of the `shock` rule; u_P is up_ratio times u_P*_est, with
+    c_M estimated as SOUND_SPEED_RATIO times the chain's sound speed."""
+    c_m = SOUND_SPEED_RATIO * chain_sound_speed(delta0, mean_pair_prefactor(form), MEAN_GRAIN_MASS, alpha)
+    u_p = up_ratio * crossover_factor(alpha) * crossover_speed(c_m, delta0)
+    return piston_steps(box_length(n, aspect), delta0, u_p, EXTREME_RADII, dt_factor,
+                        stop_fraction, alpha, form, SOUND_SPEED_RATIO)
+
+
+def chain_steps(n, delta0, up_ratio, alpha=2.5, form="paper"):
+    """Expected MD steps of a chain run (`chainstudy.chain_run`: u_P = up_ratio u*)."""
+    c = chain_sound_speed(delta0, mean_pair_prefactor(form), MEAN_GRAIN_MASS, alpha)
+    return piston_steps(n * (1.0 - delta0), delta0, up_ratio * crossover_speed(c, delta0),
+                        [MEAN_RADIUS], alpha=alpha, form=form)
+
+
+def fire_iterations(n, delta0):
+    """FIRE iterations to make and relax a packing: 5.5e4 at N = 4000, delta0 = 1e-3 (measured),
+    growing like N^0.7 and delta0^-1/4 (fitted to N = 150 .. 4000, delta0 = 3e-4 .. 4e-3)."""
+    return int(5.5e4 * (n / 4000.0) ** 0.7 * (delta0 / 1e-3) ** -0.25)
+
+
+def minutes(seconds):
+    """Minutes to ask for a job estimated at `seconds` of computing (0 + JOB_SECONDS for a
+    job that only reads, fits and plots)."""
+    return int(math.ceil((JOB_SECONDS + SAFETY * seconds) / 60.0))
+
+
+def md_seconds(steps, n, threads):
+    """Seconds of computing for `steps` MD steps of n grains."""
+    return steps * (STEP_SECONDS + MD_SECONDS * n / threads)
+
+
+def packing_minutes(n, delta0, threads):
+    return minutes(fire_iterations(n, delta0) * FIRE_SECONDS * n / threads)
+
+
+def memory_mb(n, frames=0, bins=0):
+    """MB for a job holding n grains and frames x bins recorded field values, twice over."""
+    return int(BASE_MB + 2 * (GRAIN_BYTES * n + FIELD_BYTES * frames * bins) / 1e6)
