@@ -29,9 +29,9 @@ SOUND_SPEED_RATIO = 0.65
 #: figures, for slower cluster cores and the denser contact network behind a front
 MD_SECONDS = 1.0e-7
 FIRE_SECONDS = 1.5e-7
-#: seconds of fixed cost per MD step (thread launches, the wall pass) and per job (imports,
-#: Numba compiling into an empty cache, writing netCDF)
-STEP_SECONDS = 2.0e-5
+#: seconds of fixed cost per MD step (thread launches, the wall pass, on-the-fly fields: 50 us
+#: measured at N = 150) and per job (imports, Numba compiling into an empty cache, netCDF)
+STEP_SECONDS = 5.0e-5
 JOB_SECONDS = 300.0
 #: requested time over estimated time
 SAFETY = 3.0
@@ -78,9 +78,9 @@ def chain_steps(n, delta0, up_ratio, alpha=2.5, form="paper"):
 
 
 def fire_iterations(n, delta0):
-    """FIRE iterations to make and relax a packing: 5.5e4 at N = 4000, delta0 = 1e-3 (measured),
-    growing like N^0.7 and delta0^-1/4 (fitted to N = 150 .. 4000, delta0 = 3e-4 .. 4e-3)."""
-    return int(5.5e4 * (n / 4000.0) ** 0.7 * (delta0 / 1e-3) ** -0.25)
+    """FIRE iterations to make and relax a packing: 5.1e4 (N / 4000)^0.64 (delta0 / 1e-3)^-0.43,
+    a fit to seven measured packings (N = 150 .. 4000, delta0 = 1e-4 .. 4e-3; within 30 %)."""
+    return int(5.1e4 * (n / 4000.0) ** 0.64 * (delta0 / 1e-3) ** -0.43)
 
 
 def minutes(seconds):

@@ -147,3 +147,45 @@ def test_each_rule_alone(smoke_run, tmp_path, rule):
     check(workdir / target)
     dry = snakemake(workdir, target, "-n", "--configfile", "config/smoke.yaml")
     assert "Nothing to be done" in dry.stdout + dry.stderr
+
+
+def _job_resources(dry_run_output):
+    """{(rule, wildcards): {resource: value}} of every job in a dry run."""
+    jobs, rule, wildcards = {}, None, ""
+    for line in dry_run_output.splitlines():
+        line = line.strip()
+        if line.startswith("rule ") and line.endswith(":"):
+            rule, wildcards = line[5:-1], ""
+        elif line.startswith("wildcards:"):
+            wildcards = line[len("wildcards:"):].strip()
+        elif line.startswith("resources:") and rule:
+            pairs = (item.split("=", 1) for item in line[len("resources:"):].split(", "))
+            jobs[(rule, wildcards)] = dict(pairs)
+    return jobs
+
+
+def test_job_sizes_follow_the_config_and_match_the_runs(smoke_run):
+    """The shock rule's MD-step estimate is within 25 % of the steps the smoke runs took; every
+    job asked for more time and memory than it used; paper-scale jobs ask for more (shock
+    runtimes of both sit at the fixed per-job allowance)."""
+    from jamshock import sizing
+
+    for path in (smoke_run / "results" / "shocks").rglob("*.nc"):
+        with xr.open_dataset(path) as run:
+            estimate = sizing.shock_steps(150, 12.0, run.attrs["delta0"], run.attrs["up_ratio"], 0.05, 0.8)
+            assert estimate == pytest.approx(int(run.attrs["steps"]), rel=0.25), path
+    smoke = _job_resources(snakemake(smoke_run, "-n", "-F", "--configfile", "config/smoke.yaml").stdout)
+    for benchmark in (smoke_run / "results" / "benchmarks").rglob("*.tsv"):
+        rule = benchmark.relative_to(smoke_run / "results" / "benchmarks").parts[0]
+        used_s, rss_mb = (float(v) for v in np.genfromtxt(benchmark, skip_header=1)[[0, 2]])
+        asked = [r for (name, _), r in smoke.items() if name == rule]
+        assert asked and all(60 * int(r["runtime"]) > used_s and int(r["mem_mb"]) > rss_mb
+                             for r in asked), (benchmark, asked)
+    paper = _job_resources(snakemake(smoke_run, "-n", "-F", "--configfile", "config/paper.yaml").stdout)
+    def largest(jobs, rule, resource):
+        return max(int(r[resource]) for (name, _), r in jobs.items() if name == rule)
+
+    assert largest(paper, "packing", "runtime") > largest(smoke, "packing", "runtime")
+    assert largest(paper, "shock", "mem_mb") > largest(smoke, "shock", "mem_mb")
+    packing = {w: int(r["runtime"]) for (name, w), r in paper.items() if name == "packing"}
+    assert packing["delta0=0.0001, seed=1"] > packing["delta0=0.005, seed=1"]
