@@ -41,5 +41,17 @@ ordered:
   rows: 10
   u_p: 0.002
   frames: 150
+curved:
+  n: 3000
+  aspect: 2.0
+  delta0: [0.001, 0.003]
+  seed: 1
+  tolerance: 1.0e-5
+  up_ratio: 30.0
+  amplitudes: [0.5, 1.0]
+  modes: [1, 2]
+  slab_width: 4.0
+  frames: 300
+  snapshot_fronts: [0.1, 0.3, 0.6]
 resources:
   threads: 1

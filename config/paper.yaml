@@ -41,5 +41,17 @@ ordered:
   rows: 20
   u_p: 0.002
   frames: 200
+curved:
+  n: 10000
+  aspect: 2.0
+  delta0: [0.0003, 0.001, 0.003]
+  seed: 1
+  tolerance: 1.0e-6
+  up_ratio: 30.0
+  amplitudes: [0.5, 1.0, 2.0]
+  modes: [1, 2, 4]
+  slab_width: 4.0
+  frames: 400
+  snapshot_fronts: [0.1, 0.3, 0.6]
 resources:
   threads: 4

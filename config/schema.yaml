@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the jamshock workflow (reduced units, see README).
 type: object
 additionalProperties: false
-required: [model, packing, shock, fronts, scaling, figures, chain, ordered, resources]
+required: [model, packing, shock, fronts, scaling, figures, chain, ordered, curved, resources]
 properties:
   model:
     description: The contact law, Eq. 1 of the paper.
@@ -186,6 +186,39 @@ properties:
       rows: {description: Grains per plane along y (even)., type: integer, minimum: 4, multipleOf: 2}
       u_p: {description: Piston speed of both runs (v_g)., type: number, exclusiveMinimum: 0}
       frames: {description: Frames recorded per run., type: integer, minimum: 10}
+  curved:
+    description: Sinusoidal pistons into disordered packings of a wide box (Fig. 2c), one packing per delta0.
+    type: object
+    additionalProperties: false
+    required: [n, aspect, delta0, seed, tolerance, up_ratio, amplitudes, modes, slab_width, frames, snapshot_fronts]
+    properties:
+      n: {description: Grains per packing., type: integer, minimum: 100}
+      aspect: {description: Box aspect ratio L/W (a wide box holds several wavelengths)., type: number, exclusiveMinimum: 0}
+      delta0:
+        description: Target mean contact overlaps (diameters), one packing each.
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.2}
+      seed: {description: Random seed of the packings., type: integer, minimum: 0}
+      tolerance: {description: Residual force over the mean contact force the packings reach., type: number, exclusiveMinimum: 0}
+      up_ratio: {description: Piston speed over u_P*_est of each packing., type: number, exclusiveMinimum: 0}
+      amplitudes:
+        description: Piston amplitudes A (diameters); the face is u_P t + A (sin(2 pi y / lambda) - 1).
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+      modes:
+        description: Wavelengths across the box width (lambda = W / mode).
+        type: array
+        minItems: 1
+        items: {type: integer, minimum: 1}
+      slab_width: {description: Width along x of the slabs of grains the front's shape is fitted in (diameters)., type: number, exclusiveMinimum: 0}
+      frames: {description: Frames recorded per run (arrival times are interpolated between them)., type: integer, minimum: 10}
+      snapshot_fronts:
+        description: Front positions (fractions of L) of the snapshots of Fig. 2c.
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
   resources:
     description: Threads and sizing of the jobs (also what a SLURM profile asks for).
     type: object

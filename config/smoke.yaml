@@ -41,5 +41,17 @@ ordered:
   rows: 6
   u_p: 0.002
   frames: 60
+curved:
+  n: 800
+  aspect: 2.0
+  delta0: [0.002]
+  seed: 1
+  tolerance: 1.0e-5
+  up_ratio: 30.0
+  amplitudes: [1.0]
+  modes: [1, 2]
+  slab_width: 3.0
+  frames: 150
+  snapshot_fronts: [0.1, 0.3, 0.6]
 resources:
   threads: 1

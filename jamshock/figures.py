@@ -40,6 +40,19 @@ def _colors(n):
     return plt.cm.viridis(np.linspace(0.0, 0.85, n))
 
 
+def _grains(ax, positions, diameters, pressure, vmax=None):
+    """Disks at positions (N, 2) coloured by pressure on a log scale (no colour: no contact)."""
+    positive = pressure[pressure > 0]
+    norm = matplotlib.colors.LogNorm(vmin=max(np.percentile(positive, 5), 1e-12),
+                                     vmax=vmax or positive.max())
+    coll = EllipseCollection(diameters, diameters, np.zeros_like(diameters), units="xy",
+                             offsets=positions, offset_transform=ax.transData, cmap="inferno",
+                             norm=norm)
+    coll.set_array(np.where(pressure > 0, pressure, np.nan))
+    ax.add_collection(coll)
+    return coll
+
+
 def snapshot(run, stem):
     """Fig. 1: grains coloured by their pressure, the piston and the front marked."""
     k = run.sizes["snapshot"] - 1
@@ -49,13 +62,7 @@ def snapshot(run, stem):
     u_p = float(run.attrs["u_p"])
     ratio = run.attrs["box_length"] / run.attrs["box_width"]
     fig, ax = plt.subplots(figsize=(10, max(10 / ratio + 1.0, 2.0)))
-    d = 2 * run.radius.values
-    coll = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=pos,
-                             offset_transform=ax.transData, cmap="inferno",
-                             norm=matplotlib.colors.LogNorm(vmin=max(np.percentile(pressure[pressure > 0], 5), 1e-12),
-                                                            vmax=pressure.max()))
-    coll.set_array(np.where(pressure > 0, pressure, np.nan))
-    ax.add_collection(coll)
+    coll = _grains(ax, pos, 2 * run.radius.values, pressure)
     piston = u_p * t
     profile_t = int(np.argmin(np.abs(run.time.values - t)))
     front = front_position(run.x.values, run.velocity_x.values[profile_t], u_p)
@@ -232,4 +239,42 @@ def effective_particle(chain, stem):
     right.set_xlabel("$s = v_S t - x$ (diameters)")
     right.set_ylabel("$\\delta / \\delta_0$")
     right.legend(fontsize=7)
+    return save(fig, stem)
+
+
+def curved_fronts(curved, stem):
+    """Fig. 2c: snapshots of a front from a sinusoidal piston (grains coloured by pressure,
+    the piston face drawn), and the modulation a of every case against the front's position."""
+    times = curved.snapshot_time.values
+    width, length = curved.attrs["figure_box_width"], curved.attrs["figure_box_length"]
+    amplitude, wavelength = curved.attrs["figure_amplitude"], curved.attrs["figure_wavelength"]
+    u_p = curved.attrs["figure_u_p"]
+    fig = plt.figure(figsize=(11, 2.2 * times.size), layout="constrained")
+    grid = fig.add_gridspec(times.size, 2, width_ratios=[1.2, 1])
+    pressure = curved.snapshot_pressure.values
+    y = np.linspace(0.0, width, 200)
+    d = 2 * curved.radius.values
+    for k, t in enumerate(times):
+        ax = fig.add_subplot(grid[k, 0])
+        _grains(ax, curved.snapshot_position.values[k], d, pressure[k], vmax=pressure.max())
+        ax.plot(u_p * t + amplitude * (np.sin(2 * np.pi * y / wavelength) - 1), y, color="tab:blue", lw=2)
+        ax.set_xlim(-2 * amplitude - 1, length + 1)
+        ax.set_ylim(0, width)
+        ax.set_aspect("equal")
+        ax.set_title(f"t = {t:.0f}", fontsize=9)
+        ax.set_ylabel("$y$")
+        ax.tick_params(labelsize=7)
+    ax.set_xlabel("$x$ (diameters)")
+    ax = fig.add_subplot(grid[:, 1])
+    cases = [(d0, a, m) for d0 in curved.delta0.values for a in curved.amplitude.values
+             for m in curved["mode"].values]
+    for (d0, a, m), colour in zip(cases, _colors(len(cases))):
+        case = curved.sel(delta0=d0, amplitude=a, mode=m)
+        ax.errorbar(case.x.values, case.modulation.values, case.modulation_err.values, fmt=".-",
+                    ms=3, lw=0.8, color=colour,
+                    label=f"$\\delta_0$={d0:.0e}, A={a:g}, $\\lambda$={float(case.wavelength):.1f}")
+    ax.axhline(0.0, color="k", lw=0.5)
+    ax.set_xlabel("front position $x$ (diameters)")
+    ax.set_ylabel("front modulation $a$ (diameters)")
+    ax.legend(fontsize=6)
     return save(fig, stem)

@@ -219,6 +219,9 @@ class _Recorder:
         self.fields = {name: [] for name in FIELD_ATTRS}
         self.series = {name: [] for name in SERIES_ATTRS}
         self.times = []
+        self.initial_positions = packing.positions.copy()
+        self.arrival = np.full(packing.n, np.nan)
+        self.previous = None  # (t, x velocities) of the last frame
 
     def record(self, t, positions, velocities, masses, observables, totals, u_p):
         energy, virial, contacts, _, overlap_sum = observables
@@ -240,12 +243,22 @@ class _Recorder:
             }
         for name, value in values.items():
             self.fields[name].append(value)
+        self._arrivals(t, velocities[:, 0], 0.5 * u_p)
         front = front_position(self.centres, velocity, u_p)
         totals = dict(totals, front_position_online=front)
         for name in SERIES_ATTRS:
             self.series[name].append(totals[name])
         self.times.append(t)
         return front
+
+    def _arrivals(self, t, vx, level):
+        """Each grain's first crossing of u_x = level, interpolated linearly between frames."""
+        if self.previous is not None:
+            t0, vx0 = self.previous
+            new = np.isnan(self.arrival) & (vx >= level)
+            rise = np.where(vx[new] > vx0[new], vx[new] - vx0[new], np.inf)
+            self.arrival[new] = t - (t - t0) * np.clip((vx[new] - level) / rise, 0.0, 1.0)
+        self.previous = (t, vx.copy())
 
     def dataset(self):
         coords = {
@@ -257,6 +270,11 @@ class _Recorder:
             data[name] = (("time", "x"), np.array(self.fields[name]), {"long_name": long_name, "units": units})
         for name, (long_name, units) in SERIES_ATTRS.items():
             data[name] = ("time", np.array(self.series[name], dtype=float), {"long_name": long_name, "units": units})
+        data["initial_position"] = (("grain", "component"), self.initial_positions,
+                                    {"long_name": "grain centre (x, y) at t = 0", "units": "diameter"})
+        data["arrival_time"] = ("grain", self.arrival, {
+            "long_name": "time the grain's x velocity first reached u_P / 2 (NaN: never)",
+            "units": "diameter / v_g"})
         return xr.Dataset(data, coords=coords)
 
 

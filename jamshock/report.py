@@ -55,7 +55,23 @@ def rule_times(benchmark_dir):
     return [dict(rule=r, jobs=len(v), total=sum(v), largest=max(v)) for r, v in times.items()]
 
 
-def render(scaling, shocks, chain, ordered, figures, widths, config, output, benchmark_dir,
+def curved_summary(curved):
+    """Rows of the Fig. 2c table: one per (delta0, amplitude, mode)."""
+    rows = []
+    for d0 in curved.delta0.values:
+        for a in curved.amplitude.values:
+            for m in curved["mode"].values:
+                case = curved.sel(delta0=d0, amplitude=a, mode=m)
+                rows.append({name: float(case[name]) for name in (
+                    "wavelength", "u_p", "v_s", "initial_modulation", "final_modulation", "roughness",
+                    "decay_rate", "decay_rate_err", "flattening_distance", "stable")}
+                            | dict(delta0=float(d0), amplitude=float(a)))
+    return dict(rows=rows, stable=int(curved.stable.sum()), cases=int(curved.stable.size),
+                up_ratio=curved.attrs["up_ratio"], stable_fraction=curved.attrs["stable_fraction"],
+                slab_width=curved.attrs["slab_width"])
+
+
+def render(scaling, shocks, chain, ordered, curved, figures, widths, config, output, benchmark_dir,
            data_files, template_dir):
     """Write the report to `output` (index.html); figure and data paths are made relative."""
     output = Path(output)
@@ -101,6 +117,7 @@ def render(scaling, shocks, chain, ordered, figures, widths, config, output, ben
         ),
         ordered=dict(lattice=float(ordered.lattice_overshoot), disordered=float(ordered.disordered_overshoot),
                      u_p=ordered.attrs["u_p"], delta0=ordered.attrs["disordered_delta0"]),
+        curved=curved_summary(curved),
     )
     html = env.get_template("index.html.j2").render(**context)
     output.parent.mkdir(parents=True, exist_ok=True)

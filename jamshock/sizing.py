@@ -94,8 +94,9 @@ def md_seconds(steps, n, threads):
     return steps * (STEP_SECONDS + MD_SECONDS * n / threads)
 
 
-def packing_minutes(n, delta0, threads):
-    return minutes(fire_iterations(n, delta0) * FIRE_SECONDS * n / threads)
+def packing_seconds(n, delta0, threads):
+    """Seconds of computing to make a packing of n grains at delta0."""
+    return fire_iterations(n, delta0) * FIRE_SECONDS * n / threads
 
 
 def memory_mb(n, frames=0, bins=0):

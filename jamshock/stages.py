@@ -37,7 +37,8 @@ def crossover_estimate(c_modulus, delta0, alpha):
     return crossover_factor(alpha) * crossover_speed(c_modulus, delta0)
 
 
-def packing_stage(params, inputs, output):
+def jammed_packing(params):
+    """A packing at the target delta0 of `params` with its state, modulus M and c_M."""
     packing, report = make_packing(
         params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
         alpha=params["alpha"], prefactor_form=params["prefactor_form"],
@@ -48,6 +49,11 @@ def packing_stage(params, inputs, output):
     log.info("packing done: delta0=%.4e P=%.3e phi=%.4f Z=%.3f M=%.4e c_M=%.4e in %.1f s",
              state.mean_overlap, state.pressure, state.packing_fraction, state.contact_number,
              modulus, c_modulus, report.wall_time)
+    return packing, report, modulus, c_modulus
+
+
+def packing_stage(params, inputs, output):
+    packing, report, modulus, c_modulus = jammed_packing(params)
     extra = {
         "modulus": (modulus, "uniaxial (P-wave) modulus M along x", "E*"),
         "c_modulus": (c_modulus, "linear sound speed c_M = sqrt(M / rho0)", "v_g"),
@@ -55,7 +61,7 @@ def packing_stage(params, inputs, output):
         "iterations": (report.iterations, "FIRE iterations", "1"),
         "wall_time": (report.wall_time, "wall time of the minimisation", "s"),
     }
-    write_dataset(packing_dataset(packing, state, extra), output, params)
+    write_dataset(packing_dataset(packing, report.state, extra), output, params)
 
 
 def shock_stage(params, inputs, output):
@@ -153,7 +159,7 @@ def scaling_stage(params, inputs, output):
 
 
 def figures_stage(params, inputs, output):
-    shocks_path, scaling_path, snapshot_path, profile_path, chain_path, ordered_path = inputs[:6]
+    shocks_path, scaling_path, snapshot_path, profile_path, chain_path, ordered_path, curved_path = inputs[:7]
     from . import figures
 
     shocks, scaling = read_dataset(shocks_path), read_dataset(scaling_path)
@@ -166,6 +172,7 @@ def figures_stage(params, inputs, output):
     figures.energies(shocks, scaling, out / "fig3d")
     chain = read_dataset(chain_path)
     figures.ordered_profile(read_dataset(ordered_path), out / "fig2b")
+    figures.curved_fronts(read_dataset(curved_path), out / "fig2c")
     figures.chain_profiles(chain, out / "fig4a")
     figures.effective_particle(chain, out / "fig4b")
     (out / "fig2a_widths.json").write_text(json.dumps([float(w) for w in widths]))
@@ -173,16 +180,17 @@ def figures_stage(params, inputs, output):
 
 
 def report_stage(params, inputs, output):
-    shocks_path, scaling_path, chain_path, ordered_path, figure_dir = inputs[:5]
+    shocks_path, scaling_path, chain_path, ordered_path, curved_path, figure_dir = inputs[:6]
     from .report import render
 
     figure_dir = Path(figure_dir)
     figs = {stem: figure_dir / f"{stem}.png"
-            for stem in ("fig1", "fig2a", "fig2b", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b")}
+            for stem in ("fig1", "fig2a", "fig2b", "fig2c", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b")}
     widths = json.loads((figure_dir / "fig2a_widths.json").read_text())
     render(read_dataset(scaling_path), read_dataset(shocks_path), read_dataset(chain_path),
-           read_dataset(ordered_path), figs, widths, params["config"], output, params["benchmarks"],
-           [shocks_path, scaling_path, chain_path, ordered_path], params["templates"])
+           read_dataset(ordered_path), read_dataset(curved_path), figs, widths, params["config"], output,
+           params["benchmarks"], [shocks_path, scaling_path, chain_path, ordered_path, curved_path],
+           params["templates"])
     log.info("report written to %s", output)
 
 
@@ -233,10 +241,28 @@ def ordered_stage(params, inputs, output):
     write_dataset(out, output, params)
 
 
+def curved_stage(params, inputs, output):
+    """Fig. 2c: sinusoidal pistons into disordered packings of a wide box, one per delta0."""
+    from .curvedstudy import curved_study
+
+    packings = []
+    for delta0 in params["delta0"]:
+        packing, report, _, c_modulus = jammed_packing(dict(params, delta0=delta0))
+        measured = report.state.mean_overlap
+        packings.append((delta0, packing, crossover_estimate(c_modulus, measured, packing.alpha)))
+    ds = curved_study(packings, params["up_ratio"], params["amplitudes"], params["modes"],
+                      params["slab_width"], params["frames"], params["snapshot_fronts"],
+                      log=log.info)
+    log.info("curved: %d of %d fronts stable (final modulation < %.2f of the initial)",
+             int(ds.stable.sum()), ds.stable.size, ds.attrs["stable_fraction"])
+    write_dataset(ds, output, params)
+
+
 STAGES = {
     "packing": packing_stage, "shock": shock_stage, "fronts": fronts_stage,
     "collect": collect_stage, "scaling": scaling_stage, "figures": figures_stage,
     "report": report_stage, "chain": chain_stage, "ordered": ordered_stage,
+    "curved": curved_stage,
 }
 
 

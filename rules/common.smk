@@ -120,7 +120,7 @@ def shock_steps(wildcards):
 
 def packing_runtime(wildcards):
     """Minutes for FIRE to jam N grains at delta0 (jamshock.sizing)."""
-    return sizing.packing_minutes(N, DELTA0[wildcards.delta0], THREADS)
+    return sizing.minutes(sizing.packing_seconds(N, DELTA0[wildcards.delta0], THREADS))
 
 
 def shock_runtime(wildcards):
@@ -157,6 +157,20 @@ def ordered_runtime(wildcards):
         sizing.md_seconds(lattice, lattice_n, THREADS)
         + sizing.md_seconds(disordered, N, THREADS)
     )
+
+
+def curved_runtime(wildcards):
+    """Minutes for the packings (FIRE, plus the modulus) and every curved-piston run."""
+    c = config["curved"]
+    runs = len(c["amplitudes"]) * len(c["modes"])
+    seconds = 0.0
+    for delta0 in c["delta0"]:
+        seconds += 1.5 * sizing.packing_seconds(c["n"], delta0, THREADS)
+        steps = sizing.shock_steps(
+            c["n"], c["aspect"], delta0, c["up_ratio"], 0.05, 0.8, **MODEL
+        )
+        seconds += runs * sizing.md_seconds(steps, c["n"], THREADS)
+    return sizing.minutes(seconds)
 
 
 def shock_memory_mb(wildcards):
@@ -204,6 +218,7 @@ FIGURES = [
     "fig1",
     "fig2a",
     "fig2b",
+    "fig2c",
     "fig3a",
     "fig3b",
     "fig3c",

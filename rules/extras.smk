@@ -38,3 +38,23 @@ rule ordered:
         code=CODE_VERSION,
     shell:
         stage_command("ordered")
+
+
+rule curved:
+    output:
+        curved="results/curved.nc",
+    log:
+        "logs/curved.log",
+    benchmark:
+        "results/benchmarks/curved/curved.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: THREADS
+    resources:
+        mem_mb=lambda wildcards: sizing.memory_mb(config["curved"]["n"]),
+        runtime=curved_runtime,
+    params:
+        args=lambda wildcards: to_json(dict(config["curved"], **config["model"])),
+        code=CODE_VERSION,
+    shell:
+        stage_command("curved", "")

@@ -6,6 +6,7 @@ rule figures:
         profile=run_file(FIG_PROFILE),
         chain="results/chain.nc",
         ordered="results/ordered.nc",
+        curved="results/curved.nc",
     output:
         **{
             name: report(
@@ -33,6 +34,6 @@ rule figures:
     shell:
         stage_command(
             "figures",
-            "{input.shocks} {input.scaling} {input.snapshot} {input.profile} {input.chain} {input.ordered}",
+            "{input.shocks} {input.scaling} {input.snapshot} {input.profile} {input.chain} {input.ordered} {input.curved}",
             "results/figures",
         )

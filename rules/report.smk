@@ -4,6 +4,7 @@ rule report:
         scaling="results/scaling.nc",
         chain="results/chain.nc",
         ordered="results/ordered.nc",
+        curved="results/curved.nc",
         figures=expand("results/figures/{name}.png", name=FIGURES),
         widths="results/figures/fig2a_widths.json",
         template="report/templates/index.html.j2",
@@ -24,6 +25,6 @@ rule report:
     shell:
         stage_command(
             "report",
-            "{input.shocks} {input.scaling} {input.chain} {input.ordered} results/figures",
+            "{input.shocks} {input.scaling} {input.chain} {input.ordered} {input.curved} results/figures",
             "{output.html}",
         )

@@ -41,7 +41,7 @@ def test_html_is_valid_and_complete(smoke_run):
     checker = _Checker()
     checker.feed(text)
     assert not checker.errors and not checker.stack, (checker.errors, checker.stack)
-    assert len(checker.images) == 9
+    assert len(checker.images) == 10
     for src in checker.images + checker.links:
         assert (page.parent / src).exists(), src
     assert "http://" not in text and "https://" not in text  # works offline
@@ -75,6 +75,6 @@ def test_page_in_headless_chromium(smoke_run):
         errors = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]
     finally:
         driver.quit()
-    assert len(sizes) == 9
+    assert len(sizes) == 10
     assert all(done and w > 0 and h > 0 for done, w, h in sizes), sizes
     assert not errors, errors

@@ -168,7 +168,7 @@ def test_smoke_on_slurm_gives_the_local_numbers(slurm_cluster, smoke_run, tmp_pa
     comments = [comment for state, comment in _jobs().values() if state == "COMPLETED"]
     for rule in ("packing", "shock", "fronts", "collect", "scaling", "figures", "report"):
         assert any(c.startswith(f"rule_{rule}") for c in comments), f"no SLURM job ran rule {rule}"
-    for name in ("shocks.nc", "scaling.nc", "chain.nc", "ordered.nc"):
+    for name in ("shocks.nc", "scaling.nc", "chain.nc", "ordered.nc", "curved.nc"):
         with xr.open_dataset(workdir / "results" / name) as cluster, \
                 xr.open_dataset(smoke_run / "results" / name) as local:
             assert set(cluster.data_vars) == set(local.data_vars)

@@ -1,0 +1,107 @@
+"""Fig. 2c: fronts driven by sinusoidal pistons into disordered packings, and their flattening.
+
+For each packing (one per delta0) and each (amplitude A, mode m) the piston face
+u_P t + A (sin(2 pi y / lambda) - 1), lambda = W / m, drives a front; `modulation` reads the
+front's modulation a(t) from the grains' arrival times and summarises its decay.  The face
+starts behind the packing (a flat-walled packing); its leading parts touch first, so the front
+starts with a modulation of order A v_S / u_P (the delay 2 A / u_P of the trailing parts times
+v_S), reduced by lateral spreading.
+"""
+
+import numpy as np
+import xarray as xr
+
+from .modulation import decay, front_modulation
+from .piston import PistonParameters, run_piston
+
+#: a front counts as stable when the modulation left at the end is below this fraction of its
+#: initial value
+STABLE_FRACTION = 0.25
+
+
+def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, snapshot_fronts,
+                 window=(0.3, 0.75), log=None):
+    """packings: list of (delta0, Packing, u_P*_est).  Returns one Dataset over (delta0,
+    amplitude, mode, slab), with full snapshots of the first delta0 at the largest amplitude
+    and the first mode (the figure's case)."""
+    delta0s = [d for d, _, _ in packings]
+    shape = (len(delta0s), len(amplitudes), len(modes))
+    n_slabs = max(int(np.ceil(p.length / slab_width)) for _, p, _ in packings)
+    slab_vars = ("modulation", "modulation_err", "modulation_quadrature", "time", "slab_grains")
+    per_slab = {k: np.full(shape + (n_slabs,), np.nan) for k in slab_vars}
+    scalars = {k: np.full(shape, np.nan) for k in (
+        "u_p", "v_s", "wavelength", "initial_modulation", "final_modulation", "roughness",
+        "decay_rate", "decay_rate_err", "flattening_time", "flattening_distance")}
+    snapshots = None
+    for i, (delta0, packing, u_p_star) in enumerate(packings):
+        for j, amplitude in enumerate(amplitudes):
+            for k, mode in enumerate(modes):
+                wavelength = packing.width / mode
+                u_p = up_ratio * u_p_star
+                figure_case = i == 0 and j == len(amplitudes) - 1 and k == 0
+                run = run_piston(packing, PistonParameters(
+                    u_p=u_p, amplitude=amplitude, wavelength=wavelength, frames=frames,
+                    snapshot_fronts=tuple(snapshot_fronts) if figure_case else ()), delta0=delta0)
+                m = front_modulation(run.initial_position.values, run.arrival_time.values,
+                                     packing.width, packing.length, wavelength, slab_width, window)
+                index = np.rint(m.x.values / slab_width - 0.5).astype(int)
+                for name in slab_vars:
+                    per_slab[name][i, j, k, index] = m[name].values
+                a, err = m.modulation.values, m.modulation_err.values
+                roughness = float(np.sqrt(np.mean(m.modulation_quadrature.values ** 2)))
+                late = m.x.values >= window[1] * packing.length
+                summary = decay(m.time.values, a, err, 2.0 * roughness)
+                values = dict(u_p=u_p, v_s=float(m.v_s), wavelength=wavelength,
+                              initial_modulation=a[0], roughness=roughness,
+                              final_modulation=float(np.sqrt(np.mean(a[late] ** 2))),
+                              decay_rate=summary["rate"], decay_rate_err=summary["rate_err"],
+                              flattening_time=summary["t_flat"],
+                              flattening_distance=float(m.v_s) * summary["t_flat"])
+                for name, value in values.items():
+                    scalars[name][i, j, k] = value
+                if figure_case:
+                    snapshots = run[["snapshot_position", "snapshot_pressure", "radius"]]
+                    snapshots.attrs = dict(figure_delta0=delta0, figure_amplitude=amplitude,
+                                           figure_wavelength=wavelength, figure_u_p=u_p,
+                                           figure_box_width=packing.width,
+                                           figure_box_length=packing.length)
+                if log:
+                    log(f"curved delta0={delta0:.3g} A={amplitude:g} lambda={wavelength:.3g}: "
+                        f"a from {a[0]:.2f} to {values['final_modulation']:.2f} (roughness "
+                        f"{roughness:.2f}), Gamma={summary['rate']:.3g} +- {summary['rate_err']:.2g}, "
+                        f"flat after {values['flattening_distance']:.3g} diameters")
+    dims = ("delta0", "amplitude", "mode")
+    attrs = lambda long_name, units: {"long_name": long_name, "units": units}  # noqa: E731
+    described = {
+        "modulation": ("front modulation a in phase with the piston, per slab", "diameter"),
+        "modulation_err": ("standard error of a", "diameter"),
+        "modulation_quadrature": ("front modulation b out of phase with the piston (noise)", "diameter"),
+        "time": ("mean time the front reached the slab", "diameter / v_g"),
+        "slab_grains": ("grains reached in the slab", "1"),
+        "u_p": ("piston speed", "v_g"),
+        "v_s": ("front speed (slabs' mean arrival times, steady window)", "v_g"),
+        "wavelength": ("piston wavelength lambda = W / mode", "diameter"),
+        "initial_modulation": ("a in the first slab", "diameter"),
+        "final_modulation": ("rms of a over the slabs past the steady window", "diameter"),
+        "roughness": ("rms of b over all slabs: the front's own roughness at this wavelength", "diameter"),
+        "decay_rate": ("Gamma of a = a_0 exp(-Gamma t) before a reaches twice the roughness", "v_g / diameter"),
+        "decay_rate_err": ("standard error of Gamma", "v_g / diameter"),
+        "flattening_time": ("time for a to fall below twice the roughness (NaN: never)", "diameter / v_g"),
+        "flattening_distance": ("v_S times the flattening time", "diameter"),
+    }
+    data = {name: (dims + ("slab",), per_slab[name], attrs(*described[name])) for name in slab_vars}
+    data.update({name: (dims, scalars[name], attrs(*described[name])) for name in scalars})
+    stable = scalars["final_modulation"] < STABLE_FRACTION * np.abs(scalars["initial_modulation"])
+    data["stable"] = (dims, stable.astype(np.int8), attrs(
+        f"1 if the final modulation is below {STABLE_FRACTION} of the initial one", "1"))
+    ds = xr.Dataset(data, coords={
+        "delta0": ("delta0", np.array(delta0s, dtype=float), attrs("target mean overlap", "diameter")),
+        "amplitude": ("amplitude", np.array(amplitudes, dtype=float), attrs("piston amplitude A", "diameter")),
+        "mode": ("mode", np.array(modes, dtype=int), attrs("wavelengths across the box width", "1")),
+        "x": ("slab", slab_width * (np.arange(n_slabs) + 0.5), attrs("slab centre", "diameter")),
+    })
+    if snapshots is not None:
+        ds = ds.merge(snapshots.rename(grain="figure_grain"), combine_attrs="no_conflicts")
+        ds.attrs.update(snapshots.attrs)
+    ds.attrs.update(up_ratio=up_ratio, slab_width=slab_width, stable_fraction=STABLE_FRACTION)
+    return ds
