@@ -28,7 +28,7 @@ figures:
   snapshot_up_ratio: 100.0
   profile_up_ratio: 1.0
 chain:
-  n: 400
+  n: 800
   delta0: 0.001
   up_ratios: [0.5, 2.0, 5.0]
   dampings: [0.02, 0.3]

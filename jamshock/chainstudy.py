@@ -1,5 +1,13 @@
 """Fig. 4: the 1D chain with dashpots, its Rankine-Hugoniot check, the viscosity at which the
-front stops oscillating, and the effective particle in W(delta)."""
+front stops oscillating, and the effective particle in W(delta).
+
+The Rankine-Hugoniot check is measured grain by grain, not from binned fields: bins of one
+diameter over grains spaced 1 - delta0 alias (a bin holds 0, 1 or 2 grains), which biases the
+binned front speed by ~1e-3.  v_S is the fit of the grains' initial x against the time each is
+reached (u = u_P/2) over the steady window; delta_S is the mean contact overlap, from snapshots,
+over the half of the compressed region nearest the piston (past `margin` from it), where the
+wake of an oscillatory front has died out and a wide monotonic front has not yet reached.
+"""
 
 import numpy as np
 import xarray as xr
@@ -9,6 +17,7 @@ from .contact import PAPER, mean_pair_prefactor
 from .packing import MEAN_GRAIN_MASS
 from .effective import trajectory
 from .piston import PistonParameters, run_piston
+from .fronts import fit_speed
 from .profiles import measure_front, velocity_overshoot
 from .theory import (
     chain_sound_speed,
@@ -22,22 +31,56 @@ from .theory import (
 MASS = MEAN_GRAIN_MASS  # a grain of diameter 1
 
 
-def chain_run(n, delta0, up_ratio, damping, frames=300, dt_factor=0.05):
+#: front positions (fractions of the chain's length) of the snapshots delta_S is averaged over
+SNAPSHOT_FRONTS = (0.6, 0.65, 0.7, 0.75)
+
+
+def chain_run(n, delta0, up_ratio, damping, frames=300, dt_factor=0.05, snapshot_fronts=()):
     """One piston run into the chain; returns (run dataset, u_P, c)."""
     chain = precompressed_chain(n, delta0)
     c = chain_sound_speed(delta0, mean_pair_prefactor(chain.form), MASS)
     u_p = up_ratio * crossover_speed(c, delta0)
     run = run_piston(chain, PistonParameters(u_p=u_p, damping=damping, frames=frames,
-                                             dt_factor=dt_factor, snapshot_fronts=()), delta0=delta0)
+                                             dt_factor=dt_factor, snapshot_fronts=snapshot_fronts),
+                     delta0=delta0)
     return run, u_p, c
+
+
+def arrival_front_speed(run, window=(0.3, 0.75)):
+    """(v_S, standard error): initial x of the grains against the time each is reached, over
+    the grains initially in the steady window (fractions of the box length)."""
+    x0 = run.initial_position.values[:, 0]
+    t = run.arrival_time.values
+    length = run.attrs["box_length"]
+    inside = (x0 >= window[0] * length) & (x0 <= window[1] * length) & np.isfinite(t)
+    v_s, err, _ = fit_speed(t[inside], x0[inside])
+    return v_s, err
+
+
+def relaxed_overlap(run, v_s, margin):
+    """Mean overlap of neighbouring grains in [piston + margin, (piston + front) / 2] at each
+    snapshot (front at v_S t), averaged over the snapshots."""
+    radii = run.radius.values
+    means = []
+    for k, t in enumerate(run.snapshot_time.values):
+        x = run.snapshot_position.values[k][:, 0]
+        order = np.argsort(x)
+        x, r = x[order], radii[order]
+        overlap = r[1:] + r[:-1] - np.diff(x)
+        middle = 0.5 * (x[1:] + x[:-1])
+        piston = run.attrs["u_p"] * t
+        inside = (middle > piston + margin) & (middle < 0.5 * (piston + v_s * t))
+        if inside.any():
+            means.append(overlap[inside].mean())
+    return float(np.mean(means)) if means else np.nan
 
 
 def chain_study(n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, margin,
                 overshoot_margin=1.0, overshoot_threshold=0.01, window=(0.3, 0.75), dt_factor=0.05,
                 log=None):
-    """Everything of Fig. 4 as one Dataset.  margin: distance kept from piston and front when
-    averaging delta_S (past the oscillating wake); overshoot_margin: the same for the peak
-    velocity, which sits right behind the front."""
+    """Everything of Fig. 4 as one Dataset.  margin: distance kept from the piston when
+    averaging delta_S (and from piston and front in the binned profiles); overshoot_margin: the
+    distance from the front for the peak velocity, which sits right behind it."""
     eps = mean_pair_prefactor(PAPER)
     shape = (len(dampings), len(up_ratios))
     out = {k: np.full(shape, np.nan) for k in ("u_p", "v_s", "v_s_err", "delta_s", "eq2_error",
@@ -45,11 +88,12 @@ def chain_study(n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, ma
     profiles = {}
     for i, gamma in enumerate(dampings):
         for j, ratio in enumerate(up_ratios):
-            run, u_p, c = chain_run(n, delta0, ratio, gamma, dt_factor=dt_factor)
-            front = measure_front(run, window, margin)
-            v_s, delta_s = float(front.v_s), float(front.delta_s)
+            run, u_p, c = chain_run(n, delta0, ratio, gamma, dt_factor=dt_factor,
+                                    snapshot_fronts=SNAPSHOT_FRONTS)
+            v_s, v_s_err = arrival_front_speed(run, window)
+            delta_s = relaxed_overlap(run, v_s, margin)
             out["u_p"][i, j], out["v_s"][i, j], out["delta_s"][i, j] = u_p, v_s, delta_s
-            out["v_s_err"][i, j] = float(front.v_s_err)
+            out["v_s_err"][i, j] = v_s_err
             out["eq2_error"][i, j] = u_p * (1 - delta0) / (delta_s - delta0) / v_s - 1
             out["eq5_error"][i, j] = c * float(front_speed_ratio(delta_s / delta0)) / v_s - 1
             out["overshoot"][i, j] = velocity_overshoot(run, window, overshoot_margin)
@@ -58,6 +102,7 @@ def chain_study(n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, ma
                     f"Eq.2 error {out['eq2_error'][i, j]:+.2e}, Eq.5 error {out['eq5_error'][i, j]:+.2e}")
             if j == len(up_ratios) - 1:
                 last = run.isel(time=-1)
+                front = measure_front(run, window, margin)
                 profiles[gamma] = (run.x.values - float(front.front_position[-1]),
                                    last.overlap.values, last.velocity_x.values / u_p)
     scan = []
@@ -73,9 +118,10 @@ def chain_study(n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, ma
     gamma_theory = critical_damping(x * delta0, delta0, v_model, eps, MASS)
     dims = ("damping", "up_ratio")
     attrs = {
-        "u_p": ("piston speed", "v_g"), "v_s": ("front speed, fit over the steady window", "v_g"),
+        "u_p": ("piston speed", "v_g"),
+        "v_s": ("front speed: grains' initial x against their arrival times, steady window", "v_g"),
         "v_s_err": ("standard error of v_S", "v_g"),
-        "delta_s": ("overlap behind the front", "diameter"),
+        "delta_s": ("contact overlap behind the front, nearer half to the piston (snapshots)", "diameter"),
         "eq2_error": ("Eq. 2 (mass) prediction of v_S over the measured v_S, minus 1", "1"),
         "eq5_error": ("Eq. 5 (momentum) prediction of v_S over the measured v_S, minus 1", "1"),
         "overshoot": ("peak u/u_P - 1 behind the front", "1"),

@@ -5,11 +5,11 @@ import numpy as np
 import pytest
 
 from jamshock.chain import precompressed_chain
-from jamshock.contact import pair_prefactor
+from jamshock.chainstudy import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
 from jamshock.forces import compute_forces, contact_observables, force_buffer
 from jamshock.neighbors import VerletList
 from jamshock.piston import PistonParameters, SimulationError, run_piston, time_step, verlet_steps
-from jamshock.theory import chain_sound_speed, crossover_speed, front_speed_ratio
+from jamshock.theory import front_speed_ratio
 
 
 def _energy(packing, positions, velocities, nl):
@@ -68,30 +68,21 @@ def test_energy_budget_with_moving_piston(small_packing):
     assert float(last.velocity_x.where(behind).mean()) == pytest.approx(2e-3, rel=0.1)
 
 
-def _steady_chain_front(delta0, up_ratio, damping, n=400):
-    chain = precompressed_chain(n, delta0)
-    c = chain_sound_speed(delta0, pair_prefactor(0.5, 0.5, chain.form), np.pi / 4)
-    u_p = up_ratio * crossover_speed(c, delta0)
-    ds = run_piston(chain, PistonParameters(u_p=u_p, damping=damping, frames=400, snapshot_fronts=()))
-    t, front = ds.time.values, ds.front_position_online.values
-    steady = (front > 0.3 * chain.length) & (front < 0.75 * chain.length)
-    v_s = np.polyfit(t[steady], front[steady], 1)[0]
-    last = ds.isel(time=-1)
-    behind = (ds.x > float(last.piston_position) + 20) & (ds.x < float(last.front_position_online) - 30)
-    delta_s = float(last.overlap.where(behind).mean())
-    return u_p, c, v_s, delta_s
-
-
-@pytest.mark.parametrize("damping", [0.05, 0.2])
-@pytest.mark.parametrize("up_ratio", [0.5, 5.0])
+@pytest.mark.parametrize("damping", [0.02, 0.3])
+@pytest.mark.parametrize("up_ratio", [0.5, 2.0, 5.0])
 def test_chain_front_obeys_rankine_hugoniot(damping, up_ratio):
-    # Steady front in a chain with dashpots: mass (Eq. 2) and momentum (Eq. 5) across the front
-    # are exact; the fit over ~130 frames and the overlap average leave ~0.1 % noise: bound 0.5 %.
+    # Steady front in an 800-grain chain with dashpots (oscillatory at 0.02, monotonic at 0.3):
+    # mass (Eq. 2) and momentum (Eq. 5) across the front are exact.  v_S from ~360 grains'
+    # arrival times and delta_S from ~4 x 200 contacts leave a few 1e-4 (measured: at most
+    # 5e-4, for the widest front, gamma = 0.3 at u_P = 0.5 u*): bound 1e-3.
     delta0 = 1e-3
-    u_p, c, v_s, delta_s = _steady_chain_front(delta0, up_ratio, damping)
+    run, u_p, c = chain_run(800, delta0, up_ratio, damping, snapshot_fronts=SNAPSHOT_FRONTS)
+    v_s, v_s_err = arrival_front_speed(run)
+    delta_s = relaxed_overlap(run, v_s, margin=30.0)
+    assert v_s_err < 1e-4 * v_s
     assert delta_s > delta0
-    assert u_p * (1 - delta0) / (delta_s - delta0) == pytest.approx(v_s, rel=5e-3)  # Eq. 2
-    assert c * front_speed_ratio(delta_s / delta0) == pytest.approx(v_s, rel=5e-3)  # Eq. 5
+    assert u_p * (1 - delta0) / (delta_s - delta0) == pytest.approx(v_s, rel=1e-3)  # Eq. 2
+    assert c * front_speed_ratio(delta_s / delta0) == pytest.approx(v_s, rel=1e-3)  # Eq. 5
 
 
 def test_time_step_too_long_is_caught():
