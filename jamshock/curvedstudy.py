@@ -11,6 +11,8 @@ v_S), reduced by lateral spreading.
 import numpy as np
 import xarray as xr
 
+from .io import cf_attrs
+
 from .modulation import decay, front_modulation
 from .piston import PistonParameters, run_piston
 
@@ -71,7 +73,6 @@ def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, snap
                         f"{roughness:.2f}), Gamma={summary['rate']:.3g} +- {summary['rate_err']:.2g}, "
                         f"flat after {values['flattening_distance']:.3g} diameters")
     dims = ("delta0", "amplitude", "mode")
-    attrs = lambda long_name, units: {"long_name": long_name, "units": units}  # noqa: E731
     described = {
         "modulation": ("front modulation a in phase with the piston, per slab", "diameter"),
         "modulation_err": ("standard error of a", "diameter"),
@@ -89,16 +90,16 @@ def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, snap
         "flattening_time": ("time for a to fall below twice the roughness (NaN: never)", "diameter / v_g"),
         "flattening_distance": ("v_S times the flattening time", "diameter"),
     }
-    data = {name: (dims + ("slab",), per_slab[name], attrs(*described[name])) for name in slab_vars}
-    data.update({name: (dims, scalars[name], attrs(*described[name])) for name in scalars})
+    data = {name: (dims + ("slab",), per_slab[name], cf_attrs(*described[name])) for name in slab_vars}
+    data.update({name: (dims, scalars[name], cf_attrs(*described[name])) for name in scalars})
     stable = scalars["final_modulation"] < STABLE_FRACTION * np.abs(scalars["initial_modulation"])
-    data["stable"] = (dims, stable.astype(np.int8), attrs(
+    data["stable"] = (dims, stable.astype(np.int8), cf_attrs(
         f"1 if the final modulation is below {STABLE_FRACTION} of the initial one", "1"))
     ds = xr.Dataset(data, coords={
-        "delta0": ("delta0", np.array(delta0s, dtype=float), attrs("target mean overlap", "diameter")),
-        "amplitude": ("amplitude", np.array(amplitudes, dtype=float), attrs("piston amplitude A", "diameter")),
-        "mode": ("mode", np.array(modes, dtype=int), attrs("wavelengths across the box width", "1")),
-        "x": ("slab", slab_width * (np.arange(n_slabs) + 0.5), attrs("slab centre", "diameter")),
+        "delta0": ("delta0", np.array(delta0s, dtype=float), cf_attrs("target mean overlap", "diameter")),
+        "amplitude": ("amplitude", np.array(amplitudes, dtype=float), cf_attrs("piston amplitude A", "diameter")),
+        "mode": ("mode", np.array(modes, dtype=int), cf_attrs("wavelengths across the box width", "1")),
+        "x": ("slab", slab_width * (np.arange(n_slabs) + 0.5), cf_attrs("slab centre", "diameter")),
     })
     if snapshots is not None:
         ds = ds.merge(snapshots.rename(grain="figure_grain"), combine_attrs="no_conflicts")

@@ -68,6 +68,11 @@ def check_cf(ds):
         raise ValueError(f"variables without units/long_name: {missing}")
 
 
+def cf_attrs(long_name, units):
+    """The CF attributes every variable carries."""
+    return {"long_name": long_name, "units": units}
+
+
 def write_dataset(ds, path, parameters=None):
     """Write `ds` to netCDF at `path` atomically, with provenance added to its attributes."""
     path = Path(path)

@@ -19,6 +19,7 @@ import numpy as np
 import xarray as xr
 
 from .fronts import fit_speed
+from .io import cf_attrs
 
 MIN_GRAINS = 20
 
@@ -57,20 +58,19 @@ def front_modulation(initial_positions, arrival_time, width, length, wavelength,
     centre, t_slab, s, c, s_err, c_err, grains = (np.array(col) for col in zip(*rows))
     steady = (centre >= window[0] * length) & (centre <= window[1] * length)
     v_s = fit_speed(t_slab[steady], centre[steady])[0]
-    attrs = lambda long_name, units: {"long_name": long_name, "units": units}  # noqa: E731
     return xr.Dataset(
         {
-            "time": ("slab", t_slab, attrs("mean time the front reached the slab", "diameter / v_g")),
-            "modulation": ("slab", -v_s * s, attrs(
+            "time": ("slab", t_slab, cf_attrs("mean time the front reached the slab", "diameter / v_g")),
+            "modulation": ("slab", -v_s * s, cf_attrs(
                 "front modulation in phase with the piston, a (front x = ... + a sin(ky))", "diameter")),
-            "modulation_err": ("slab", v_s * s_err, attrs("standard error of a", "diameter")),
-            "modulation_quadrature": ("slab", -v_s * c, attrs(
+            "modulation_err": ("slab", v_s * s_err, cf_attrs("standard error of a", "diameter")),
+            "modulation_quadrature": ("slab", -v_s * c, cf_attrs(
                 "front modulation out of phase with the piston, b (noise)", "diameter")),
-            "modulation_quadrature_err": ("slab", v_s * c_err, attrs("standard error of b", "diameter")),
-            "slab_grains": ("slab", grains, attrs("grains reached in the slab", "1")),
-            "v_s": ((), v_s, attrs("front speed from the slabs' mean arrival times", "v_g")),
+            "modulation_quadrature_err": ("slab", v_s * c_err, cf_attrs("standard error of b", "diameter")),
+            "slab_grains": ("slab", grains, cf_attrs("grains reached in the slab", "1")),
+            "v_s": ((), v_s, cf_attrs("front speed from the slabs' mean arrival times", "v_g")),
         },
-        coords={"x": ("slab", centre, attrs("slab centre (initial grain positions)", "diameter"))},
+        coords={"x": ("slab", centre, cf_attrs("slab centre (initial grain positions)", "diameter"))},
     )
 
 
