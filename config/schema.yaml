@@ -215,7 +215,7 @@ properties:
       slab_width: {description: Width along x of the slabs of grains the front's shape is fitted in (diameters)., type: number, exclusiveMinimum: 0}
       frames: {description: Frames recorded per run (arrival times are interpolated between them)., type: integer, minimum: 10}
       snapshot_fronts:
-        description: Front positions (fractions of L) of the snapshots of Fig. 2c.
+        description: Mean front positions (fractions of L) of the isochrones (the front at those times) drawn in Fig. 2c.
         type: array
         minItems: 1
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}

@@ -21,11 +21,12 @@ from .piston import PistonParameters, run_piston
 STABLE_FRACTION = 0.25
 
 
-def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, snapshot_fronts,
+def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, isochrone_fronts,
                  window=(0.3, 0.75), log=None):
     """packings: list of (delta0, Packing, u_P*_est).  Returns one Dataset over (delta0,
-    amplitude, mode, slab), with full snapshots of the first delta0 at the largest amplitude
-    and the first mode (the figure's case)."""
+    amplitude, mode, slab), with the grains and their arrival times for the first delta0 at the
+    largest amplitude and the first mode (the figure's case): its isochrones, the fronts at the
+    times the mean front reaches isochrone_fronts x L, are the snapshots of Fig. 2c."""
     delta0s = [d for d, _, _ in packings]
     shape = (len(delta0s), len(amplitudes), len(modes))
     n_slabs = max(int(np.ceil(p.length / slab_width)) for _, p, _ in packings)
@@ -34,7 +35,7 @@ def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, snap
     scalars = {k: np.full(shape, np.nan) for k in (
         "u_p", "v_s", "wavelength", "initial_modulation", "final_modulation", "roughness",
         "decay_rate", "decay_rate_err", "flattening_time", "flattening_distance")}
-    snapshots = None
+    figure = None
     for i, (delta0, packing, u_p_star) in enumerate(packings):
         for j, amplitude in enumerate(amplitudes):
             for k, mode in enumerate(modes):
@@ -43,7 +44,7 @@ def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, snap
                 figure_case = i == 0 and j == len(amplitudes) - 1 and k == 0
                 run = run_piston(packing, PistonParameters(
                     u_p=u_p, amplitude=amplitude, wavelength=wavelength, frames=frames,
-                    snapshot_fronts=tuple(snapshot_fronts) if figure_case else ()), delta0=delta0)
+                    snapshot_fronts=()), delta0=delta0)
                 m = front_modulation(run.initial_position.values, run.arrival_time.values,
                                      packing.width, packing.length, wavelength, slab_width, window)
                 index = np.rint(m.x.values / slab_width - 0.5).astype(int)
@@ -62,11 +63,18 @@ def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, snap
                 for name, value in values.items():
                     scalars[name][i, j, k] = value
                 if figure_case:
-                    snapshots = run[["snapshot_position", "snapshot_pressure", "radius"]]
-                    snapshots.attrs = dict(figure_delta0=delta0, figure_amplitude=amplitude,
-                                           figure_wavelength=wavelength, figure_u_p=u_p,
-                                           figure_box_width=packing.width,
-                                           figure_box_length=packing.length)
+                    figure = xr.Dataset({
+                        "figure_position": (("figure_grain", "component"), run.initial_position.values,
+                                            cf_attrs("grain centre at t = 0 (the figure's case)", "diameter")),
+                        "figure_arrival_time": ("figure_grain", run.arrival_time.values, cf_attrs(
+                            "time the grain's x velocity first reached u_P / 2", "diameter / v_g")),
+                        "figure_radius": ("figure_grain", run.radius.values, cf_attrs("grain radius", "diameter")),
+                        "figure_isochrone_time": ("isochrone", np.interp(
+                            np.asarray(isochrone_fronts) * packing.length, m.x.values, m.time.values),
+                            cf_attrs("times the mean front reaches the isochrones' positions", "diameter / v_g")),
+                    }, attrs=dict(figure_delta0=delta0, figure_amplitude=amplitude,
+                                  figure_wavelength=wavelength, figure_u_p=u_p,
+                                  figure_box_width=packing.width, figure_box_length=packing.length))
                 if log:
                     log(f"curved delta0={delta0:.3g} A={amplitude:g} lambda={wavelength:.3g}: "
                         f"a from {a[0]:.2f} to {values['final_modulation']:.2f} (roughness "
@@ -101,8 +109,8 @@ def curved_study(packings, up_ratio, amplitudes, modes, slab_width, frames, snap
         "mode": ("mode", np.array(modes, dtype=int), cf_attrs("wavelengths across the box width", "1")),
         "x": ("slab", slab_width * (np.arange(n_slabs) + 0.5), cf_attrs("slab centre", "diameter")),
     })
-    if snapshots is not None:
-        ds = ds.merge(snapshots.rename(grain="figure_grain"), combine_attrs="no_conflicts")
-        ds.attrs.update(snapshots.attrs)
+    if figure is not None:
+        ds = ds.merge(figure, combine_attrs="no_conflicts")
+        ds.attrs.update(figure.attrs)
     ds.attrs.update(up_ratio=up_ratio, slab_width=slab_width, stable_fraction=STABLE_FRACTION)
     return ds

@@ -9,6 +9,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
+from scipy.interpolate import griddata  # noqa: E402
+from scipy.ndimage import gaussian_filter  # noqa: E402
 from scipy.optimize import curve_fit  # noqa: E402
 
 from .fronts import front_position  # noqa: E402
@@ -243,38 +245,48 @@ def effective_particle(chain, stem):
 
 
 def curved_fronts(curved, stem):
-    """Fig. 2c: snapshots of a front from a sinusoidal piston (grains coloured by pressure,
-    the piston face drawn), and the modulation a of every case against the front's position."""
-    times = curved.snapshot_time.values
+    """Fig. 2c: the front of a sinusoidal piston as it flattens, drawn as isochrones (the grains
+    reached by time t) over the grains coloured by the time they were reached, with the piston
+    face; and the modulation a of every case against the front's position."""
     width, length = curved.attrs["figure_box_width"], curved.attrs["figure_box_length"]
     amplitude, wavelength = curved.attrs["figure_amplitude"], curved.attrs["figure_wavelength"]
-    u_p = curved.attrs["figure_u_p"]
-    fig = plt.figure(figsize=(11, 2.2 * times.size), layout="constrained")
-    grid = fig.add_gridspec(times.size, 2, width_ratios=[1.2, 1])
-    pressure = curved.snapshot_pressure.values
+    position, arrival = curved.figure_position.values, curved.figure_arrival_time.values
+    fig, (ax, right) = plt.subplots(1, 2, figsize=(12, 5), width_ratios=[1.3, 1], layout="constrained")
+    d = 2 * curved.figure_radius.values
+    coll = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=position,
+                             offset_transform=ax.transData, cmap="viridis")
+    coll.set_array(arrival)
+    ax.add_collection(coll)
+    reached = np.isfinite(arrival)
+    times = curved.figure_isochrone_time.values
+    # isochrones of the arrival-time field on a one-diameter grid, smoothed over ~2 grains so
+    # that they show the front's shape rather than single grains
+    gx, gy = np.meshgrid(np.arange(0.0, length, 1.0), np.arange(0.0, width, 1.0))
+    field = griddata(position[reached], arrival[reached], (gx, gy), method="nearest")
+    lines = ax.contour(gx, gy, gaussian_filter(field, 2.0, mode=("wrap", "nearest")),
+                       levels=np.sort(times), colors="w", linewidths=1.5)
+    ax.clabel(lines, fmt=lambda t: f"t={t:.0f}", fontsize=7)
     y = np.linspace(0.0, width, 200)
-    d = 2 * curved.radius.values
-    for k, t in enumerate(times):
-        ax = fig.add_subplot(grid[k, 0])
-        _grains(ax, curved.snapshot_position.values[k], d, pressure[k], vmax=pressure.max())
-        ax.plot(u_p * t + amplitude * (np.sin(2 * np.pi * y / wavelength) - 1), y, color="tab:blue", lw=2)
-        ax.set_xlim(-2 * amplitude - 1, length + 1)
-        ax.set_ylim(0, width)
-        ax.set_aspect("equal")
-        ax.set_title(f"t = {t:.0f}", fontsize=9)
-        ax.set_ylabel("$y$")
-        ax.tick_params(labelsize=7)
+    ax.plot(amplitude * (np.sin(2 * np.pi * y / wavelength) - 1), y, color="tab:red", lw=2,
+            label="piston face at t = 0")
+    ax.set_xlim(-2 * amplitude - 1, length + 1)
+    ax.set_ylim(0, width)
+    ax.set_aspect("equal")
     ax.set_xlabel("$x$ (diameters)")
-    ax = fig.add_subplot(grid[:, 1])
+    ax.set_ylabel("$y$")
+    ax.set_title(f"$\\delta_0$ = {curved.attrs['figure_delta0']:.0e}, A = {amplitude:g}, "
+                 f"$\\lambda$ = {wavelength:.1f}: fronts at the times shown", fontsize=9)
+    ax.legend(loc="lower right", fontsize=7)
+    fig.colorbar(coll, ax=ax, label="time the grain is reached", shrink=0.6)
     cases = [(d0, a, m) for d0 in curved.delta0.values for a in curved.amplitude.values
              for m in curved["mode"].values]
     for (d0, a, m), colour in zip(cases, _colors(len(cases))):
         case = curved.sel(delta0=d0, amplitude=a, mode=m)
-        ax.errorbar(case.x.values, case.modulation.values, case.modulation_err.values, fmt=".-",
-                    ms=3, lw=0.8, color=colour,
-                    label=f"$\\delta_0$={d0:.0e}, A={a:g}, $\\lambda$={float(case.wavelength):.1f}")
-    ax.axhline(0.0, color="k", lw=0.5)
-    ax.set_xlabel("front position $x$ (diameters)")
-    ax.set_ylabel("front modulation $a$ (diameters)")
-    ax.legend(fontsize=6)
+        right.errorbar(case.x.values, case.modulation.values, case.modulation_err.values, fmt=".-",
+                       ms=3, lw=0.8, color=colour,
+                       label=f"$\\delta_0$={d0:.0e}, A={a:g}, $\\lambda$={float(case.wavelength):.1f}")
+    right.axhline(0.0, color="k", lw=0.5)
+    right.set_xlabel("front position $x$ (diameters)")
+    right.set_ylabel("front modulation $a$ (diameters)")
+    right.legend(fontsize=6)
     return save(fig, stem)

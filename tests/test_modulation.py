@@ -62,4 +62,5 @@ def test_curved_front_flattens():
     assert float(case.final_modulation) < 0.25 * float(case.initial_modulation)
     assert int(case.stable) == 1
     assert float(case.decay_rate) > 0
-    assert ds.snapshot_position.shape == (1, 800, 2)
+    assert ds.figure_position.shape == (800, 2) and np.isfinite(ds.figure_arrival_time).mean() > 0.8
+    assert np.all(np.diff(ds.figure_isochrone_time.values) > 0)
