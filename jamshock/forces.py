@@ -90,7 +90,9 @@ def compute_forces(
                 dx = xi - positions[j, 0]
                 dy = minimum_image(yi - positions[j, 1], width)
                 reach = ri + radii[j]
-                dist = math.sqrt(dx * dx + dy * dy)
+                # one division per pair: 1/r, from which r and the unit vector follow
+                inv_dist = 1.0 / math.sqrt(dx * dx + dy * dy)
+                dist = (dx * dx + dy * dy) * inv_dist
                 # Branch-free for grains out of contact (delta <= 0 gives f = 0): the contact
                 # test is a coin toss for Verlet neighbours and mispredicts cost more than sqrt.
                 delta = max(reach - dist, 0.0)
@@ -100,10 +102,10 @@ def compute_forces(
                         vn = (
                             (velocities[i, 0] - velocities[j, 0]) * dx
                             + (velocities[i, 1] - velocities[j, 1]) * dy
-                        ) / dist
+                        ) * inv_dist
                         f -= damping * vn
                         dissipation += damping * vn * vn
-                f /= dist
+                f *= inv_dist
                 fx += f * dx
                 fy += f * dy
                 acc[j, 0] -= f * dx
