@@ -38,6 +38,23 @@ def test_smoke_contract(smoke_run):
     assert "git_commit" in ds.attrs and "jamshock_version" in ds.attrs
 
 
+def test_extras_contract(smoke_run):
+    """The chain, lattice and curved-piston rules on the smoke config, checked by meaning."""
+    chain = xr.open_dataset(smoke_run / "results" / "chain.nc")
+    # a 200-grain chain: the widest front (gamma = 0.3, u_P = 0.5 u*) leaves 1.9e-3 (measured)
+    assert float(np.abs(chain.eq2_error).max()) < 5e-3 and float(np.abs(chain.eq5_error).max()) < 5e-3
+    assert chain.scan_damping.min() < chain.gamma_critical < chain.scan_damping.max()
+    ordered = xr.open_dataset(smoke_run / "results" / "ordered.nc")
+    assert float(ordered.lattice_overshoot) > 0.3 > float(ordered.disordered_overshoot)
+    curved = xr.open_dataset(smoke_run / "results" / "curved.nc")
+    assert curved.stable.dims == ("delta0", "amplitude", "mode")
+    assert np.all(curved.initial_modulation > 2.0)
+    assert np.all(curved.final_modulation < 0.25 * curved.initial_modulation)
+    assert np.all(curved.stable == 1)
+    for name in ("modulation", "decay_rate", "flattening_distance", "figure_arrival_time"):
+        assert {"units", "long_name"} <= set(curved[name].attrs), name
+
+
 def test_nothing_to_do_on_second_call(smoke_run):
     result = snakemake(smoke_run, "--configfile", "config/smoke.yaml", "-n")
     assert "Nothing to be done" in result.stdout + result.stderr
