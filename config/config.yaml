@@ -52,6 +52,6 @@ curved:
   modes: [1, 2]
   slab_width: 4.0
   frames: 300
-  snapshot_fronts: [0.05, 0.15, 0.35]
+  isochrone_fronts: [0.05, 0.15, 0.35]
 resources:
   threads: 1

@@ -190,7 +190,7 @@ properties:
     description: Sinusoidal pistons into disordered packings of a wide box (Fig. 2c), one packing per delta0.
     type: object
     additionalProperties: false
-    required: [n, aspect, delta0, seed, tolerance, up_ratio, amplitudes, modes, slab_width, frames, snapshot_fronts]
+    required: [n, aspect, delta0, seed, tolerance, up_ratio, amplitudes, modes, slab_width, frames, isochrone_fronts]
     properties:
       n: {description: Grains per packing., type: integer, minimum: 100}
       aspect: {description: Box aspect ratio L/W (a wide box holds several wavelengths)., type: number, exclusiveMinimum: 0}
@@ -214,7 +214,7 @@ properties:
         items: {type: integer, minimum: 1}
       slab_width: {description: Width along x of the slabs of grains the front's shape is fitted in (diameters)., type: number, exclusiveMinimum: 0}
       frames: {description: Frames recorded per run (arrival times are interpolated between them)., type: integer, minimum: 10}
-      snapshot_fronts:
+      isochrone_fronts:
         description: Mean front positions (fractions of L) of the isochrones (the front at those times) drawn in Fig. 2c.
         type: array
         minItems: 1

@@ -251,7 +251,7 @@ def curved_stage(params, inputs, output):
         measured = report.state.mean_overlap
         packings.append((delta0, packing, crossover_estimate(c_modulus, measured, packing.alpha)))
     ds = curved_study(packings, params["up_ratio"], params["amplitudes"], params["modes"],
-                      params["slab_width"], params["frames"], params["snapshot_fronts"],
+                      params["slab_width"], params["frames"], params["isochrone_fronts"],
                       log=log.info)
     log.info("curved: %d of %d fronts stable (final modulation < %.2f of the initial)",
              int(ds.stable.sum()), ds.stable.size, ds.attrs["stable_fraction"])
