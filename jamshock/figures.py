@@ -42,17 +42,21 @@ def _colors(n):
     return plt.cm.viridis(np.linspace(0.0, 0.85, n))
 
 
-def _grains(ax, positions, diameters, pressure, vmax=None):
-    """Disks at positions (N, 2) coloured by pressure on a log scale (no colour: no contact)."""
-    positive = pressure[pressure > 0]
-    norm = matplotlib.colors.LogNorm(vmin=max(np.percentile(positive, 5), 1e-12),
-                                     vmax=vmax or positive.max())
+def _disks(ax, positions, diameters, values, cmap, norm=None):
+    """Disks of these diameters at positions (N, 2), coloured by values (NaN: no colour)."""
     coll = EllipseCollection(diameters, diameters, np.zeros_like(diameters), units="xy",
-                             offsets=positions, offset_transform=ax.transData, cmap="inferno",
+                             offsets=positions, offset_transform=ax.transData, cmap=cmap,
                              norm=norm)
-    coll.set_array(np.where(pressure > 0, pressure, np.nan))
+    coll.set_array(values)
     ax.add_collection(coll)
     return coll
+
+
+def _grains(ax, positions, diameters, pressure):
+    """Disks coloured by pressure on a log scale (no colour: no contact)."""
+    positive = pressure[pressure > 0]
+    norm = matplotlib.colors.LogNorm(vmin=max(np.percentile(positive, 5), 1e-12), vmax=positive.max())
+    return _disks(ax, positions, diameters, np.where(pressure > 0, pressure, np.nan), "inferno", norm)
 
 
 def snapshot(run, stem):
@@ -252,11 +256,7 @@ def curved_fronts(curved, stem):
     amplitude, wavelength = curved.attrs["figure_amplitude"], curved.attrs["figure_wavelength"]
     position, arrival = curved.figure_position.values, curved.figure_arrival_time.values
     fig, (ax, right) = plt.subplots(1, 2, figsize=(12, 5), width_ratios=[1.3, 1], layout="constrained")
-    d = 2 * curved.figure_radius.values
-    coll = EllipseCollection(d, d, np.zeros_like(d), units="xy", offsets=position,
-                             offset_transform=ax.transData, cmap="viridis")
-    coll.set_array(arrival)
-    ax.add_collection(coll)
+    coll = _disks(ax, position, 2 * curved.figure_radius.values, arrival, "viridis")
     reached = np.isfinite(arrival)
     times = curved.figure_isochrone_time.values
     # isochrones of the arrival-time field on a one-diameter grid, smoothed over ~2 grains so

@@ -5,6 +5,9 @@ import numpy as np
 
 from .packing import MEAN_RADIUS, Packing
 
+#: distance between neighbouring crystal planes of grains of diameter 1
+PLANE_SPACING = np.sqrt(3.0) / 2.0
+
 
 def triangular_lattice(planes, rows, alpha=2.5, prefactor_form="paper"):
     """`planes` crystal planes along x, spaced sqrt(3)/2, each of `rows` grains spaced 1 along y
@@ -14,7 +17,7 @@ def triangular_lattice(planes, rows, alpha=2.5, prefactor_form="paper"):
         raise ValueError(f"planes={planes!r}, rows={rows!r} are not allowed; need planes >= 2 "
                          "and an even rows >= 4")
     r = MEAN_RADIUS
-    spacing = np.sqrt(3.0) / 2.0
+    spacing = PLANE_SPACING
     x = r + spacing * np.repeat(np.arange(planes), rows)
     y = (np.tile(np.arange(rows), planes) + 0.5 * (np.repeat(np.arange(planes), rows) % 2) + 0.25) % rows
     positions = np.column_stack([x, y])
@@ -23,7 +26,7 @@ def triangular_lattice(planes, rows, alpha=2.5, prefactor_form="paper"):
                    prefactor_form)
 
 
-def plane_velocities(initial_x, velocity_x, spacing=np.sqrt(3.0) / 2.0):
+def plane_velocities(initial_x, velocity_x, spacing=PLANE_SPACING):
     """Mean x velocity of each crystal plane: grains grouped by the plane their initial x
     position (N,) puts them in; velocity_x (N,) at some later time."""
     index = np.rint((initial_x - MEAN_RADIUS) / spacing).astype(int)

@@ -17,8 +17,8 @@ import numpy as np
 
 from .contact import mean_pair_prefactor
 from .packing import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
-from .piston import expected_front, expected_max_overlap, time_step
-from .theory import chain_sound_speed, crossover_factor, crossover_speed
+from .piston import PistonParameters, expected_front, expected_max_overlap, time_step
+from .theory import chain_sound_speed, crossover_estimate, crossover_speed
 
 #: jammed packing fraction of the bidisperse-like 2D packings, for the box length
 PHI_JAMMED = 0.84
@@ -51,8 +51,9 @@ def box_length(n, aspect):
     return float(box_size(n, PHI_JAMMED, aspect)[1])
 
 
-def piston_steps(length, delta0, u_p, radii, dt_factor=0.05, stop_fraction=0.8, alpha=2.5,
-                 form="paper", speed_ratio=1.0):
+def piston_steps(length, delta0, u_p, radii, dt_factor=PistonParameters.dt_factor,
+                 stop_fraction=PistonParameters.stop_fraction, alpha=2.5, form="paper",
+                 speed_ratio=1.0):
     """Expected MD steps of a piston run: the front's travel stop_fraction * length at
     speed_ratio times the chain's v_S (Eqs. 2, 5) over the time step the run will choose."""
     v_front = speed_ratio * expected_front(delta0, u_p, alpha, form)[0]
@@ -61,11 +62,12 @@ def piston_steps(length, delta0, u_p, radii, dt_factor=0.05, stop_fraction=0.8, 
     return int(math.ceil(stop_fraction * length / v_front / dt))
 
 
-def shock_steps(n, aspect, delta0, up_ratio, dt_factor, stop_fraction, alpha=2.5, form="paper"):
+def shock_steps(n, aspect, delta0, up_ratio, dt_factor=PistonParameters.dt_factor,
+                stop_fraction=PistonParameters.stop_fraction, alpha=2.5, form="paper"):
     """Expected MD steps of a run of the `shock` rule; u_P is up_ratio times u_P*_est, with
     c_M estimated as SOUND_SPEED_RATIO times the chain's sound speed."""
     c_m = SOUND_SPEED_RATIO * chain_sound_speed(delta0, mean_pair_prefactor(form), MEAN_GRAIN_MASS, alpha)
-    u_p = up_ratio * crossover_factor(alpha) * crossover_speed(c_m, delta0)
+    u_p = up_ratio * crossover_estimate(c_m, delta0, alpha)
     return piston_steps(box_length(n, aspect), delta0, u_p, EXTREME_RADII, dt_factor,
                         stop_fraction, alpha, form, SOUND_SPEED_RATIO)
 

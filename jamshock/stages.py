@@ -27,15 +27,9 @@ from .io import packing_dataset, packing_from_dataset, read_dataset, write_datas
 from .packing import make_packing, uniaxial_modulus
 from .piston import PistonParameters, run_piston
 from .profiles import measure_front
-from .theory import crossover_factor, crossover_speed
+from .theory import crossover_estimate
 
 log = logging.getLogger("jamshock")
-
-def crossover_estimate(c_modulus, delta0, alpha):
-    """u_P*_est = (alpha-1)^(1/(alpha-2)) c_M delta0 / (2R - delta0), 2.25 c_M delta0/(1 - delta0)
-    for Hertz: the piston speed scale every u_P ratio of the config refers to."""
-    return crossover_factor(alpha) * crossover_speed(c_modulus, delta0)
-
 
 def jammed_packing(params):
     """A packing at the target delta0 of `params` with its state, modulus M and c_M."""
@@ -184,8 +178,7 @@ def report_stage(params, inputs, output):
     from .report import render
 
     figure_dir = Path(figure_dir)
-    figs = {stem: figure_dir / f"{stem}.png"
-            for stem in ("fig1", "fig2a", "fig2b", "fig2c", "fig3a", "fig3b", "fig3c", "fig3d", "fig4a", "fig4b")}
+    figs = {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}
     widths = json.loads((figure_dir / "fig2a_widths.json").read_text())
     render(read_dataset(scaling_path), read_dataset(shocks_path), read_dataset(chain_path),
            read_dataset(ordered_path), read_dataset(curved_path), figs, widths, params["config"], output,
@@ -209,14 +202,14 @@ def chain_stage(params, inputs, output):
 def ordered_stage(params, inputs, output):
     """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
     packing_path = inputs[0]
-    from .lattice import plane_velocities, triangular_lattice
+    from .lattice import PLANE_SPACING, plane_velocities, triangular_lattice
     from .profiles import velocity_overshoot
 
     lattice = triangular_lattice(params["planes"], params["rows"])
     disordered = read_dataset(packing_path)
     u_p = params["u_p"]
     piston = dict(u_p=u_p, frames=params["frames"], snapshot_fronts=(0.6,))
-    run_lattice = run_piston(lattice, PistonParameters(bin_width=np.sqrt(3) / 2, **piston),
+    run_lattice = run_piston(lattice, PistonParameters(bin_width=PLANE_SPACING, **piston),
                              delta0=0.0, log=log.info)
     run_disordered = run_piston(packing_from_dataset(disordered), PistonParameters(**piston),
                                 delta0=float(disordered.mean_overlap), log=log.info)

@@ -54,6 +54,12 @@ def crossover_factor(alpha=2.5):
     return (alpha - 1.0) ** (1.0 / (alpha - 2.0)) if alpha > 2.0 else 1.0
 
 
+def crossover_estimate(c_modulus, delta0, alpha=2.5):
+    """u_P*_est = (alpha-1)^(1/(alpha-2)) c_M delta0 / (2R - delta0), 2.25 c_M delta0/(1 - delta0)
+    for Hertz: the piston speed scale every u_P ratio of the config refers to."""
+    return crossover_factor(alpha) * crossover_speed(c_modulus, delta0)
+
+
 def crossover_speed(c, delta0, diameter=1.0):
     """u* = c delta0 / (2R - delta0), the piston speed scale of Eqs. 2 and 5."""
     return c * delta0 / (diameter - delta0)

@@ -7,6 +7,8 @@ from pathlib import Path
 from snakemake.utils import validate
 
 from jamshock import sizing
+from jamshock.lattice import PLANE_SPACING
+from jamshock.packing import MEAN_RADIUS
 
 validate(config, schema="../config/schema.yaml")
 
@@ -143,7 +145,7 @@ def ordered_runtime(wildcards):
     o = config["ordered"]
     lattice_n = o["planes"] * o["rows"]
     lattice = sizing.piston_steps(
-        o["planes"] * 3**0.5 / 2, 0.0, o["u_p"], [0.5], **MODEL
+        o["planes"] * PLANE_SPACING, 0.0, o["u_p"], [MEAN_RADIUS], **MODEL
     )
     disordered = sizing.piston_steps(
         sizing.box_length(N, config["packing"]["aspect"]),
@@ -166,9 +168,7 @@ def curved_runtime(wildcards):
     seconds = 0.0
     for delta0 in c["delta0"]:
         seconds += 1.5 * sizing.packing_seconds(c["n"], delta0, THREADS)
-        steps = sizing.shock_steps(
-            c["n"], c["aspect"], delta0, c["up_ratio"], 0.05, 0.8, **MODEL
-        )
+        steps = sizing.shock_steps(c["n"], c["aspect"], delta0, c["up_ratio"], **MODEL)
         seconds += runs * sizing.md_seconds(steps, c["n"], THREADS)
     return sizing.minutes(seconds)
 
@@ -240,6 +240,7 @@ def report_params(wildcards):
     return to_json(
         dict(
             config=config,
+            figures=FIGURES,
             benchmarks="results/benchmarks",
             templates=str(Path(workflow.basedir) / "report" / "templates"),
         )

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from jamshock.effective import trajectory
-from jamshock.lattice import plane_velocities, triangular_lattice
+from jamshock.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
 from jamshock.packing import mechanical_state
 from jamshock.piston import PistonParameters, run_piston
 from jamshock.profiles import velocity_overshoot
@@ -56,7 +56,7 @@ def test_lattice_touches_without_overlap_and_oscillates():
     lattice = triangular_lattice(150, 6)
     state = mechanical_state(lattice)
     assert state.mean_overlap < 1e-12
-    run = run_piston(lattice, PistonParameters(u_p=2e-3, frames=60, bin_width=np.sqrt(3) / 2,
+    run = run_piston(lattice, PistonParameters(u_p=2e-3, frames=60, bin_width=PLANE_SPACING,
                                                snapshot_fronts=()), delta0=0.0)
     # coherent plane oscillations: the co-moving mean velocity behind the front rises well above
     # the piston's (measured ~0.6; bound 0.3)
