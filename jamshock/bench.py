@@ -33,7 +33,7 @@ def bench_md(n, threads, delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=
 
     numba.set_num_threads(threads)
     from .contact import mean_pair_prefactor
-    from .forces import compute_forces, force_buffer
+    from .forces import compute_forces
     from .packing import MEAN_GRAIN_MASS
     from .neighbors import VerletList
     from .piston import expected_max_overlap, time_step, verlet_steps
@@ -51,22 +51,22 @@ def bench_md(n, threads, delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=
         forces = np.zeros_like(positions)
         nl = VerletList(packing.radii, packing.width, -1.0, packing.length + 1.0)
         nl.build(positions)
-        buffer = force_buffer(packing.n)
-        compute_forces(positions, velocities, packing.radii, nl.neighbors, nl.counts,
+        compute_forces(positions, velocities, packing.radii, nl.pairs, nl.n_pairs,
                        packing.width, packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length,
-                       0.0, forces, buffer)
+                       0.0, forces, threads)
         start = time.perf_counter()
-        verlet_steps(positions, velocities, forces, 1.0 / packing.masses, nl.radii,
+        rebuilds = verlet_steps(positions, velocities, forces, 1.0 / packing.masses, nl.radii,
                      packing.width, packing.alpha, packing.form, nl.reference, nl.skin, nl.x_lo,
-                     nl.x_hi, nl.cell_size, nl.neighbors, nl.counts, buffer, 0.0, dt,
-                     steps if repeat else 10, u_p, 0.0, 1.0, packing.length, 0.0, 0.0, 0.0)
+                     nl.x_hi, nl.cell_size, nl.pairs, nl.n_pairs, threads, 0.0, dt,
+                     steps if repeat else 10, u_p, 0.0, 1.0, packing.length, 0.0, 0.0, 0.0)[-1]
         if repeat:
             timings.append(time.perf_counter() - start)
     median = float(np.median(timings))
     return {"benchmark": "md", "n": packing.n, "threads": threads, "steps": steps,
             "delta0": delta0, "u_p": u_p, "dt": dt,
             "ns_per_particle_step": 1e9 * median / (steps * packing.n),
-            "repeats_s": timings}
+            "repeats_s": timings, "verlet_rebuilds": rebuilds,
+            "pairs_per_grain": nl.n_pairs / packing.n}
 
 
 LAMMPS_INPUT = """\

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from .forces import compute_forces, force_buffer
+from .forces import compute_forces
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 
 CONVERGED = 0
@@ -107,32 +107,32 @@ def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_
 @nb.njit(cache=True)
 def fire_loop(
     positions, radii, width, length, alpha, form,
-    reference, skin, cell_size, neighbors, counts, buffer,
+    reference, skin, cell_size, pairs, count, threads,
     force_tolerance, max_iterations,
     dt_start, dt_max, dt_min, n_delay, f_inc, f_dec, alpha_start, f_alpha, max_step,
 ):
     """Minimise the energy in place until max_i |F_i| < force_tolerance.
 
-    buffer is the per-thread force buffer of `forces.force_buffer`.
-    Returns (status, iterations, max_force).  Status LIST_OVERFLOW asks the caller to enlarge
-    the neighbour table and call again (the positions are then a valid intermediate state).
+    pairs and count: the Verlet list (`neighbors.VerletList`), rebuilt here as grains move.
+    Returns (status, iterations, max_force, count).  Status LIST_OVERFLOW asks the caller to
+    enlarge the list and call again (the positions are then a valid intermediate state).
     """
     n = positions.shape[0]
-    parts = buffer.shape[0] + 1  # the threads: thread 0 has no slice (see force_buffer)
+    parts = threads
     velocities = np.zeros((n, 2))
     forces = np.zeros((n, 2))
     dt = dt_start
     mix = alpha_start
     downhill = 0
     compute_forces(
-        positions, None, radii, neighbors, counts, width, alpha, form,
-        0.0, 0.0, 0.0, length, 0.0, forces, buffer,
+        positions, None, radii, pairs, count, width, alpha, form,
+        0.0, 0.0, 0.0, length, 0.0, forces, threads,
     )
     fmax2 = 0.0
     for it in range(max_iterations):
         fmax2, power, v2, f2 = _reductions(forces, velocities, parts)
         if fmax2 < force_tolerance * force_tolerance:
-            return CONVERGED, it, math.sqrt(fmax2)
+            return CONVERGED, it, math.sqrt(fmax2), count
         retreat = power <= 0.0
         if not retreat:
             downhill += 1
@@ -149,15 +149,18 @@ def fire_loop(
         scale = mix * math.sqrt(kicked2 / f2) if f2 > 0.0 else 0.0
         moved = _step(positions, velocities, forces, reference, width, dt, 1.0 - mix, scale,
                       max_step, retreat, parts)
-        if moved > 0.5 * skin and rebuild_verlet_lists(
-            positions, reference, radii, width, skin, 0.0, length, cell_size, neighbors, counts
-        ):
-            return LIST_OVERFLOW, it + 1, math.sqrt(fmax2)
+        if moved > 0.5 * skin:
+            count = rebuild_verlet_lists(
+                positions, reference, radii, width, skin, 0.0, length, cell_size, pairs
+            )
+            if count < 0:
+                return LIST_OVERFLOW, it + 1, math.sqrt(fmax2), count
         compute_forces(
-            positions, None, radii, neighbors, counts, width, alpha, form,
-            0.0, 0.0, 0.0, length, 0.0, forces, buffer,
+            positions, None, radii, pairs, count, width, alpha, form,
+            0.0, 0.0, 0.0, length, 0.0, forces, threads,
         )
-    return NOT_CONVERGED, max_iterations, math.sqrt(_reductions(forces, velocities, parts)[0])
+    fmax = math.sqrt(_reductions(forces, velocities, parts)[0])
+    return NOT_CONVERGED, max_iterations, fmax, count
 
 
 @dataclass
@@ -178,13 +181,12 @@ def minimise(positions, radii, width, length, alpha, form, force_tolerance, para
     """
     nl = neighbor_list or VerletList(radii, width, 0.0, length)
     nl.build(positions)
-    buffer = force_buffer(radii.size)
     start = time.perf_counter()
     done = 0
     while True:
-        status, iterations, fmax = fire_loop(
+        status, iterations, fmax, count = fire_loop(
             positions, nl.radii, width, length, alpha, form,
-            nl.reference, nl.skin, nl.cell_size, nl.neighbors, nl.counts, buffer,
+            nl.reference, nl.skin, nl.cell_size, nl.pairs, nl.n_pairs, nb.get_num_threads(),
             force_tolerance, max_iterations - done,
             params.dt_start, params.dt_max_factor * params.dt_start,
             params.dt_min_factor * params.dt_start, params.n_delay, params.f_inc,
@@ -192,8 +194,9 @@ def minimise(positions, radii, width, length, alpha, form, force_tolerance, para
         )
         done += iterations
         if status != LIST_OVERFLOW:
+            nl.n_pairs = count
             break
-        nl.build(positions)
+        nl.build(positions)  # enlarges the list
     return MinimisationResult(
         converged=status == CONVERGED,
         iterations=done,

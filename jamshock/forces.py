@@ -9,7 +9,8 @@ flat piston.
 Viscous damping (optional, coefficient gamma) acts along the normal between touching grains,
 F_i = -gamma ((v_i - v_j) . n) n; it is what makes the 1D chain's front steady.
 
-Arrays: positions, velocities, forces (N, 2); radii (N,); neighbours from `neighbors.VerletList`.
+Arrays: positions, velocities, forces (N, 2); radii (N,); pairs (2, capacity) and their count
+from `neighbors.VerletList`.
 """
 
 import math
@@ -42,110 +43,163 @@ def piston_face(y, piston_x, amplitude, wavenumber):
     )
 
 
-def force_buffer(n, threads=None):
-    """Accumulation buffers (threads - 1, N, 2) for `compute_forces`: thread 0 accumulates
-    straight into the force array, every other thread into its own slice."""
-    return np.zeros(((threads or nb.get_num_threads()) - 1, n, 2))
-
-
 @nb.njit(cache=True, inline="always")
 def _chunk(t, parts, n):
     return t * n // parts, (t + 1) * n // parts
 
 
-@nb.njit(cache=True, parallel=True, fastmath=True)
-def compute_forces(
-    positions, velocities, radii, neighbors, counts, width, alpha, form,
-    piston_x, amplitude, wavenumber, wall_x, damping, forces, buffer,
-):
-    """Total force on every grain, written into `forces` (N, 2).
+@nb.njit(inline="always")
+def _pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, damping,
+                 pair_force, hertz):
+    """Force on i of every listed pair (i, j) into pair_force (2, count); returns the dashpot
+    power.  One iteration per pair with no writes shared between pairs, so that the parallel
+    loop is also a SIMD loop; `hertz` (a constant where this is inlined) makes the exponent a
+    constant 3/2, so that no pow is left in the loop for alpha = 5/2."""
+    dissipation = 0.0
+    for p in nb.prange(count):
+        i = pairs[0, p]
+        j = pairs[1, p]
+        dx = positions[i, 0] - positions[j, 0]
+        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
+        # one division per pair: 1/r, from which r and the unit vector follow
+        inv_dist = 1.0 / math.sqrt(dx * dx + dy * dy)
+        # Branch-free for grains out of contact (delta <= 0 gives f = 0): the contact test is a
+        # coin toss for Verlet neighbours, and a branch would stop the loop being vectorised.
+        delta = max(radii[i] + radii[j] - (dx * dx + dy * dy) * inv_dist, 0.0)
+        f = pair_prefactor(radii[i], radii[j], form) * _power(delta, 1.5 if hertz else alpha - 1.0)
+        if velocities is not None:
+            if delta > 0.0:
+                vn = (
+                    (velocities[i, 0] - velocities[j, 0]) * dx
+                    + (velocities[i, 1] - velocities[j, 1]) * dy
+                ) * inv_dist
+                f -= damping * vn
+                dissipation += damping * vn * vn
+        f *= inv_dist
+        pair_force[0, p] = f * dx
+        pair_force[1, p] = f * dy
+    return dissipation
 
-    Each pair of the half Verlet list is evaluated once, by the thread that owns row i, and
-    accumulated into `forces` (thread 0) or that thread's slice of `buffer` (threads - 1, N, 2);
-    a second parallel pass sums the slices and adds the wall forces.
+
+@nb.njit(cache=True, inline="always")
+def _scatter(pairs, lo, hi, pair_force, acc):
+    """Add pairs lo..hi to acc (N, 2): +f on i, -f on j (Newton's third law).  Only the grains
+    from the first i to the last j are zeroed and written; returns that range."""
+    first = pairs[0, lo]
+    last = first
+    for p in range(lo, hi):
+        last = max(last, pairs[1, p])
+    acc[first : last + 1, :] = 0.0
+    for p in range(lo, hi):
+        i = pairs[0, p]
+        j = pairs[1, p]
+        acc[i, 0] += pair_force[0, p]
+        acc[i, 1] += pair_force[1, p]
+        acc[j, 0] -= pair_force[0, p]
+        acc[j, 1] -= pair_force[1, p]
+    return first, last + 1
+
+
+@nb.njit(cache=True, parallel=True, fastmath=True)
+def pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, damping, threads):
+    """Grain-grain force on every grain: returns (pair_total (N, 2), dissipation), the sum of
+    the listed pairs' forces on each grain and the power dissipated by the dashpots.
+
+    Parallel passes: the force of each of the `count` listed pairs (vectorised); each of
+    `threads` parts adds the forces of its share of the pairs to both grains in its own buffer;
+    with more than one part, a pass over the grains sums the buffers.  Parts follow the pair
+    order, which follows the grain order, so each touches one band of grains and a thread
+    mostly reads back what it wrote itself.  `threads` is numba.get_num_threads() of the caller
+    (asking for it in here would keep Numba from caching the kernel).
 
     velocities=None compiles the undamped kernel: the dashpot code is then pruned away, which
     keeps the hot loop lean (passing damping=0 with an array works too, but runs slower).
+    """
+    n = positions.shape[0]
+    pair_force = np.empty((2, count))
+    if alpha == 2.5:
+        dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, alpha,
+                                   form, damping, pair_force, True)
+    else:
+        dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, alpha,
+                                   form, damping, pair_force, False)
+    partial = np.empty((threads, n, 2))
+    touched = np.zeros((threads, 2), dtype=np.int64)  # part t wrote grains [touched[t, 0], touched[t, 1])
+    for t in nb.prange(threads):
+        lo, hi = _chunk(t, threads, count)
+        if lo < hi:
+            touched[t, 0], touched[t, 1] = _scatter(pairs, lo, hi, pair_force, partial[t])
+    total = partial[0]
+    if threads == 1:
+        total[: touched[0, 0]] = 0.0
+        total[touched[0, 1] :] = 0.0
+        return total, dissipation
+    for i in nb.prange(n):
+        fx = 0.0
+        fy = 0.0
+        for t in range(threads):
+            if touched[t, 0] <= i < touched[t, 1]:
+                fx += partial[t, i, 0]
+                fy += partial[t, i, 1]
+        total[i, 0] = fx
+        total[i, 1] = fy
+    return total, dissipation
+
+
+@nb.njit(cache=True, inline="always")
+def grain_force(i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber,
+                wall_x):
+    """Total force (fx, fy) on grain i: the pairs' (`pair_forces`) plus the walls'.  Also
+    returns the x force of the piston on it and its x force on the right wall (both >= 0)."""
+    fx = pair_total[i, 0]
+    fy = pair_total[i, 1]
+    ri = radii[i]
+    pushed = 0.0
+    resisted = 0.0
+    face, slope = piston_face(positions[i, 1], piston_x, amplitude, wavenumber)
+    delta = ri - (positions[i, 0] - face)
+    if delta > 0.0:
+        pushed = contact_force(wall_prefactor(ri, form), delta, alpha)
+        fx += pushed
+        fy -= pushed * slope
+    delta = ri - (wall_x - positions[i, 0])
+    if delta > 0.0:
+        resisted = contact_force(wall_prefactor(ri, form), delta, alpha)
+        fx -= resisted
+    return fx, fy, pushed, resisted
+
+
+@nb.njit(cache=True, parallel=True, fastmath=True)
+def compute_forces(
+    positions, velocities, radii, pairs, count, width, alpha, form,
+    piston_x, amplitude, wavenumber, wall_x, damping, forces, threads,
+):
+    """Total force on every grain, written into `forces` (N, 2): `pair_forces` (see there for
+    velocities and threads), then `grain_force` for each grain.
 
     Returns (piston_force, wall_force, dissipation): the x force the piston exerts on the grains
     (>= 0), the x force the grains exert on the right wall (>= 0), and the power dissipated by
     the dashpots (>= 0).
     """
-    n = positions.shape[0]
-    parts = buffer.shape[0] + 1
-    partial = np.zeros((parts, 3))
-    for t in nb.prange(parts):
-        acc = forces if t == 0 else buffer[t - 1]
-        acc[:, :] = 0.0
-        lo, hi = _chunk(t, parts, n)
-        dissipation = 0.0
-        for i in range(lo, hi):
-            xi = positions[i, 0]
-            yi = positions[i, 1]
-            ri = radii[i]
-            fx = 0.0
-            fy = 0.0
-            for k in range(counts[i]):
-                j = neighbors[i, k]
-                dx = xi - positions[j, 0]
-                dy = minimum_image(yi - positions[j, 1], width)
-                reach = ri + radii[j]
-                # one division per pair: 1/r, from which r and the unit vector follow
-                inv_dist = 1.0 / math.sqrt(dx * dx + dy * dy)
-                dist = (dx * dx + dy * dy) * inv_dist
-                # Branch-free for grains out of contact (delta <= 0 gives f = 0): the contact
-                # test is a coin toss for Verlet neighbours and mispredicts cost more than sqrt.
-                delta = max(reach - dist, 0.0)
-                f = pair_prefactor(ri, radii[j], form) * _power(delta, alpha - 1.0)
-                if velocities is not None:
-                    if delta > 0.0 and damping > 0.0:
-                        vn = (
-                            (velocities[i, 0] - velocities[j, 0]) * dx
-                            + (velocities[i, 1] - velocities[j, 1]) * dy
-                        ) * inv_dist
-                        f -= damping * vn
-                        dissipation += damping * vn * vn
-                f *= inv_dist
-                fx += f * dx
-                fy += f * dy
-                acc[j, 0] -= f * dx
-                acc[j, 1] -= f * dy
-            acc[i, 0] += fx
-            acc[i, 1] += fy
-        partial[t, 2] = dissipation
-    for t in nb.prange(parts):
-        lo, hi = _chunk(t, parts, n)
-        pushed = 0.0
-        resisted = 0.0
-        for i in range(lo, hi):
-            fx = forces[i, 0]
-            fy = forces[i, 1]
-            for s in range(parts - 1):
-                fx += buffer[s, i, 0]
-                fy += buffer[s, i, 1]
-            ri = radii[i]
-            face, slope = piston_face(positions[i, 1], piston_x, amplitude, wavenumber)
-            delta = ri - (positions[i, 0] - face)
-            if delta > 0.0:
-                f = contact_force(wall_prefactor(ri, form), delta, alpha)
-                fx += f
-                fy -= f * slope
-                pushed += f
-            delta = ri - (wall_x - positions[i, 0])
-            if delta > 0.0:
-                f = contact_force(wall_prefactor(ri, form), delta, alpha)
-                fx -= f
-                resisted += f
-            forces[i, 0] = fx
-            forces[i, 1] = fy
-        partial[t, 0] = pushed
-        partial[t, 1] = resisted
-    return partial[:, 0].sum(), partial[:, 1].sum(), partial[:, 2].sum()
+    pair_total, dissipation = pair_forces(
+        positions, velocities, radii, pairs, count, width, alpha, form, damping, threads
+    )
+    pushed = 0.0
+    resisted = 0.0
+    for i in nb.prange(positions.shape[0]):
+        fx, fy, on_piston, on_wall = grain_force(
+            i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x
+        )
+        forces[i, 0] = fx
+        forces[i, 1] = fy
+        pushed += on_piston
+        resisted += on_wall
+    return pushed, resisted, dissipation
 
 
 @nb.njit(cache=True)
 def contact_observables(
-    positions, radii, neighbors, counts, width, alpha, form,
+    positions, radii, pairs, count, width, alpha, form,
     piston_x, amplitude, wavenumber, wall_x,
 ):
     """Per-grain contact quantities.
@@ -165,29 +219,29 @@ def contact_observables(
     contacts = np.zeros(n, dtype=np.int64)
     wall_contacts = np.zeros(n, dtype=np.int64)
     overlap_sum = np.zeros(n)
+    for p in range(count):
+        i = pairs[0, p]
+        j = pairs[1, p]
+        dx = positions[i, 0] - positions[j, 0]
+        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
+        dist = math.sqrt(dx * dx + dy * dy)
+        delta = radii[i] + radii[j] - dist
+        if delta > 0.0:
+            eps = pair_prefactor(radii[i], radii[j], form)
+            f = contact_force(eps, delta, alpha) / dist
+            half_energy = 0.5 * contact_energy(eps, delta, alpha)
+            for side in range(2):
+                a = i if side == 0 else j
+                energy[a] += half_energy
+                virial[a, 0] += 0.5 * dx * dx * f
+                virial[a, 1] += 0.5 * dy * dy * f
+                virial[a, 2] += 0.5 * dx * dy * f
+                contacts[a] += 1
+                overlap_sum[a] += delta
     for i in range(n):
         xi = positions[i, 0]
-        yi = positions[i, 1]
         ri = radii[i]
-        for k in range(counts[i]):
-            j = neighbors[i, k]
-            dx = xi - positions[j, 0]
-            dy = minimum_image(yi - positions[j, 1], width)
-            dist = math.sqrt(dx * dx + dy * dy)
-            delta = ri + radii[j] - dist
-            if delta > 0.0:
-                eps = pair_prefactor(ri, radii[j], form)
-                f = contact_force(eps, delta, alpha) / dist
-                half_energy = 0.5 * contact_energy(eps, delta, alpha)
-                for side in range(2):
-                    a = i if side == 0 else j
-                    energy[a] += half_energy
-                    virial[a, 0] += 0.5 * dx * dx * f
-                    virial[a, 1] += 0.5 * dy * dy * f
-                    virial[a, 2] += 0.5 * dx * dy * f
-                    contacts[a] += 1
-                    overlap_sum[a] += delta
-        face, slope = piston_face(yi, piston_x, amplitude, wavenumber)
+        face, slope = piston_face(positions[i, 1], piston_x, amplitude, wavenumber)
         delta = ri - (xi - face)
         if delta > 0.0:
             eps = wall_prefactor(ri, form)
@@ -208,27 +262,23 @@ def contact_observables(
 
 
 @nb.njit(cache=True)
-def contact_pairs(positions, radii, neighbors, counts, width, alpha, form):
+def contact_pairs(positions, radii, pairs, count, width, alpha, form):
     """Touching grain pairs i < j: arrays (i, j, overlap delta_ij, normal force magnitude)."""
-    n = positions.shape[0]
-    total = 0
-    for i in range(n):
-        total += counts[i]
-    first = np.empty(total, dtype=np.int64)
-    second = np.empty(total, dtype=np.int64)
-    overlap = np.empty(total)
-    force = np.empty(total)
+    first = np.empty(count, dtype=np.int64)
+    second = np.empty(count, dtype=np.int64)
+    overlap = np.empty(count)
+    force = np.empty(count)
     m = 0
-    for i in range(n):
-        for k in range(counts[i]):
-            j = neighbors[i, k]
-            dx = positions[i, 0] - positions[j, 0]
-            dy = minimum_image(positions[i, 1] - positions[j, 1], width)
-            delta = radii[i] + radii[j] - math.sqrt(dx * dx + dy * dy)
-            if delta > 0.0:
-                first[m] = i
-                second[m] = j
-                overlap[m] = delta
-                force[m] = contact_force(pair_prefactor(radii[i], radii[j], form), delta, alpha)
-                m += 1
+    for p in range(count):
+        i = pairs[0, p]
+        j = pairs[1, p]
+        dx = positions[i, 0] - positions[j, 0]
+        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
+        delta = radii[i] + radii[j] - math.sqrt(dx * dx + dy * dy)
+        if delta > 0.0:
+            first[m] = i
+            second[m] = j
+            overlap[m] = delta
+            force[m] = contact_force(pair_prefactor(radii[i], radii[j], form), delta, alpha)
+            m += 1
     return first[:m], second[:m], overlap[:m], force[:m]

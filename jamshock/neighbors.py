@@ -5,8 +5,9 @@ slightly beyond is put in the edge cell), y is periodic with width W.  Two disks
 when their centre distance is below R_i + R_j + skin (polydisperse cut-off), so a list stays
 complete until some particle has moved more than skin / 2 since it was built.
 
-Lists are half lists: row i holds the neighbours j > i, so each pair is evaluated once; the force
-kernels give every thread its own accumulation buffer, which keeps them free of write races.
+The list is a flat half list of pairs (i, j), i < j, so each pair is evaluated once; the force
+kernels compute every pair's force in one vectorised pass and then give every thread its own
+accumulation buffer, which keeps them free of write races.
 Minimum-image distances in y are exact for W >= 2 (2 R_max + skin).
 """
 
@@ -68,49 +69,63 @@ def sort_into_cells(positions, x_lo, x_hi, width, n_x, n_y):
     return cell_start, members
 
 
-@nb.njit(cache=True, parallel=True)
-def fill_verlet_lists(positions, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts):
-    """Fill half Verlet lists (row i: neighbours j > i) from a cell list.
+@nb.njit(cache=True, inline="always")
+def _row_pairs(i, positions, radii, width, skin, x_lo, cell_w, cell_h, n_x, n_y,
+               cell_start, members, pairs, at, write):
+    """Scan the cells around grain i for neighbours j > i; write them to pairs[:, at:] if
+    `write`, and return how many there are."""
+    xi = positions[i, 0]
+    yi = positions[i, 1]
+    ix = min(max(int((xi - x_lo) / cell_w), 0), n_x - 1)
+    iy = min(max(int(yi / cell_h), 0), n_y - 1)
+    dy_range = 1 if n_y >= 3 else 0
+    k = 0
+    for ox in range(-1, 2):
+        jx = ix + ox
+        if jx < 0 or jx >= n_x:
+            continue
+        for oy in range(-dy_range, dy_range + 1):
+            c = jx * n_y + (iy + oy) % n_y
+            for m in range(cell_start[c], cell_start[c + 1]):
+                j = members[m]
+                if j <= i:
+                    continue
+                dx = xi - positions[j, 0]
+                dy = minimum_image(yi - positions[j, 1], width)
+                cut = radii[i] + radii[j] + skin
+                if dx * dx + dy * dy < cut * cut:
+                    if write:
+                        pairs[0, at + k] = i
+                        pairs[1, at + k] = j
+                    k += 1
+    return k
 
-    positions (N, 2), radii (N,); neighbors (N, max_neighbors) int32 and counts (N,) int32 are
-    written in place.  Returns True if some row overflowed (the caller must enlarge the table).
+
+@nb.njit(cache=True, parallel=True)
+def fill_pairs(positions, radii, width, skin, x_lo, x_hi, cell_size, pairs):
+    """Fill the half Verlet list `pairs` (2, capacity) from a cell list: column p holds a pair
+    i < j closer than R_i + R_j + skin, in order of i.
+
+    Two passes over the cells (count, then write at each row's offset) keep the parallel fill
+    free of races.  Returns the number of pairs; if it exceeds the capacity nothing is written
+    and the caller must enlarge the table.
     """
     n = positions.shape[0]
     n_x, n_y = cell_grid(x_lo, x_hi, width, cell_size)
     cell_start, members = sort_into_cells(positions, x_lo, x_hi, width, n_x, n_y)
     cell_w = (x_hi - x_lo) / n_x
     cell_h = width / n_y
-    capacity = neighbors.shape[1]
-    dy_range = 1 if n_y >= 3 else 0
-    overflow = 0
+    found = np.zeros(n + 1, dtype=np.int64)
     for i in nb.prange(n):
-        xi = positions[i, 0]
-        yi = positions[i, 1]
-        ix = min(max(int((xi - x_lo) / cell_w), 0), n_x - 1)
-        iy = min(max(int(yi / cell_h), 0), n_y - 1)
-        k = 0
-        for ox in range(-1, 2):
-            jx = ix + ox
-            if jx < 0 or jx >= n_x:
-                continue
-            for oy in range(-dy_range, dy_range + 1):
-                jy = (iy + oy) % n_y
-                c = jx * n_y + jy
-                for m in range(cell_start[c], cell_start[c + 1]):
-                    j = members[m]
-                    if j <= i:
-                        continue
-                    dx = xi - positions[j, 0]
-                    dy = minimum_image(yi - positions[j, 1], width)
-                    cut = radii[i] + radii[j] + skin
-                    if dx * dx + dy * dy < cut * cut:
-                        if k < capacity:
-                            neighbors[i, k] = j
-                        k += 1
-        counts[i] = min(k, capacity)
-        if k > capacity:
-            overflow += 1
-    return overflow > 0
+        found[i + 1] = _row_pairs(i, positions, radii, width, skin, x_lo, cell_w, cell_h,
+                                  n_x, n_y, cell_start, members, pairs, 0, False)
+    offset = np.cumsum(found)
+    if offset[n] > pairs.shape[1]:
+        return offset[n]
+    for i in nb.prange(n):
+        _row_pairs(i, positions, radii, width, skin, x_lo, cell_w, cell_h, n_x, n_y,
+                   cell_start, members, pairs, offset[i], True)
+    return offset[n]
 
 
 @nb.njit(cache=True, inline="always")
@@ -131,28 +146,29 @@ def max_displacement(positions, reference, width):
 
 
 @nb.njit(cache=True)
-def rebuild_verlet_lists(
-    positions, reference, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts
-):
-    """Rebuild the lists at `positions` inside a compiled loop and make them the reference.
+def rebuild_verlet_lists(positions, reference, radii, width, skin, x_lo, x_hi, cell_size, pairs):
+    """Rebuild the list at `positions` inside a compiled loop and make them the reference.
 
-    Returns True if a row overflowed: the caller must leave the loop and enlarge the table
-    (`VerletList.build`)."""
-    if fill_verlet_lists(positions, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts):
-        return True
+    Returns the number of pairs, or -1 if they overflow the table: the caller must then leave
+    the loop and enlarge it (`VerletList.build`)."""
+    count = fill_pairs(positions, radii, width, skin, x_lo, x_hi, cell_size, pairs)
+    if count > pairs.shape[1]:
+        return -1
     reference[:] = positions
-    return False
+    return count
 
 
 class VerletList:
-    """Verlet lists with a skin over a box with walls in x and periodic y.
+    """Verlet list with a skin over a box with walls in x and periodic y.
 
-    Properties after `build`: `neighbors` (N, capacity) int32 table, `counts` (N,) int32,
-    `reference` (N, 2) positions at the build.  `update` rebuilds only when some particle has
-    moved more than skin / 2 since the last build, and returns whether it did.
+    Properties after `build`: `pairs` (2, capacity) uint32 table whose first `n_pairs` columns
+    are the pairs (i, j), i < j; `reference` (N, 2) positions at the build.  `update` rebuilds
+    only when some particle has moved more than skin / 2 since the last build, and returns
+    whether it did.  Unsigned indices let Numba drop its negative-index check from the force
+    loops, which otherwise costs about half of their scattered writes.
     """
 
-    def __init__(self, radii, width, x_lo, x_hi, skin=0.2, capacity=16):
+    def __init__(self, radii, width, x_lo, x_hi, skin=0.2, capacity=None):
         self.radii = np.ascontiguousarray(radii, dtype=np.float64)
         self.width = float(width)
         self.x_lo = float(x_lo)
@@ -160,17 +176,19 @@ class VerletList:
         self.skin = float(skin)
         self.cell_size = 2.0 * float(self.radii.max()) + self.skin
         n = self.radii.size
-        self.neighbors = np.zeros((n, capacity), dtype=np.int32)
-        self.counts = np.zeros(n, dtype=np.int32)
+        self.pairs = np.zeros((2, capacity or 4 * n), dtype=np.uint32)
+        self.n_pairs = 0
         self.reference = np.zeros((n, 2))
         self.builds = 0
 
     def build(self, positions):
-        while fill_verlet_lists(
-            positions, self.radii, self.width, self.skin, self.x_lo, self.x_hi,
-            self.cell_size, self.neighbors, self.counts,
-        ):
-            self.neighbors = np.zeros((self.radii.size, 2 * self.neighbors.shape[1]), dtype=np.int32)
+        while True:
+            count = fill_pairs(positions, self.radii, self.width, self.skin, self.x_lo,
+                               self.x_hi, self.cell_size, self.pairs)
+            if count <= self.pairs.shape[1]:
+                break
+            self.pairs = np.zeros((2, count + count // 2), dtype=np.uint32)
+        self.n_pairs = int(count)
         self.reference[:] = positions
         self.builds += 1
 
@@ -179,6 +197,13 @@ class VerletList:
             self.build(positions)
             return True
         return False
+
+    def ensure_room(self, positions, fraction=0.75):
+        """Enlarge the table (and rebuild) when the pairs fill more than `fraction` of it, so
+        that compiled loops which rebuild on their own do not overflow it."""
+        if self.n_pairs > fraction * self.pairs.shape[1]:
+            self.pairs = np.zeros((2, 2 * self.pairs.shape[1]), dtype=np.uint32)
+            self.build(positions)
 
 
 def brute_force_pairs(positions, radii, width, skin):
@@ -192,10 +217,6 @@ def brute_force_pairs(positions, radii, width, skin):
     return set(zip(i.tolist(), j.tolist()))
 
 
-def listed_pairs(neighbors, counts):
-    """The pairs i < j in a Verlet table, as a set of tuples."""
-    pairs = set()
-    for i in range(counts.size):
-        for j in neighbors[i, : counts[i]]:
-            pairs.add((min(i, int(j)), max(i, int(j))))
-    return pairs
+def listed_pairs(pairs, count):
+    """The first `count` pairs of a Verlet table, as a set of tuples (i, j), i < j."""
+    return {(min(int(i), int(j)), max(int(i), int(j))) for i, j in pairs[:, :count].T}

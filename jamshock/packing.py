@@ -13,6 +13,7 @@ mean contact force.
 import time
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 
 from .contact import (
@@ -24,7 +25,7 @@ from .contact import (
     wall_prefactor,
 )
 from .fire import FireParameters, minimise
-from .forces import compute_forces, contact_observables, contact_pairs, force_buffer
+from .forces import compute_forces, contact_observables, contact_pairs
 from .neighbors import VerletList
 
 MEAN_RADIUS = 0.5
@@ -169,12 +170,12 @@ class PackingState:
 def mechanical_state(packing, nl=None):
     """Measure a packing's PackingState."""
     nl = nl or packing.neighbor_list()
-    args = (packing.positions, packing.radii, nl.neighbors, nl.counts, packing.width,
+    args = (packing.positions, packing.radii, nl.pairs, nl.n_pairs, packing.width,
             packing.alpha, packing.form)
     forces = np.zeros_like(packing.positions)
     left, right, _ = compute_forces(
         packing.positions, None, *args[1:],
-        0.0, 0.0, 0.0, packing.length, 0.0, forces, force_buffer(packing.n),
+        0.0, 0.0, 0.0, packing.length, 0.0, forces, numba.get_num_threads(),
     )
     _, virial, _, wall_contacts, _ = contact_observables(
         *args, 0.0, 0.0, 0.0, packing.length

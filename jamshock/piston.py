@@ -20,7 +20,14 @@ import numpy as np
 import xarray as xr
 
 from .contact import check_alpha, contact_stiffness, mean_pair_prefactor, wall_prefactor
-from .forces import compute_forces, contact_observables, contact_pairs, force_buffer, piston_face
+from .forces import (
+    compute_forces,
+    contact_observables,
+    contact_pairs,
+    grain_force,
+    pair_forces,
+    piston_face,
+)
 from .fronts import front_position
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 from .packing import MEAN_GRAIN_MASS
@@ -112,78 +119,110 @@ def time_step(radii, overlap, dt_factor, alpha=2.5, form="paper"):
     return dt_factor * math.sqrt(np.pi * np.min(radii) ** 2 / k_max)
 
 
-@nb.njit(cache=True, parallel=True)
-def _kick(velocities, forces, inv_masses, h):
-    for i in nb.prange(velocities.shape[0]):
-        velocities[i, 0] += h * forces[i, 0] * inv_masses[i]
-        velocities[i, 1] += h * forces[i, 1] * inv_masses[i]
+@nb.njit(cache=True, inline="always")
+def _kick_drift_grain(i, positions, velocities, fx, fy, inv_masses, h, dt, width, reference):
+    """v_i += h F_i / m_i, then x_i += dt v_i (y wrapped); returns |x_i - reference_i|^2."""
+    velocities[i, 0] += h * fx * inv_masses[i]
+    velocities[i, 1] += h * fy * inv_masses[i]
+    positions[i, 0] += dt * velocities[i, 0]
+    y = positions[i, 1] + dt * velocities[i, 1]
+    if y >= width:
+        y -= width
+    elif y < 0.0:
+        y += width
+    positions[i, 1] = y
+    return squared_displacement(positions, reference, i, width)
 
 
-@nb.njit(cache=True, parallel=True)
-def _drift(positions, velocities, dt, width, reference, parts):
-    """x += dt v (y wrapped) in `parts` chunks; returns the largest displacement from
-    `reference`."""
-    n = positions.shape[0]
-    partial = np.zeros(parts)
-    for t in nb.prange(parts):
-        largest = 0.0
-        for i in range(t * n // parts, (t + 1) * n // parts):
-            positions[i, 0] += dt * velocities[i, 0]
-            y = positions[i, 1] + dt * velocities[i, 1]
-            if y >= width:
-                y -= width
-            elif y < 0.0:
-                y += width
-            positions[i, 1] = y
-            largest = max(largest, squared_displacement(positions, reference, i, width))
-        partial[t] = largest
-    return math.sqrt(partial.max())
+@nb.njit(cache=True, parallel=True, fastmath=True)
+def _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, reference):
+    """The opening half kick and drift of a step, for all grains; returns the largest
+    displacement from `reference`."""
+    largest = 0.0
+    for i in nb.prange(positions.shape[0]):
+        moved = _kick_drift_grain(i, positions, velocities, forces[i, 0], forces[i, 1],
+                                  inv_masses, h, dt, width, reference)
+        largest = max(largest, moved)
+    return math.sqrt(largest)
+
+
+@nb.njit(cache=True, parallel=True, fastmath=True)
+def _close_step(
+    positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
+    piston_x, amplitude, wavenumber, wall_x, h, dt, width, reference, go_on,
+):
+    """End a step and, if go_on, open the next one, in one pass over the grains: forces =
+    F(t + dt) from the pairs' forces (`forces.pair_forces`) and the walls, the closing half kick, and
+    then the next step's half kick and drift (velocity Verlet as leapfrog: one pass instead of
+    three).  Returns (piston_force, wall_force, largest displacement from `reference`)."""
+    pushed = 0.0
+    resisted = 0.0
+    largest = 0.0
+    for i in nb.prange(positions.shape[0]):
+        fx, fy, on_piston, on_wall = grain_force(
+            i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x
+        )
+        forces[i, 0] = fx
+        forces[i, 1] = fy
+        pushed += on_piston
+        resisted += on_wall
+        velocities[i, 0] += h * fx * inv_masses[i]
+        velocities[i, 1] += h * fy * inv_masses[i]
+        if go_on:
+            moved = _kick_drift_grain(i, positions, velocities, fx, fy, inv_masses, h, dt,
+                                      width, reference)
+            largest = max(largest, moved)
+    return pushed, resisted, math.sqrt(largest)
 
 
 @nb.njit(cache=True)
 def verlet_steps(
     positions, velocities, forces, inv_masses, radii, width, alpha, form,
-    reference, skin, x_lo, x_hi, cell_size, neighbors, counts, buffer,
+    reference, skin, x_lo, x_hi, cell_size, pairs, count, threads,
     t0, dt, steps, u_p, amplitude, wavenumber, wall_x, damping, piston_force, dissipation,
 ):
-    """Advance `steps` velocity-Verlet steps from time t0; forces must hold F(t0) on entry.
+    """Advance `steps` velocity-Verlet steps from time t0; forces must hold F(t0) on entry,
+    and hold F(t0 + steps dt) on return, with the velocities at that time.
 
-    The piston face sits at u_p t.  Returns (status, piston_force, dissipation, wall_force,
-    work, dissipated, rebuilds): status 0, or -1 if a Verlet row overflowed (the state is then
-    mid-step and the run cannot go on); piston_force, dissipation and wall_force at the last
-    step (the first two carry the trapezoid rule into the next call); the work done by the
-    piston and the energy dissipated over these steps (trapezoid rule).
+    The piston face sits at u_p t.  Returns (count, piston_force, dissipation, wall_force,
+    work, dissipated, rebuilds): the number of listed pairs after the last rebuild, or -1 if
+    they overflowed the table (the state is then mid-step and the run cannot go on);
+    piston_force, dissipation and wall_force at the last step (the first two carry the
+    trapezoid rule into the next call); the work done by the piston and the energy dissipated
+    over these steps (trapezoid rule).  `threads`: see `forces.pair_forces`.
     """
-    parts = buffer.shape[0] + 1  # the threads (see forces.force_buffer)
+    h = 0.5 * dt
     wall_force = 0.0
     work = 0.0
     dissipated = 0.0
     rebuilds = 0
+    moved = _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, reference)
     for s in range(steps):
-        _kick(velocities, forces, inv_masses, 0.5 * dt)
-        if _drift(positions, velocities, dt, width, reference, parts) > 0.5 * skin:
-            if rebuild_verlet_lists(
-                positions, reference, radii, width, skin, x_lo, x_hi, cell_size, neighbors, counts
-            ):
+        if moved > 0.5 * skin:
+            count = rebuild_verlet_lists(
+                positions, reference, radii, width, skin, x_lo, x_hi, cell_size, pairs
+            )
+            if count < 0:
                 return -1, piston_force, dissipation, wall_force, work, dissipated, rebuilds
             rebuilds += 1
-        piston_x = u_p * (t0 + (s + 1) * dt)
         if damping > 0.0:
-            new_force, wall_force, new_dissipation = compute_forces(
-                positions, velocities, radii, neighbors, counts, width, alpha, form,
-                piston_x, amplitude, wavenumber, wall_x, damping, forces, buffer,
+            pair_total, new_dissipation = pair_forces(
+                positions, velocities, radii, pairs, count, width, alpha, form, damping, threads
             )
         else:
-            new_force, wall_force, new_dissipation = compute_forces(
-                positions, None, radii, neighbors, counts, width, alpha, form,
-                piston_x, amplitude, wavenumber, wall_x, 0.0, forces, buffer,
+            pair_total, new_dissipation = pair_forces(
+                positions, None, radii, pairs, count, width, alpha, form, 0.0, threads
             )
-        _kick(velocities, forces, inv_masses, 0.5 * dt)
+        new_force, wall_force, moved = _close_step(
+            positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
+            u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, reference,
+            s + 1 < steps,
+        )
         work += 0.5 * (piston_force + new_force) * u_p * dt
         dissipated += 0.5 * (dissipation + new_dissipation) * dt
         piston_force = new_force
         dissipation = new_dissipation
-    return 0, piston_force, dissipation, wall_force, work, dissipated, rebuilds
+    return count, piston_force, dissipation, wall_force, work, dissipated, rebuilds
 
 
 FIELD_ATTRS = {
@@ -308,12 +347,11 @@ def run_piston(packing, params, delta0=None, log=None):
     wall_x = packing.length
     nl = VerletList(packing.radii, packing.width, -amplitude - 1.0, wall_x + 1.0, skin=params.skin)
     nl.build(positions)
-    buffer = force_buffer(n)
     forces = np.zeros_like(positions)
 
     def observables(t):
         return contact_observables(
-            positions, packing.radii, nl.neighbors, nl.counts, packing.width, packing.alpha,
+            positions, packing.radii, nl.pairs, nl.n_pairs, packing.width, packing.alpha,
             packing.form, params.u_p * t, amplitude, wavenumber, wall_x,
         )
 
@@ -332,8 +370,9 @@ def run_piston(packing, params, delta0=None, log=None):
     steps_per_frame = max(1, int(round(frame_interval / dt)))
     t_max = params.t_max or 4.0 * t_expected
     piston_force, _, dissipation = compute_forces(
-        positions, velocities, packing.radii, nl.neighbors, nl.counts, packing.width,
-        packing.alpha, packing.form, 0.0, amplitude, wavenumber, wall_x, params.damping, forces, buffer,
+        positions, velocities, packing.radii, nl.pairs, nl.n_pairs, packing.width,
+        packing.alpha, packing.form, 0.0, amplitude, wavenumber, wall_x, params.damping, forces,
+        nb.get_num_threads(),
     )
     K0 = 0.0
     U0 = float(obs0[0].sum())
@@ -353,32 +392,31 @@ def run_piston(packing, params, delta0=None, log=None):
     last_log = wall_start
     stop_reason = "t_max"
     while t < t_max:
-        status, piston_force, dissipation, wall_force, dw, dd, nb_ = verlet_steps(
+        count, piston_force, dissipation, wall_force, dw, dd, nb_ = verlet_steps(
             positions, velocities, forces, inv_masses, nl.radii, packing.width, packing.alpha,
-            packing.form, nl.reference, nl.skin, nl.x_lo, nl.x_hi, nl.cell_size, nl.neighbors,
-            nl.counts, buffer, t, dt, steps_per_frame, params.u_p, amplitude, wavenumber,
+            packing.form, nl.reference, nl.skin, nl.x_lo, nl.x_hi, nl.cell_size, nl.pairs,
+            nl.n_pairs, nb.get_num_threads(), t, dt, steps_per_frame, params.u_p, amplitude, wavenumber,
             wall_x, params.damping, piston_force, dissipation,
         )
-        if status < 0:
+        if count < 0:
             raise SimulationError(
-                f"a Verlet list row overflowed at step {step}: grains are packed far denser than "
+                f"the Verlet list overflowed at step {step}: grains are packed far denser than "
                 f"expected; lower u_p or the time step (dt={dt:.3g})"
             )
+        nl.n_pairs = count
         step += steps_per_frame
         t = step * dt
         work += dw
         dissipated += dd
         rebuilds += nb_
-        if nl.counts.max() > 0.75 * nl.neighbors.shape[1]:
-            nl.neighbors = np.zeros((n, 2 * nl.neighbors.shape[1]), dtype=np.int32)
-            nl.build(positions)
+        nl.ensure_room(positions)
         obs = observables(t)
         if not np.all(np.isfinite(positions)) or not np.all(np.isfinite(velocities)):
             raise SimulationError(
                 f"NaN or infinite positions at step {step} (t={t:.4g}); the integration blew "
                 f"up: lower dt_factor (now {params.dt_factor}) or set a smaller dt (now {dt:.3g})"
             )
-        pair_overlaps = contact_pairs(positions, packing.radii, nl.neighbors, nl.counts,
+        pair_overlaps = contact_pairs(positions, packing.radii, nl.pairs, nl.n_pairs,
                                       packing.width, packing.alpha, packing.form)[2]
         max_overlap = _max_overlap(positions, packing.radii, pair_overlaps.max(initial=0.0),
                                    (params.u_p * t, amplitude, wavenumber), wall_x)

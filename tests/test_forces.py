@@ -1,10 +1,11 @@
 """Forces against finite differences of the energy; Newton's third law; wall forces."""
 
+import numba
 import numpy as np
 import pytest
 
 from jamshock.contact import PAPER, TEXTBOOK
-from jamshock.forces import compute_forces, contact_observables, force_buffer
+from jamshock.forces import compute_forces, contact_observables
 from jamshock.neighbors import VerletList
 from tests.conftest import random_overlapping
 
@@ -21,15 +22,15 @@ def _system(seed, n=70):
 
 
 def _energy(positions, radii, nl, alpha, form, piston):
-    return contact_observables(positions, radii, nl.neighbors, nl.counts, WIDTH, alpha, form,
+    return contact_observables(positions, radii, nl.pairs, nl.n_pairs, WIDTH, alpha, form,
                                *piston, LENGTH)[0].sum()
 
 
-def _forces(positions, radii, nl, alpha, form, piston, threads=None):
+def _forces(positions, radii, nl, alpha, form, piston):
     forces = np.zeros_like(positions)
-    totals = compute_forces(positions, np.zeros_like(positions), radii, nl.neighbors, nl.counts,
+    totals = compute_forces(positions, np.zeros_like(positions), radii, nl.pairs, nl.n_pairs,
                             WIDTH, alpha, form, *piston, LENGTH, 0.0, forces,
-                            force_buffer(len(radii), threads))
+                            numba.get_num_threads())
     return forces, totals
 
 
@@ -62,11 +63,19 @@ def test_newtons_third_law_and_wall_totals():
     assert abs(forces[:, 1].sum()) < 1e-12 * np.abs(forces).sum()
 
 
+@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs two threads")
 def test_thread_buffers_give_the_same_forces():
     positions, radii, nl = _system(seed=13)
-    one, _ = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0), threads=1)
-    four, _ = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0), threads=4)
-    np.testing.assert_allclose(one, four, rtol=1e-12, atol=1e-15)
+    threads = numba.get_num_threads()
+    try:
+        numba.set_num_threads(1)
+        one, _ = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0))
+        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
+        many, _ = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0))
+    finally:
+        numba.set_num_threads(threads)
+    # only the order of the sums differs
+    np.testing.assert_allclose(one, many, rtol=1e-12, atol=1e-15)
 
 
 def test_damping_dissipates_relative_normal_motion():
@@ -76,8 +85,9 @@ def test_damping_dissipates_relative_normal_motion():
     nl.build(positions)
     velocities = np.array([[0.1, 0.3], [-0.1, 0.3]])  # approaching along x, common motion in y
     forces = np.zeros_like(positions)
-    _, _, power = compute_forces(positions, velocities, radii, nl.neighbors, nl.counts, WIDTH,
-                                 2.5, PAPER, -5.0, 0.0, 1.0, LENGTH, 0.7, forces, force_buffer(2))
+    _, _, power = compute_forces(positions, velocities, radii, nl.pairs, nl.n_pairs, WIDTH,
+                                 2.5, PAPER, -5.0, 0.0, 1.0, LENGTH, 0.7, forces,
+                                 numba.get_num_threads())
     elastic = 4 / 3 * 0.25 * 0.1**1.5
     assert forces[0, 0] == pytest.approx(-(elastic + 0.7 * 0.2))
     assert power == pytest.approx(0.7 * 0.2**2)

@@ -19,7 +19,7 @@ def test_lists_match_brute_force_across_periodic_boundary():
     positions[40:80, 1] = WIDTH - np.linspace(0.01, 0.3, 40)
     nl = VerletList(radii, WIDTH, 0.0, LENGTH, skin=SKIN)
     nl.build(positions)
-    found = listed_pairs(nl.neighbors, nl.counts)
+    found = listed_pairs(nl.pairs, nl.n_pairs)
     reference = brute_force_pairs(positions, radii, WIDTH, SKIN)
     assert found == reference
     assert any(abs(positions[i, 1] - positions[j, 1]) > WIDTH / 2 for i, j in found)
@@ -29,7 +29,7 @@ def test_narrow_box_single_cell_row():
     positions, radii = random_overlapping(60, 2.8, LENGTH, seed=3)
     nl = VerletList(radii, 2.8, 0.0, LENGTH, skin=SKIN)
     nl.build(positions)
-    assert listed_pairs(nl.neighbors, nl.counts) == brute_force_pairs(positions, radii, 2.8, SKIN)
+    assert listed_pairs(nl.pairs, nl.n_pairs) == brute_force_pairs(positions, radii, 2.8, SKIN)
 
 
 def test_displacements_under_and_over_half_skin():
@@ -44,16 +44,16 @@ def test_displacements_under_and_over_half_skin():
     moved = positions + 0.499 * SKIN * direction
     moved[:, 1] %= WIDTH
     assert not nl.update(moved)
-    assert _contacts(moved, radii) <= listed_pairs(nl.neighbors, nl.counts)
+    assert _contacts(moved, radii) <= listed_pairs(nl.pairs, nl.n_pairs)
     # Just over half the skin for one grain: rebuild, and the new lists are exact again.
     moved[0] = positions[0] + np.array([0.501 * SKIN, 0.0])
     assert nl.update(moved)
-    assert listed_pairs(nl.neighbors, nl.counts) == brute_force_pairs(moved, radii, WIDTH, SKIN)
+    assert listed_pairs(nl.pairs, nl.n_pairs) == brute_force_pairs(moved, radii, WIDTH, SKIN)
 
 
 def test_table_grows_when_full():
     positions, radii = random_overlapping(300, 4.0, 6.0, seed=9)  # very dense: many neighbours
     nl = VerletList(radii, 4.0, 0.0, 6.0, skin=SKIN, capacity=2)
     nl.build(positions)
-    assert nl.neighbors.shape[1] > 2
-    assert listed_pairs(nl.neighbors, nl.counts) == brute_force_pairs(positions, radii, 4.0, SKIN)
+    assert nl.pairs.shape[1] >= nl.n_pairs > 2
+    assert listed_pairs(nl.pairs, nl.n_pairs) == brute_force_pairs(positions, radii, 4.0, SKIN)

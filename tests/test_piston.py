@@ -1,19 +1,20 @@
 """Piston MD: NVE conservation, the energy budget, the 1D chain's Rankine-Hugoniot relations,
 and loud failures."""
 
+import numba
 import numpy as np
 import pytest
 
 from jamshock.chain import precompressed_chain
 from jamshock.chainstudy import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
-from jamshock.forces import compute_forces, contact_observables, force_buffer
+from jamshock.forces import compute_forces, contact_observables
 from jamshock.neighbors import VerletList
 from jamshock.piston import PistonParameters, SimulationError, run_piston, time_step, verlet_steps
 from jamshock.theory import front_speed_ratio
 
 
 def _energy(packing, positions, velocities, nl):
-    potential = contact_observables(positions, packing.radii, nl.neighbors, nl.counts,
+    potential = contact_observables(positions, packing.radii, nl.pairs, nl.n_pairs,
                                     packing.width, packing.alpha, packing.form, 0.0, 0.0, 1.0,
                                     packing.length)[0].sum()
     return potential + 0.5 * np.sum(packing.masses * (velocities**2).sum(axis=1))
@@ -28,21 +29,20 @@ def test_nve_energy_conservation(small_packing):
     nl = VerletList(packing.radii, packing.width, -1.0, packing.length + 1.0)
     nl.build(positions)
     forces = np.zeros_like(positions)
-    buffer = force_buffer(packing.n)
-    args = (positions, velocities, packing.radii, nl.neighbors, nl.counts, packing.width,
-            packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length, 0.0, forces, buffer)
+    args = (positions, velocities, packing.radii, nl.pairs, nl.n_pairs, packing.width,
+            packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length, 0.0, forces,
+            numba.get_num_threads())
     compute_forces(*args)
     e0 = _energy(packing, positions, velocities, nl)
     dt = time_step(packing.radii, 3 * report.state.mean_overlap, 0.05, packing.alpha, packing.form)
     energies = []
     for _ in range(20):
-        status, *_ = verlet_steps(
+        nl.n_pairs, *_ = verlet_steps(
             positions, velocities, forces, 1.0 / packing.masses, nl.radii, packing.width,
             packing.alpha, packing.form, nl.reference, nl.skin, nl.x_lo, nl.x_hi, nl.cell_size,
-            nl.neighbors, nl.counts, buffer, 0.0, dt, 250, 0.0, 0.0, 1.0, packing.length, 0.0,
-            0.0, 0.0,
+            nl.pairs, nl.n_pairs, numba.get_num_threads(), 0.0, dt, 250, 0.0, 0.0, 1.0, packing.length, 0.0, 0.0, 0.0,
         )
-        assert status == 0
+        assert nl.n_pairs > 0
         energies.append(_energy(packing, positions, velocities, nl))
     drift = np.abs(np.array(energies) - e0).max() / e0
     # Velocity Verlet's energy error is bounded and of order (omega dt)^2 / 8 ~ (0.05)^2 / 8 for
