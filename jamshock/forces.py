@@ -81,23 +81,49 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, alpha, form,
     return dissipation
 
 
+@nb.njit(cache=True)
+def _bands(pairs, count, n, parts):
+    """Split the pairs (sorted by i) into `parts` shares of about equal size that start at the
+    first pair of a row.  Returns (pair_start, band) (parts + 1,): share t holds the pairs
+    pair_start[t] <= p < pair_start[t + 1], whose first grains i lie in the band of grains
+    band[t] <= i < band[t + 1]."""
+    pair_start = np.empty(parts + 1, dtype=np.int64)
+    band = np.empty(parts + 1, dtype=np.int64)
+    pair_start[0] = 0
+    band[0] = 0
+    for t in range(1, parts):
+        p = max(t * count // parts, pair_start[t - 1])
+        while p > pair_start[t - 1] and pairs[0, p - 1] == pairs[0, p]:
+            p -= 1
+        pair_start[t] = p
+        band[t] = pairs[0, p] if p < count else n
+    pair_start[parts] = count
+    band[parts] = n
+    return pair_start, band
+
+
 @nb.njit(cache=True, inline="always")
-def _scatter(pairs, lo, hi, pair_force, acc):
-    """Add pairs lo..hi to acc (N, 2): +f on i, -f on j (Newton's third law).  Only the grains
-    from the first i to the last j are zeroed and written; returns that range."""
-    first = pairs[0, lo]
-    last = first
+def _scatter(pairs, lo, hi, pair_force, first, end, total, spill):
+    """Add the pairs lo..hi, whose first grains lie in [first, end), to the grains: +f on i and
+    -f on j (Newton's third law).  Grains of the band [first, end) are zeroed and summed in
+    `total`, grains j >= end in `spill`; returns one past the last grain written in `spill`."""
+    last = end
     for p in range(lo, hi):
-        last = max(last, pairs[1, p])
-    acc[first : last + 1, :] = 0.0
+        last = max(last, pairs[1, p] + 1)
+    total[first:end, :] = 0.0
+    spill[end:last, :] = 0.0
     for p in range(lo, hi):
         i = pairs[0, p]
         j = pairs[1, p]
-        acc[i, 0] += pair_force[0, p]
-        acc[i, 1] += pair_force[1, p]
-        acc[j, 0] -= pair_force[0, p]
-        acc[j, 1] -= pair_force[1, p]
-    return first, last + 1
+        total[i, 0] += pair_force[0, p]
+        total[i, 1] += pair_force[1, p]
+        if j < end:
+            total[j, 0] -= pair_force[0, p]
+            total[j, 1] -= pair_force[1, p]
+        else:
+            spill[j, 0] -= pair_force[0, p]
+            spill[j, 1] -= pair_force[1, p]
+    return last
 
 
 @nb.njit(cache=True, parallel=True, fastmath=True)
@@ -105,12 +131,12 @@ def pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, 
     """Grain-grain force on every grain: returns (pair_total (N, 2), dissipation), the sum of
     the listed pairs' forces on each grain and the power dissipated by the dashpots.
 
-    Parallel passes: the force of each of the `count` listed pairs (vectorised); each of
-    `threads` parts adds the forces of its share of the pairs to both grains in its own buffer;
-    with more than one part, a pass over the grains sums the buffers.  Parts follow the pair
-    order, which follows the grain order, so each touches one band of grains and a thread
-    mostly reads back what it wrote itself.  `threads` is numba.get_num_threads() of the caller
-    (asking for it in here would keep Numba from caching the kernel).
+    Two parallel passes: the force of each of the `count` listed pairs (vectorised); then each
+    of `threads` shares of the pairs adds its forces to both grains of each pair.  A share owns
+    the band of grains that are first grains of its pairs and writes them straight into
+    pair_total; the few second grains beyond its band go to a spill buffer, added up after.
+    `threads` is numba.get_num_threads() of the caller (asking for it in here would keep Numba
+    from caching the kernel).
 
     velocities=None compiles the undamped kernel: the dashpot code is then pruned away, which
     keeps the hot loop lean (passing damping=0 with an array works too, but runs slower).
@@ -123,27 +149,35 @@ def pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, 
     else:
         dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, alpha,
                                    form, damping, pair_force, False)
-    partial = np.empty((threads, n, 2))
-    touched = np.zeros((threads, 2), dtype=np.int64)  # part t wrote grains [touched[t, 0], touched[t, 1])
+    pair_start, band = _bands(pairs, count, n, threads)
+    pair_total = np.empty((n, 2))
+    spill = np.empty((threads, n, 2))  # share t uses grains band[t + 1] <= j < spilled[t]
+    spilled = np.empty(threads, dtype=np.int64)
     for t in nb.prange(threads):
-        lo, hi = _chunk(t, threads, count)
-        if lo < hi:
-            touched[t, 0], touched[t, 1] = _scatter(pairs, lo, hi, pair_force, partial[t])
-    total = partial[0]
-    if threads == 1:
-        total[: touched[0, 0]] = 0.0
-        total[touched[0, 1] :] = 0.0
-        return total, dissipation
-    for i in nb.prange(n):
-        fx = 0.0
-        fy = 0.0
-        for t in range(threads):
-            if touched[t, 0] <= i < touched[t, 1]:
-                fx += partial[t, i, 0]
-                fy += partial[t, i, 1]
-        total[i, 0] = fx
-        total[i, 1] = fy
-    return total, dissipation
+        spilled[t] = _scatter(pairs, pair_start[t], pair_start[t + 1], pair_force, band[t],
+                              band[t + 1], pair_total, spill[t])
+    for t in range(threads - 1):
+        for j in range(band[t + 1], spilled[t]):
+            pair_total[j, 0] += spill[t, j, 0]
+            pair_total[j, 1] += spill[t, j, 1]
+    return pair_total, dissipation
+
+
+@nb.njit(cache=True)
+def wall_forces(i, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x):
+    """Force (fx, fy) of both walls on grain i, the x force of the piston on it and its x
+    force on the right wall (both >= 0)."""
+    ri = radii[i]
+    pushed = 0.0
+    resisted = 0.0
+    face, slope = piston_face(positions[i, 1], piston_x, amplitude, wavenumber)
+    delta = ri - (positions[i, 0] - face)
+    if delta > 0.0:
+        pushed = contact_force(wall_prefactor(ri, form), delta, alpha)
+    delta = ri - (wall_x - positions[i, 0])
+    if delta > 0.0:
+        resisted = contact_force(wall_prefactor(ri, form), delta, alpha)
+    return pushed - resisted, -pushed * slope, pushed, resisted
 
 
 @nb.njit(cache=True, inline="always")
@@ -153,19 +187,16 @@ def grain_force(i, pair_total, positions, radii, alpha, form, piston_x, amplitud
     returns the x force of the piston on it and its x force on the right wall (both >= 0)."""
     fx = pair_total[i, 0]
     fy = pair_total[i, 1]
-    ri = radii[i]
     pushed = 0.0
     resisted = 0.0
-    face, slope = piston_face(positions[i, 1], piston_x, amplitude, wavenumber)
-    delta = ri - (positions[i, 0] - face)
-    if delta > 0.0:
-        pushed = contact_force(wall_prefactor(ri, form), delta, alpha)
-        fx += pushed
-        fy -= pushed * slope
-    delta = ri - (wall_x - positions[i, 0])
-    if delta > 0.0:
-        resisted = contact_force(wall_prefactor(ri, form), delta, alpha)
-        fx -= resisted
+    # The piston face never passes piston_x, so only grains this close can touch a wall: the
+    # test keeps the full wall code (a call, and pow for alpha != 5/2) out of the common path.
+    if positions[i, 0] - radii[i] < piston_x or positions[i, 0] + radii[i] > wall_x:
+        wall_x_force, wall_y_force, pushed, resisted = wall_forces(
+            i, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x
+        )
+        fx += wall_x_force
+        fy += wall_y_force
     return fx, fy, pushed, resisted
 
 
@@ -175,7 +206,7 @@ def compute_forces(
     piston_x, amplitude, wavenumber, wall_x, damping, forces, threads,
 ):
     """Total force on every grain, written into `forces` (N, 2): `pair_forces` (see there for
-    velocities and threads), then `grain_force` for each grain.
+    velocities and threads), then the walls' by `grain_force`.
 
     Returns (piston_force, wall_force, dissipation): the x force the piston exerts on the grains
     (>= 0), the x force the grains exert on the right wall (>= 0), and the power dissipated by
