@@ -43,11 +43,6 @@ def piston_face(y, piston_x, amplitude, wavenumber):
     )
 
 
-@nb.njit(cache=True, inline="always")
-def _chunk(t, parts, n):
-    return t * n // parts, (t + 1) * n // parts
-
-
 @nb.njit(inline="always")
 def _pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, damping,
                  pair_force, hertz):

@@ -5,9 +5,9 @@ slightly beyond is put in the edge cell), y is periodic with width W.  Two disks
 when their centre distance is below R_i + R_j + skin (polydisperse cut-off), so a list stays
 complete until some particle has moved more than skin / 2 since it was built.
 
-The list is a flat half list of pairs (i, j), i < j, so each pair is evaluated once; the force
-kernels compute every pair's force in one vectorised pass and then give every thread its own
-accumulation buffer, which keeps them free of write races.
+The list is a flat half list of pairs (i, j), i < j, in order of i, so each pair is evaluated
+once; the force kernels compute every pair's force in one vectorised pass and then let each
+thread add up a share of the pairs over its own band of grains (`forces.pair_forces`).
 Minimum-image distances in y are exact for W >= 2 (2 R_max + skin).
 """
 

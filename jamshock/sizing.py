@@ -35,7 +35,7 @@ STEP_SECONDS = 5.0e-5
 JOB_SECONDS = 300.0
 #: requested time over estimated time
 SAFETY = 3.0
-#: bytes per grain (positions, velocities, forces, neighbour table, per-thread buffers) and per
+#: bytes per grain (positions, velocities, forces, pair list, per-pair forces, spill buffers) and per
 #: recorded field value (fields over time x bins), and the interpreter's own footprint in MB
 GRAIN_BYTES = 2000
 FIELD_BYTES = 8 * 12

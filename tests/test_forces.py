@@ -26,11 +26,11 @@ def _energy(positions, radii, nl, alpha, form, piston):
                                *piston, LENGTH)[0].sum()
 
 
-def _forces(positions, radii, nl, alpha, form, piston):
+def _forces(positions, radii, nl, alpha, form, piston, shares=None):
     forces = np.zeros_like(positions)
     totals = compute_forces(positions, np.zeros_like(positions), radii, nl.pairs, nl.n_pairs,
                             WIDTH, alpha, form, *piston, LENGTH, 0.0, forces,
-                            numba.get_num_threads())
+                            shares or numba.get_num_threads())
     return forces, totals
 
 
@@ -63,19 +63,16 @@ def test_newtons_third_law_and_wall_totals():
     assert abs(forces[:, 1].sum()) < 1e-12 * np.abs(forces).sum()
 
 
-@pytest.mark.skipif(numba.config.NUMBA_NUM_THREADS < 2, reason="needs two threads")
-def test_thread_buffers_give_the_same_forces():
+@pytest.mark.parametrize("shares", [2, 3, 7, 500])
+def test_shares_of_the_pairs_give_the_same_forces(shares):
+    # The pairs are added up in `shares` bands of grains with spill-over to the next band; any
+    # number of shares (more than there are threads, or than there are pairs) gives the forces
+    # of one share up to the order of the sums.
     positions, radii, nl = _system(seed=13)
-    threads = numba.get_num_threads()
-    try:
-        numba.set_num_threads(1)
-        one, _ = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0))
-        numba.set_num_threads(numba.config.NUMBA_NUM_THREADS)
-        many, _ = _forces(positions, radii, nl, 2.5, PAPER, (0.0, 0.0, 1.0))
-    finally:
-        numba.set_num_threads(threads)
-    # only the order of the sums differs
+    one, totals_one = _forces(positions, radii, nl, 2.5, PAPER, (0.1, 0.0, 1.0), shares=1)
+    many, totals_many = _forces(positions, radii, nl, 2.5, PAPER, (0.1, 0.0, 1.0), shares=shares)
     np.testing.assert_allclose(one, many, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(totals_one, totals_many, rtol=1e-12)
 
 
 def test_damping_dissipates_relative_normal_motion():
