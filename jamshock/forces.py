@@ -177,9 +177,10 @@ def wall_forces(i, positions, radii, alpha, form, piston_x, amplitude, wavenumbe
 
 @nb.njit(cache=True, inline="always")
 def grain_force(i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber,
-                wall_x):
-    """Total force (fx, fy) on grain i: the pairs' (`pair_forces`) plus the walls'.  Also
-    returns the x force of the piston on it and its x force on the right wall (both >= 0)."""
+                wall_x, forces):
+    """Total force (fx, fy) on grain i, the pairs' (`pair_forces`) plus the walls', written to
+    forces[i] and returned with the x force of the piston on it and its x force on the right
+    wall (both >= 0)."""
     fx = pair_total[i, 0]
     fy = pair_total[i, 1]
     pushed = 0.0
@@ -192,6 +193,8 @@ def grain_force(i, pair_total, positions, radii, alpha, form, piston_x, amplitud
         )
         fx += wall_x_force
         fy += wall_y_force
+    forces[i, 0] = fx
+    forces[i, 1] = fy
     return fx, fy, pushed, resisted
 
 
@@ -213,11 +216,10 @@ def compute_forces(
     pushed = 0.0
     resisted = 0.0
     for i in nb.prange(positions.shape[0]):
-        fx, fy, on_piston, on_wall = grain_force(
-            i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x
+        _, _, on_piston, on_wall = grain_force(
+            i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x,
+            forces,
         )
-        forces[i, 0] = fx
-        forces[i, 1] = fy
         pushed += on_piston
         resisted += on_wall
     return pushed, resisted, dissipation

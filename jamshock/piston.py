@@ -152,18 +152,17 @@ def _close_step(
     piston_x, amplitude, wavenumber, wall_x, h, dt, width, reference, go_on,
 ):
     """End a step and, if go_on, open the next one, in one pass over the grains: forces =
-    F(t + dt) from the pairs' forces (`forces.pair_forces`) and the walls, the closing half kick, and
-    then the next step's half kick and drift (velocity Verlet as leapfrog: one pass instead of
+    F(t + dt) from the pairs' forces (`forces.pair_forces`) and the walls, the closing half
+    kick, and then the next step's half kick and drift (velocity Verlet as leapfrog: one pass instead of
     three).  Returns (piston_force, wall_force, largest displacement from `reference`)."""
     pushed = 0.0
     resisted = 0.0
     largest = 0.0
     for i in nb.prange(positions.shape[0]):
         fx, fy, on_piston, on_wall = grain_force(
-            i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x
+            i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x,
+            forces,
         )
-        forces[i, 0] = fx
-        forces[i, 1] = fy
         pushed += on_piston
         resisted += on_wall
         velocities[i, 0] += h * fx * inv_masses[i]
