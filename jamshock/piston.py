@@ -7,8 +7,9 @@ y is periodic.  Every `frame_interval` the run records profiles along x in bins 
 forces, and the energy budget  W_piston = (K - K0) + (U - U0) + D  (D: dashpot dissipation).
 
 It stops by itself when the front (the u_P / 2 crossing of u(x)) passes `stop_fraction` of the
-box length, or at `t_max`.  NaNs, an overlap beyond the smallest grain radius, or an energy
-budget error above `energy_tolerance` stop it with a `SimulationError` saying what to change.
+box length, or at `t_max`.  NaNs, an overlap beyond the radius of the smaller grain of its
+contact, or an energy budget error above `energy_tolerance` stop it with a `SimulationError`
+saying what to change.
 """
 
 import math
@@ -316,11 +317,23 @@ class _Recorder:
         return xr.Dataset(data, coords=coords)
 
 
-def _max_overlap(positions, radii, pair_max, piston, wall_x):
-    """Largest overlap: grain pairs (given) or either wall; piston = (x, amplitude, wavenumber)."""
+def _overlaps(positions, radii, contacts, piston, wall_x):
+    """Largest overlap of any contact, grain-grain (`contacts` = (i, j, overlap) of
+    `forces.contact_pairs`) or with either wall, and the largest overlap relative to the radius
+    of the smaller body in its contact (a wall counts as infinitely large): above 1 a grain's
+    centre has passed into the other body.  piston = (x, amplitude, wavenumber)."""
+    first, second, overlap = contacts
     face = piston_face.py_func(positions[:, 1], *piston)[0]
-    wall = max(np.max(radii - (positions[:, 0] - face)), np.max(radii - (wall_x - positions[:, 0])))
-    return max(pair_max, wall)
+    wall = np.maximum(radii - (positions[:, 0] - face), radii - (wall_x - positions[:, 0]))
+    largest = max(overlap.max(initial=0.0), wall.max())
+    relative = max((overlap / np.minimum(radii[first], radii[second])).max(initial=0.0),
+                   (wall / radii).max())
+    return largest, relative
+
+
+def _contacts(positions, packing, nl):
+    return contact_pairs(positions, packing.radii, nl.pairs, nl.n_pairs, packing.width,
+                         packing.alpha, packing.form)[:3]
 
 
 def run_piston(packing, params, delta0=None, log=None):
@@ -357,7 +370,8 @@ def run_piston(packing, params, delta0=None, log=None):
     obs0 = observables(0.0)
     if delta0 is None:
         delta0 = float(obs0[4].sum() / max(obs0[2].sum(), 1))
-    initial_max = _max_overlap(positions, packing.radii, 0.0, (0.0, amplitude, wavenumber), wall_x)
+    initial_max = _overlaps(positions, packing.radii, _contacts(positions, packing, nl),
+                            (0.0, amplitude, wavenumber), wall_x)[0]
     grains = (packing.alpha, packing.form)
     v_front, delta_s = expected_front(delta0, params.u_p, *grains)
     dt = params.dt or time_step(
@@ -415,15 +429,14 @@ def run_piston(packing, params, delta0=None, log=None):
                 f"NaN or infinite positions at step {step} (t={t:.4g}); the integration blew "
                 f"up: lower dt_factor (now {params.dt_factor}) or set a smaller dt (now {dt:.3g})"
             )
-        pair_overlaps = contact_pairs(positions, packing.radii, nl.pairs, nl.n_pairs,
-                                      packing.width, packing.alpha, packing.form)[2]
-        max_overlap = _max_overlap(positions, packing.radii, pair_overlaps.max(initial=0.0),
-                                   (params.u_p * t, amplitude, wavenumber), wall_x)
-        if max_overlap > packing.radii.min():
+        max_overlap, relative = _overlaps(positions, packing.radii, _contacts(positions, packing, nl),
+                                          (params.u_p * t, amplitude, wavenumber), wall_x)
+        if relative > 1.0:
             raise SimulationError(
-                f"an overlap of {max_overlap:.3g} exceeds the smallest grain radius "
-                f"{packing.radii.min():.3g} at step {step} (t={t:.4g}); the piston is too fast "
-                f"for the contact law or the time step too long: lower u_p, or dt (now {dt:.3g})"
+                f"an overlap reached {relative:.3g} times the radius of the smaller grain of its "
+                f"contact at step {step} (t={t:.4g}; largest overlap {max_overlap:.3g}): a grain's "
+                f"centre passed into its neighbour; the piston is too fast for the contact law or "
+                f"the time step too long: lower u_p, or dt (now {dt:.3g})"
             )
         K = float(0.5 * np.sum(masses * (velocities**2).sum(axis=1)))
         U = float(obs[0].sum())

@@ -9,7 +9,14 @@ from jamshock.chain import precompressed_chain
 from jamshock.chainstudy import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
 from jamshock.forces import compute_forces, contact_observables
 from jamshock.neighbors import VerletList
-from jamshock.piston import PistonParameters, SimulationError, run_piston, time_step, verlet_steps
+from jamshock.piston import (
+    PistonParameters,
+    SimulationError,
+    _overlaps,
+    run_piston,
+    time_step,
+    verlet_steps,
+)
 from jamshock.theory import front_speed_ratio
 
 
@@ -123,3 +130,16 @@ def test_curved_piston_runs_and_conserves_energy(small_packing):
     assert ds.attrs["stop_reason"] == "front reached stop_fraction"
     assert np.abs(ds.energy_error).max() < 1e-4
     assert float(ds.max_overlap.max()) < 0.1
+
+
+def test_overlap_is_judged_against_the_smaller_grain_of_its_contact():
+    # grains 1 and 2 (R = 0.6) overlap by 0.45: deep but geometrically sound (0.75 of a radius);
+    # grain 0 (R = 0.4) against the piston face by 0.45: its centre is past the face
+    radii = np.array([0.4, 0.6, 0.6])
+    positions = np.array([[-0.05, 1.0], [3.0, 1.0], [3.75, 1.0]])
+    contacts = (np.array([1]), np.array([2]), np.array([0.45]))
+    largest, relative = _overlaps(positions, radii, contacts, (0.0, 0.0, 1.0), 10.0)
+    assert largest == pytest.approx(0.45)
+    assert relative == pytest.approx(0.45 / 0.4)
+    positions[0, 0] = 1.0  # away from the piston: only the deep but sound pair contact is left
+    assert _overlaps(positions, radii, contacts, (0.0, 0.0, 1.0), 10.0)[1] == pytest.approx(0.75)
