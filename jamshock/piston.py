@@ -154,8 +154,9 @@ def _close_step(
 ):
     """End a step and, if go_on, open the next one, in one pass over the grains: forces =
     F(t + dt) from the pairs' forces (`forces.pair_forces`) and the walls, the closing half
-    kick, and then the next step's half kick and drift (velocity Verlet as leapfrog: one pass instead of
-    three).  Returns (piston_force, wall_force, largest displacement from `reference`)."""
+    kick, and then the next step's half kick and drift (velocity Verlet as leapfrog: one pass
+    instead of three).  Returns (piston_force, wall_force, largest displacement from
+    `reference`)."""
     pushed = 0.0
     resisted = 0.0
     largest = 0.0
