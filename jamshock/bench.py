@@ -3,7 +3,8 @@
 runs the same packing in LAMMPS (Debian's `lammps`) for comparison.  Each prints one JSON object.
 
 md: ns per particle-step of the piston integrator (median of repeats, compilation excluded),
-on a packing at delta0 (a 10 000-grain packing tiled along the periodic y for larger N).
+on a packing at delta0 (a 10 000-grain packing tiled along the periodic y for larger N);
+`--threads 1,2` times both counts in turns in one process and prints the speed-up.
 packing: wall time, FIRE iterations, final delta0 and residual of `make_packing`.
 """
 
@@ -27,13 +28,15 @@ def _packing_for_md(n, delta0, seed):
                                     base.length, base.alpha, base.prefactor_form))
 
 
-def bench_md(n, threads, delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=0):
+def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=0):
+    """ns per particle-step on each thread count in `threads`.  With several counts the repeats
+    take turns (1, 2, 1, 2, ...), so that every count sees the machine in the same state, and
+    `speedup` is the median over rounds of the first count's time over each count's."""
     import numba
     import numpy as np
 
-    numba.set_num_threads(threads)
     from .contact import mean_pair_prefactor
-    from .forces import compute_forces
+    from .forces import compute_forces, force_buffers
     from .packing import MEAN_GRAIN_MASS
     from .neighbors import VerletList
     from .piston import expected_max_overlap, time_step, verlet_steps
@@ -44,8 +47,10 @@ def bench_md(n, threads, delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=
     u_p = up_ratio * crossover_speed(chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS), delta0)
     grains = (packing.alpha, packing.form)
     dt = time_step(packing.radii, expected_max_overlap(delta0, u_p, 0.0, *grains), 0.05, *grains)
-    timings = []
-    for repeat in range(repeats + 1):  # the first run compiles
+    threads = [int(t) for t in np.atleast_1d(threads)]
+
+    def run(count, n_steps):
+        numba.set_num_threads(count)
         positions = packing.positions.copy()
         velocities = np.zeros_like(positions)
         forces = np.zeros_like(positions)
@@ -53,20 +58,33 @@ def bench_md(n, threads, delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=
         nl.build(positions)
         compute_forces(positions, velocities, packing.radii, nl.pairs, nl.n_pairs,
                        packing.width, packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length,
-                       0.0, forces, threads)
+                       0.0, forces, force_buffers(packing.n, nl.pairs.shape[1], count))
         start = time.perf_counter()
         rebuilds = verlet_steps(positions, velocities, forces, 1.0 / packing.masses, nl.radii,
                      packing.width, packing.alpha, packing.form, nl.reference, nl.skin, nl.x_lo,
-                     nl.x_hi, nl.cell_size, nl.pairs, nl.n_pairs, threads, 0.0, dt,
-                     steps if repeat else 10, u_p, 0.0, 1.0, packing.length, 0.0, 0.0, 0.0)[-1]
-        if repeat:
-            timings.append(time.perf_counter() - start)
-    median = float(np.median(timings))
-    return {"benchmark": "md", "n": packing.n, "threads": threads, "steps": steps,
-            "delta0": delta0, "u_p": u_p, "dt": dt,
-            "ns_per_particle_step": 1e9 * median / (steps * packing.n),
-            "repeats_s": timings, "verlet_rebuilds": rebuilds,
-            "pairs_per_grain": nl.n_pairs / packing.n}
+                     nl.x_hi, nl.cell_size, nl.pairs, nl.n_pairs, count, 0.0, dt, n_steps, u_p, 0.0,
+                     1.0, packing.length, 0.0, 0.0, 0.0)[-1]
+        return time.perf_counter() - start, rebuilds, nl.n_pairs / packing.n
+
+    previous = numba.get_num_threads()
+    run(max(threads), 10)  # compiles
+    timings = {count: [] for count in threads}
+    for _ in range(repeats):
+        for count in threads:
+            seconds, rebuilds, pairs_per_grain = run(count, steps)
+            timings[count].append(seconds)
+    numba.set_num_threads(previous)
+    ns = [1e9 * float(np.median(timings[count])) / (steps * packing.n) for count in threads]
+    result = {"benchmark": "md", "n": packing.n, "threads": threads, "steps": steps,
+              "delta0": delta0, "u_p": u_p, "dt": dt, "ns_per_particle_step": ns,
+              "repeats_s": [timings[count] for count in threads],
+              "verlet_rebuilds": rebuilds, "pairs_per_grain": pairs_per_grain}
+    if len(threads) == 1:
+        result.update(threads=threads[0], ns_per_particle_step=ns[0], repeats_s=timings[threads[0]])
+        return result
+    first = np.array(timings[threads[0]])
+    result["speedup"] = [float(np.median(first / np.array(timings[count]))) for count in threads]
+    return result
 
 
 LAMMPS_INPUT = """\
@@ -136,7 +154,8 @@ def main(argv=None):
     sub = parser.add_subparsers(dest="which", required=True)
     md = sub.add_parser("md", help="piston MD: ns per particle-step")
     md.add_argument("--n", type=int, default=10_000)
-    md.add_argument("--threads", type=int, default=1)
+    md.add_argument("--threads", default="1",
+                    help="thread count, or several (1,2) to time in turns and print the speed-up")
     md.add_argument("--delta0", type=float, default=1e-2)
     md.add_argument("--steps", type=int, default=2000)
     md.add_argument("--repeats", type=int, default=3)
@@ -150,8 +169,9 @@ def main(argv=None):
     pk.add_argument("--tolerance", type=float, default=1e-6)
     args = parser.parse_args(argv)
     if args.which == "md":
-        os.environ.setdefault("NUMBA_NUM_THREADS", str(args.threads))
-        result = bench_md(args.n, args.threads, args.delta0, steps=args.steps, repeats=args.repeats)
+        threads = [int(t) for t in args.threads.split(",")]
+        os.environ.setdefault("NUMBA_NUM_THREADS", str(max(threads)))
+        result = bench_md(args.n, threads, args.delta0, steps=args.steps, repeats=args.repeats)
     elif args.which == "lammps":
         result = bench_lammps(args.n, args.delta0, steps=args.steps)
     else:

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numba as nb
 import numpy as np
 
-from .forces import compute_forces
+from .forces import compute_forces, force_buffers
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 
 CONVERGED = 0
@@ -119,6 +119,7 @@ def fire_loop(
     """
     n = positions.shape[0]
     parts = threads
+    buffers = force_buffers(n, pairs.shape[1], threads)
     velocities = np.zeros((n, 2))
     forces = np.zeros((n, 2))
     dt = dt_start
@@ -126,7 +127,7 @@ def fire_loop(
     downhill = 0
     compute_forces(
         positions, None, radii, pairs, count, width, alpha, form,
-        0.0, 0.0, 0.0, length, 0.0, forces, threads,
+        0.0, 0.0, 0.0, length, 0.0, forces, buffers,
     )
     fmax2 = 0.0
     for it in range(max_iterations):
@@ -157,7 +158,7 @@ def fire_loop(
                 return LIST_OVERFLOW, it + 1, math.sqrt(fmax2), count
         compute_forces(
             positions, None, radii, pairs, count, width, alpha, form,
-            0.0, 0.0, 0.0, length, 0.0, forces, threads,
+            0.0, 0.0, 0.0, length, 0.0, forces, buffers,
         )
     fmax = math.sqrt(_reductions(forces, velocities, parts)[0])
     return NOT_CONVERGED, max_iterations, fmax, count

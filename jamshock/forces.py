@@ -121,23 +121,35 @@ def _scatter(pairs, lo, hi, pair_force, first, end, total, spill):
     return last
 
 
+@nb.njit(cache=True)
+def force_buffers(n, capacity, threads):
+    """Work arrays of `pair_forces` for n grains, a pair table of `capacity` columns and
+    `threads` shares (numba.get_num_threads() of the caller: asking for it inside a jitted
+    kernel would keep Numba from caching it): (pair_force (2, capacity), pair_total (n, 2),
+    spill (threads, n, 2)).  Loops allocate them once, not at every step: arrays this large
+    come fresh from the kernel each time, and at N = 100 000 their page faults took all of the
+    second thread's gain (47 ns per particle-step on 2 threads as on 1; 27 ns with the buffers
+    kept)."""
+    return np.empty((2, capacity)), np.empty((n, 2)), np.empty((threads, n, 2))
+
+
 @nb.njit(cache=True, parallel=True, fastmath=True)
-def pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, damping, threads):
+def pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, damping, buffers):
     """Grain-grain force on every grain: returns (pair_total (N, 2), dissipation), the sum of
-    the listed pairs' forces on each grain and the power dissipated by the dashpots.
+    the listed pairs' forces on each grain and the power dissipated by the dashpots;
+    pair_total is a view of `buffers` (`force_buffers`), valid until the next call.
 
     Two parallel passes: the force of each of the `count` listed pairs (vectorised); then each
-    of `threads` shares of the pairs adds its forces to both grains of each pair.  A share owns
-    the band of grains that are first grains of its pairs and writes them straight into
+    of the buffers' shares of the pairs adds its forces to both grains of each pair.  A share
+    owns the band of grains that are first grains of its pairs and writes them straight into
     pair_total; the few second grains beyond its band go to a spill buffer, added up after.
-    `threads` is numba.get_num_threads() of the caller (asking for it in here would keep Numba
-    from caching the kernel).
 
     velocities=None compiles the undamped kernel: the dashpot code is then pruned away, which
     keeps the hot loop lean (passing damping=0 with an array works too, but runs slower).
     """
     n = positions.shape[0]
-    pair_force = np.empty((2, count))
+    pair_force, pair_total, spill = buffers
+    threads = spill.shape[0]  # share t spills into spill[t, j], band[t + 1] <= j < spilled[t]
     if alpha == 2.5:
         dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, alpha,
                                    form, damping, pair_force, True)
@@ -145,8 +157,6 @@ def pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, 
         dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, alpha,
                                    form, damping, pair_force, False)
     pair_start, band = _bands(pairs, count, n, threads)
-    pair_total = np.empty((n, 2))
-    spill = np.empty((threads, n, 2))  # share t uses grains band[t + 1] <= j < spilled[t]
     spilled = np.empty(threads, dtype=np.int64)
     for t in nb.prange(threads):
         spilled[t] = _scatter(pairs, pair_start[t], pair_start[t + 1], pair_force, band[t],
@@ -201,17 +211,17 @@ def grain_force(i, pair_total, positions, radii, alpha, form, piston_x, amplitud
 @nb.njit(cache=True, parallel=True, fastmath=True)
 def compute_forces(
     positions, velocities, radii, pairs, count, width, alpha, form,
-    piston_x, amplitude, wavenumber, wall_x, damping, forces, threads,
+    piston_x, amplitude, wavenumber, wall_x, damping, forces, buffers,
 ):
     """Total force on every grain, written into `forces` (N, 2): `pair_forces` (see there for
-    velocities and threads), then the walls' by `grain_force`.
+    velocities and buffers), then the walls' by `grain_force`.
 
     Returns (piston_force, wall_force, dissipation): the x force the piston exerts on the grains
     (>= 0), the x force the grains exert on the right wall (>= 0), and the power dissipated by
     the dashpots (>= 0).
     """
     pair_total, dissipation = pair_forces(
-        positions, velocities, radii, pairs, count, width, alpha, form, damping, threads
+        positions, velocities, radii, pairs, count, width, alpha, form, damping, buffers
     )
     pushed = 0.0
     resisted = 0.0

@@ -25,7 +25,7 @@ from .contact import (
     wall_prefactor,
 )
 from .fire import FireParameters, minimise
-from .forces import compute_forces, contact_observables, contact_pairs
+from .forces import compute_forces, contact_observables, contact_pairs, force_buffers
 from .neighbors import VerletList
 
 MEAN_RADIUS = 0.5
@@ -175,7 +175,8 @@ def mechanical_state(packing, nl=None):
     forces = np.zeros_like(packing.positions)
     left, right, _ = compute_forces(
         packing.positions, None, *args[1:],
-        0.0, 0.0, 0.0, packing.length, 0.0, forces, numba.get_num_threads(),
+        0.0, 0.0, 0.0, packing.length, 0.0, forces,
+        force_buffers(packing.n, nl.pairs.shape[1], numba.get_num_threads()),
     )
     _, virial, _, wall_contacts, _ = contact_observables(
         *args, 0.0, 0.0, 0.0, packing.length

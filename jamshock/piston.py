@@ -25,6 +25,7 @@ from .forces import (
     compute_forces,
     contact_observables,
     contact_pairs,
+    force_buffers,
     grain_force,
     pair_forces,
     piston_face,
@@ -190,8 +191,9 @@ def verlet_steps(
     they overflowed the table (the state is then mid-step and the run cannot go on);
     piston_force, dissipation and wall_force at the last step (the first two carry the
     trapezoid rule into the next call); the work done by the piston and the energy dissipated
-    over these steps (trapezoid rule).  `threads`: see `forces.pair_forces`.
+    over these steps (trapezoid rule).  `threads`: see `forces.force_buffers`.
     """
+    buffers = force_buffers(positions.shape[0], pairs.shape[1], threads)
     h = 0.5 * dt
     wall_force = 0.0
     work = 0.0
@@ -208,11 +210,11 @@ def verlet_steps(
             rebuilds += 1
         if damping > 0.0:
             pair_total, new_dissipation = pair_forces(
-                positions, velocities, radii, pairs, count, width, alpha, form, damping, threads
+                positions, velocities, radii, pairs, count, width, alpha, form, damping, buffers
             )
         else:
             pair_total, new_dissipation = pair_forces(
-                positions, None, radii, pairs, count, width, alpha, form, 0.0, threads
+                positions, None, radii, pairs, count, width, alpha, form, 0.0, buffers
             )
         new_force, wall_force, moved = _close_step(
             positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
@@ -386,7 +388,7 @@ def run_piston(packing, params, delta0=None, log=None):
     piston_force, _, dissipation = compute_forces(
         positions, velocities, packing.radii, nl.pairs, nl.n_pairs, packing.width,
         packing.alpha, packing.form, 0.0, amplitude, wavenumber, wall_x, params.damping, forces,
-        nb.get_num_threads(),
+        force_buffers(packing.n, nl.pairs.shape[1], nb.get_num_threads()),
     )
     K0 = 0.0
     U0 = float(obs0[0].sum())

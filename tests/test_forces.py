@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from jamshock.contact import PAPER, TEXTBOOK
-from jamshock.forces import compute_forces, contact_observables
+from jamshock.forces import compute_forces, contact_observables, force_buffers
 from jamshock.neighbors import VerletList
 from tests.conftest import random_overlapping
 
@@ -30,7 +30,8 @@ def _forces(positions, radii, nl, alpha, form, piston, shares=None):
     forces = np.zeros_like(positions)
     totals = compute_forces(positions, np.zeros_like(positions), radii, nl.pairs, nl.n_pairs,
                             WIDTH, alpha, form, *piston, LENGTH, 0.0, forces,
-                            shares or numba.get_num_threads())
+                            force_buffers(len(radii), nl.pairs.shape[1],
+                                          shares or numba.get_num_threads()))
     return forces, totals
 
 
@@ -84,7 +85,7 @@ def test_damping_dissipates_relative_normal_motion():
     forces = np.zeros_like(positions)
     _, _, power = compute_forces(positions, velocities, radii, nl.pairs, nl.n_pairs, WIDTH,
                                  2.5, PAPER, -5.0, 0.0, 1.0, LENGTH, 0.7, forces,
-                                 numba.get_num_threads())
+                                 force_buffers(2, nl.pairs.shape[1], numba.get_num_threads()))
     elastic = 4 / 3 * 0.25 * 0.1**1.5
     assert forces[0, 0] == pytest.approx(-(elastic + 0.7 * 0.2))
     assert power == pytest.approx(0.7 * 0.2**2)

@@ -7,7 +7,7 @@ import pytest
 
 from jamshock.chain import precompressed_chain
 from jamshock.chainstudy import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
-from jamshock.forces import compute_forces, contact_observables
+from jamshock.forces import compute_forces, contact_observables, force_buffers
 from jamshock.neighbors import VerletList
 from jamshock.piston import (
     PistonParameters,
@@ -38,7 +38,7 @@ def test_nve_energy_conservation(small_packing):
     forces = np.zeros_like(positions)
     args = (positions, velocities, packing.radii, nl.pairs, nl.n_pairs, packing.width,
             packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length, 0.0, forces,
-            numba.get_num_threads())
+            force_buffers(packing.n, nl.pairs.shape[1], numba.get_num_threads()))
     compute_forces(*args)
     e0 = _energy(packing, positions, velocities, nl)
     dt = time_step(packing.radii, 3 * report.state.mean_overlap, 0.05, packing.alpha, packing.form)
