@@ -118,7 +118,6 @@ def fire_loop(
     enlarge the list and call again (the positions are then a valid intermediate state).
     """
     n = positions.shape[0]
-    parts = threads
     buffers = force_buffers(n, pairs.shape[1], threads)
     velocities = np.zeros((n, 2))
     forces = np.zeros((n, 2))
@@ -131,7 +130,7 @@ def fire_loop(
     )
     fmax2 = 0.0
     for it in range(max_iterations):
-        fmax2, power, v2, f2 = _reductions(forces, velocities, parts)
+        fmax2, power, v2, f2 = _reductions(forces, velocities, threads)
         if fmax2 < force_tolerance * force_tolerance:
             return CONVERGED, it, math.sqrt(fmax2), count
         retreat = power <= 0.0
@@ -149,7 +148,7 @@ def fire_loop(
         kicked2 = dt * dt * f2 if retreat else v2 + 2.0 * dt * power + dt * dt * f2
         scale = mix * math.sqrt(kicked2 / f2) if f2 > 0.0 else 0.0
         moved = _step(positions, velocities, forces, reference, width, dt, 1.0 - mix, scale,
-                      max_step, retreat, parts)
+                      max_step, retreat, threads)
         if moved > 0.5 * skin:
             count = rebuild_verlet_lists(
                 positions, reference, radii, width, skin, 0.0, length, cell_size, pairs
@@ -160,7 +159,7 @@ def fire_loop(
             positions, None, radii, pairs, count, width, alpha, form,
             0.0, 0.0, 0.0, length, 0.0, forces, buffers,
         )
-    fmax = math.sqrt(_reductions(forces, velocities, parts)[0])
+    fmax = math.sqrt(_reductions(forces, velocities, threads)[0])
     return NOT_CONVERGED, max_iterations, fmax, count
 
 
