@@ -3,7 +3,10 @@
 Every dataset is written with CF attributes (`units`, `long_name` on every variable), the
 reduced units spelled out, and provenance (parameters, package version, git commit, library
 versions).  Writes are atomic: a temporary file in the target's folder, then `os.replace`, so a
-crash never leaves a valid-looking half file under the final name.
+crash never leaves a valid-looking half file under the final name; the file gets the mode the
+user's umask gives any new file (`mkstemp` alone would leave it readable by its owner only).
+Reads of a file that is truncated or not netCDF raise `DamagedInputError`, naming the file and
+what to do.
 """
 
 import json
@@ -73,6 +76,18 @@ def cf_attrs(long_name, units):
     return {"long_name": long_name, "units": units}
 
 
+class DamagedInputError(OSError):
+    """An input file exists but cannot be read as netCDF (truncated, damaged or not netCDF)."""
+
+
+def new_file_mode():
+    """The permission bits that the process's umask gives a newly created file (0o666 & ~umask)."""
+    # os.umask can only be read by setting it; set it straight back.
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def write_dataset(ds, path, parameters=None):
     """Write `ds` to netCDF at `path` atomically, with provenance added to its attributes."""
     path = Path(path)
@@ -85,6 +100,7 @@ def write_dataset(ds, path, parameters=None):
     os.close(fd)
     try:
         ds.to_netcdf(tmp, engine="netcdf4")
+        os.chmod(tmp, new_file_mode())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
@@ -93,10 +109,23 @@ def write_dataset(ds, path, parameters=None):
 
 
 def read_dataset(path):
-    """Open a jamshock netCDF file fully into memory (the file is closed on return)."""
-    with xr.open_dataset(path, engine="netcdf4") as ds:
-        return ds.load()
+    """Open a jamshock netCDF file fully into memory (the file is closed on return).
 
+    A missing file raises FileNotFoundError; one that exists but cannot be read raises
+    DamagedInputError with the path, the library's message and the remedy.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"input {path} does not exist")
+    try:
+        with xr.open_dataset(path, engine="netcdf4") as ds:
+            return ds.load()
+    except (OSError, ValueError, RuntimeError, KeyError) as error:
+        raise DamagedInputError(
+            f"input {path} ({path.stat().st_size} bytes) cannot be read as netCDF: it looks "
+            f"truncated or damaged ({type(error).__name__}: {error}). Delete it and rerun the "
+            "workflow: Snakemake remakes a missing input from the rule that writes it."
+        ) from error
 
 
 def packing_dataset(packing, state=None, extra=None):

@@ -23,7 +23,7 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .io import packing_dataset, packing_from_dataset, read_dataset, write_dataset
+from .io import DamagedInputError, packing_dataset, packing_from_dataset, read_dataset, write_dataset
 from .packing import make_packing, uniaxial_modulus
 from .piston import PistonParameters, run_piston
 from .profiles import measure_front
@@ -276,7 +276,12 @@ def main(argv=None):
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(levelname)s %(message)s")
-    STAGES[args.stage](json.loads(args.params), args.input, args.output)
+    try:
+        STAGES[args.stage](json.loads(args.params), args.input, args.output)
+    except (DamagedInputError, FileNotFoundError) as error:
+        # An unreadable input is the user's to fix, not a bug: the message, without a traceback.
+        log.error("%s", error)
+        raise SystemExit(f"{args.stage}: {error}") from None
 
 
 if __name__ == "__main__":

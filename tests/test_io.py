@@ -1,12 +1,15 @@
-"""The netCDF writer: round trip, CF attributes, provenance, atomic writes."""
+"""The netCDF writer: round trip, CF attributes, provenance, atomic writes, file mode, damaged
+inputs."""
 
 import json
+import os
+import stat
 
 import numpy as np
 import pytest
 import xarray as xr
 
-from jamshock.io import packing_dataset, packing_from_dataset, read_dataset, write_dataset
+from jamshock.io import DamagedInputError, packing_dataset, packing_from_dataset, read_dataset, write_dataset
 
 
 def test_packing_round_trip_is_exact(small_packing, tmp_path):
@@ -43,3 +46,38 @@ def test_failed_write_leaves_no_file(tmp_path, monkeypatch):
     with pytest.raises(OSError):
         write_dataset(ds, tmp_path / "a.nc")
     assert not list(tmp_path.iterdir())
+
+
+def _small_dataset():
+    return xr.Dataset({"a": ("x", np.arange(3.0), {"long_name": "a", "units": "1"})})
+
+
+@pytest.mark.parametrize("umask", [0o022, 0o002, 0o077])
+def test_written_file_follows_the_umask(tmp_path, umask):
+    # A result on a shared project directory must be as readable as any new file of the user's.
+    old = os.umask(umask)
+    try:
+        path = write_dataset(_small_dataset(), tmp_path / "a.nc")
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE(path.stat().st_mode) == 0o666 & ~umask
+    # reading the umask left it as it was
+    assert os.umask(old) == old
+
+
+@pytest.mark.parametrize("damage", ["truncated", "not netCDF", "empty"])
+def test_damaged_input_names_the_file_and_the_remedy(tmp_path, damage):
+    path = write_dataset(_small_dataset(), tmp_path / "a.nc")
+    data = path.read_bytes()
+    path.write_bytes({"truncated": data[: len(data) // 2], "not netCDF": b"hello " * 100,
+                      "empty": b""}[damage])
+    with pytest.raises(DamagedInputError) as info:
+        read_dataset(path)
+    message = str(info.value)
+    assert str(path) in message and "truncated or damaged" in message
+    assert "Delete it and rerun" in message
+
+
+def test_missing_input_is_not_called_damaged(tmp_path):
+    with pytest.raises(FileNotFoundError, match="does not exist"):
+        read_dataset(tmp_path / "nowhere.nc")

@@ -206,3 +206,36 @@ def test_job_sizes_follow_the_config_and_match_the_runs(smoke_run):
     assert largest(paper, "shock", "mem_mb") > largest(smoke, "shock", "mem_mb")
     packing = {w: int(r["runtime"]) for (name, w), r in paper.items() if name == "packing"}
     assert packing["delta0=0.0001, seed=1"] > packing["delta0=0.005, seed=1"]
+
+
+def test_outputs_follow_the_umask(smoke_run):
+    # Collaborators on a shared project directory read the results: every netCDF output gets
+    # the mode a new file of the user's gets (the umask of this test process, inherited by the jobs).
+    import os
+    import stat
+
+    mask = os.umask(0o022)
+    os.umask(mask)
+    modes = {path.relative_to(smoke_run): stat.S_IMODE(path.stat().st_mode)
+             for path in (smoke_run / "results").rglob("*.nc")}
+    assert len(modes) > 12
+    assert set(modes.values()) == {0o666 & ~mask}, modes
+
+
+def test_truncated_packing_gives_a_clear_error(smoke_run, tmp_path):
+    import shutil
+
+    workdir = tmp_path / "w"
+    shutil.copytree(smoke_run, workdir, symlinks=True)
+    packing = workdir / "results/packings/delta0_0.004/seed_1.nc"
+    packing.write_bytes(packing.read_bytes()[:20000])
+    target = "results/shocks/delta0_0.004/seed_1/up_1.nc"
+    (workdir / target).unlink()
+    result = snakemake(workdir, target, "--allowed-rules", "shock", "--configfile", "config/smoke.yaml",
+                       check=False)
+    assert result.returncode != 0
+    log = (workdir / "logs/shock/delta0_0.004/seed_1/up_1.log").read_text()
+    assert f"input {packing.relative_to(workdir)}" in log and "truncated or damaged" in log
+    assert "Delete it and rerun" in log
+    assert "Traceback" not in log
+    assert not (workdir / target).exists()
