@@ -1,4 +1,5 @@
-# The default reproduction: 4 delta0 over 1.5 decades, 3 seeds, 9 u_P ratios over 4 decades.
+# The default reproduction: 4 delta0 over 1.5 decades, 8 seeds (enough for t intervals whose
+# coverage was measured, tests/test_scaling.py), 9 u_P ratios over 4 decades.
 model:
   alpha: 2.5
   prefactor_form: paper
@@ -6,7 +7,7 @@ packing:
   n: 2000
   aspect: 20.0
   delta0: [0.0001, 0.0003, 0.001, 0.003]
-  seeds: [1, 2, 3]
+  seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   tolerance: 1.0e-5
 shock:
   up_ratios: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0]
@@ -21,7 +22,7 @@ fronts:
 scaling:
   weak_max: 0.1
   strong_min: 10.0
-  bootstrap_samples: 1000
+  strain_max: 0.05
 figures:
   delta0: 0.001
   seed: 1

@@ -21,7 +21,7 @@ fronts:
 scaling:
   weak_max: 0.1
   strong_min: 10.0
-  bootstrap_samples: 2000
+  strain_max: 0.05
 figures:
   delta0: 0.001
   seed: 1

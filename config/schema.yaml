@@ -114,7 +114,7 @@ properties:
     description: Scaling analysis of the collected front speeds.
     type: object
     additionalProperties: false
-    required: [weak_max, strong_min, bootstrap_samples]
+    required: [weak_max, strong_min, strain_max]
     properties:
       weak_max:
         description: Runs with u_P ratio at most this form the weak branch that v_S(0) is extrapolated from.
@@ -124,10 +124,14 @@ properties:
         description: Runs with u_P ratio at least this are the strong shocks (1/5 law, energies).
         type: number
         exclusiveMinimum: 0
-      bootstrap_samples:
-        description: Bootstrap resamplings over seeds for the 95 % intervals.
-        type: integer
-        minimum: 10
+      strain_max:
+        description: >-
+          Largest strain u_P / v_S behind the front for Hertz's small-strain contact law; runs above it are kept in the
+          data and left out of every fit (0.05: a disk packing near jamming at phi = 0.84 strained by 0.07 would pass
+          the densest packing of disks, 0.907).
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.5
   figures:
     description: Which runs Figs. 1 and 2a show (values must appear in packing.delta0, packing.seeds, shock.up_ratios).
     type: object

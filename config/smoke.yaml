@@ -21,7 +21,7 @@ fronts:
 scaling:
   weak_max: 0.1
   strong_min: 10.0
-  bootstrap_samples: 200
+  strain_max: 0.05
 figures:
   delta0: 0.004
   seed: 1

@@ -117,32 +117,44 @@ def profiles(run, stem, count=6):
     return save(fig, stem), widths
 
 
+def _hertz_markers(ax, x, y, in_range, colour, label=None, ms=4):
+    """Filled markers for runs inside Hertz's range (the ones the fits use), open outside it."""
+    x, y, in_range = (np.ravel(a) for a in (x, y, in_range))
+    ax.plot(x[in_range], y[in_range], "o", ms=ms, color=colour, label=label)
+    ax.plot(x[~in_range], y[~in_range], "o", ms=ms, mfc="none", color=colour)
+
+
 def speed_vs_piston(shocks, scaling, stem):
-    """Fig. 3a: v_S against u_P for every delta0, v_S(0) and u_P* marked."""
+    """Fig. 3a: v_S against u_P for every delta0, v_S(0) and u_P* marked; open symbols: runs
+    outside Hertz's range in some seed."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for i, colour in enumerate(_colors(shocks.sizes["delta0"])):
         u = np.nanmean(shocks.u_p.values[i], axis=0)
         v, err = mean_and_error(shocks.v_s.values[i], axis=0)
-        ax.errorbar(u, v, yerr=err, fmt="o-", ms=4, color=colour,
-                    label=f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
+        ax.errorbar(u, v, yerr=err, fmt="-", color=colour, lw=1)
+        _hertz_markers(ax, u, v, scaling.in_hertz_range.values[i].all(axis=0), colour,
+                       f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
         ax.axhline(float(scaling.v_s0[i]), color=colour, ls=":", lw=0.8)
         ax.plot(float(scaling.u_p_star[i]), float(scaling.v_s0[i]), "v", color=colour, ms=9, mec="k")
-    ax.set_title("dotted: $v_S(0)$; triangles: $u_P^*$")
+    ax.set_title(f"dotted: $v_S(0)$; triangles: $u_P^*$; open: strain above {scaling.attrs['strain_max']:g}")
     _log_axes(ax, "$u_P$ ($v_g$)", "$v_S$ ($v_g$)")
     return save(fig, stem)
 
 
 def collapse(scaling, stem):
-    """Fig. 3b: v_S/v_S(0) against u_P/u_P*, the 1/5 law and the model (Eqs. 2 and 5)."""
+    """Fig. 3b: v_S/V0 against u_P/u_P*, the 1/5 law and the model (Eqs. 2 and 5); open symbols:
+    runs outside Hertz's range."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     for i, colour in enumerate(_colors(scaling.sizes["delta0"])):
-        ax.plot(scaling.data_u_p_ratio.values[i].ravel(), scaling.data_v_s_ratio.values[i].ravel(),
-                "o", ms=4, color=colour, alpha=0.8, label=f"$\\delta_0$ = {float(scaling.delta0[i]):.1e}")
+        _hertz_markers(ax, scaling.data_u_p_ratio.values[i], scaling.data_v_s_ratio.values[i],
+                       scaling.in_hertz_range.values[i].astype(bool), colour,
+                       f"$\\delta_0$ = {float(scaling.delta0[i]):.1e}")
     ax.plot(scaling.theory_u_p_ratio, scaling.theory_v_s_ratio, "k-", lw=1.5, label="model, Eqs. 2 + 5")
     grid = np.logspace(0, 3, 50)
     ax.plot(grid, grid**0.2, "k--", lw=1, label="$(u_P/u_P^*)^{1/5}$")
     ax.set_xlim(np.nanmin(scaling.data_u_p_ratio.values) / 2, np.nanmax(scaling.data_u_p_ratio.values) * 2)
     ax.set_ylim(np.nanmin(scaling.data_v_s_ratio.values) / 1.2, np.nanmax(scaling.data_v_s_ratio.values) * 1.2)
+    ax.set_title(f"open: strain $u_P/v_S$ above {scaling.attrs['strain_max']:g} (outside Hertz's range)")
     _log_axes(ax, "$u_P / u_P^*$", "$v_S / v_S(0)$")
     return save(fig, stem)
 
@@ -162,32 +174,82 @@ def pressure_scaling(scaling, stem):
         anchor_fit = np.exp(np.nanmean(np.log(y) - fit * np.log(d)))
         ax.plot(d, anchor_fit * d**fit, "--", color=colour, lw=1,
                 label=f"fit {fit:.3f} [{float(scaling[key + '_low']):.3f}, {float(scaling[key + '_high']):.3f}]")
-    if "c_modulus_mean" in scaling:
-        ax.plot(d, scaling.c_modulus_mean.values, "x", color="tab:red", ms=8, label="$c_M$ (modulus)")
+    ax.plot(d, scaling.c_modulus_mean.values, "x", color="tab:red", ms=8, label="$c_M$ (modulus)")
     _log_axes(ax, "$\\delta_0$ (diameters)", "speed ($v_g$)", legend_size=7)
     return save(fig, stem)
 
 
 def energies(shocks, scaling, stem):
-    """Fig. 3d: kinetic against potential energy per grain behind the front."""
+    """Fig. 3d: kinetic against potential energy per grain behind the front; filled: the runs of
+    the K-U fit (strong and inside Hertz's range)."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     strong_min = scaling.attrs["strong_min"]
+    fitted = (shocks.up_ratio.values >= strong_min) & scaling.in_hertz_range.values.astype(bool)
     for i, colour in enumerate(_colors(shocks.sizes["delta0"])):
-        pe = shocks.potential_energy.values[i].ravel()
-        ke = shocks.kinetic_energy.values[i].ravel()
-        strong = np.broadcast_to(shocks.up_ratio.values >= strong_min, shocks.u_p.values[i].shape).ravel()
-        ax.plot(pe[~strong], ke[~strong], "o", mfc="none", color=colour, ms=4)
-        ax.plot(pe[strong], ke[strong], "o", color=colour, ms=5, label=f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
+        _hertz_markers(ax, shocks.potential_energy.values[i], shocks.kinetic_energy.values[i], fitted[i], colour,
+                       f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
     pe_all = shocks.potential_energy.values
     good = pe_all[np.isfinite(pe_all) & (pe_all > 0)]
     if good.size:
         grid = np.logspace(np.log10(good.min()), np.log10(good.max()), 20)
-        ke_all = shocks.kinetic_energy.values
-        ratio = np.nanmedian((ke_all / pe_all)[:, :, shocks.up_ratio.values >= strong_min])
+        ratio = np.nanmedian((shocks.kinetic_energy.values / pe_all)[fitted])
         ax.plot(grid, ratio * grid, "k--", lw=1, label=f"K = {ratio:.2f} U")
-    ax.set_title(f"filled: strong runs ($u_P/u_{{P,est}}^* \\geq$ {strong_min:g}); slope {float(scaling.slope_energy):.3f}")
+    ax.set_title(f"filled: the K-U fit's runs ($u_P/u_{{P,est}}^* \\geq$ {strong_min:g}, strain "
+                 f"$\\leq$ {scaling.attrs['strain_max']:g}); slope {float(scaling.slope_energy):.3f}", fontsize=8)
     _log_axes(ax, "potential energy per grain behind the front ($E^*$ diameter$^2$)",
               "kinetic energy per grain")
+    return save(fig, stem)
+
+
+def local_exponents(scaling, stem):
+    """Corrections to scaling: (a) the local exponent of v_S(0) between neighbouring delta0 with
+    the free, asymptotic and paper values; (b) the strong slope per delta0 against the model's
+    slope over the same u_P/u_P* and the asymptotic 1/5; (c) Delta z against delta0."""
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    ax = axes[0]
+    mid = scaling.delta0_mid.values
+    local = scaling.local_exponent_v_s0.values
+    ax.errorbar(mid, local, yerr=[local - scaling.local_exponent_v_s0_low.values,
+                                  scaling.local_exponent_v_s0_high.values - local],
+                fmt="o", color="tab:red", label="local exponent of $v_S(0)$")
+    for name, style, text in (("exponent_v_s0", "--", "free fit"), ("exponent_v_s0_asymptotic", "-.", "asymptotic (corrections fit)")):
+        low, high = float(scaling[name + "_low"]), float(scaling[name + "_high"])
+        ax.axhline(float(scaling[name]), color="tab:gray", ls=style, lw=1,
+                   label=f"{text} {float(scaling[name]):.3f}")
+        if np.isfinite(low) and np.isfinite(high):
+            ax.axhspan(low, high, color="tab:gray", alpha=0.12)
+    ax.axhline(0.25, color="k", lw=1, label="paper 1/4")
+    ax.set_xscale("log")
+    # fixed limits: a smoke run may have no finite point to scale the axis on
+    ax.set_xlim(scaling.delta0.values.min() / 2, scaling.delta0.values.max() * 2)
+    ax.set_xlabel("$\\delta_0$ (diameters)")
+    ax.set_ylabel("exponent")
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    d = scaling.delta0.values
+    ax.plot(d, scaling.exponent_strong_per_delta0.values, "s", color="tab:blue", label="strong slope per $\\delta_0$")
+    ax.axhline(float(scaling.exponent_strong), color="tab:blue", ls="--", lw=1,
+               label=f"common slope {float(scaling.exponent_strong):.3f}")
+    ax.axhspan(float(scaling.exponent_strong_low), float(scaling.exponent_strong_high), color="tab:blue", alpha=0.12)
+    ax.axhline(float(scaling.model_slope_strong), color="k", ls="-.", lw=1,
+               label=f"model, same $u_P/u_P^*$: {float(scaling.model_slope_strong):.3f}")
+    ax.axhline(0.2, color="k", lw=1, label="asymptotic 1/5")
+    ax.set_xscale("log")
+    ax.set_xlim(d.min() / 2, d.max() * 2)
+    ax.set_xlabel("$\\delta_0$ (diameters)")
+    ax.set_ylabel("slope of log $v_S$ on log $u_P$")
+    ax.legend(fontsize=7)
+    ax = axes[2]
+    dz, err = scaling.delta_z.values, scaling.delta_z_err.values
+    ax.errorbar(d, dz, yerr=err, fmt="o", color="tab:green", label="$\\Delta z = Z - 4$")
+    ok = np.isfinite(dz) & (dz > 0)
+    if ok.any():
+        anchor = np.exp(np.mean(np.log(dz[ok]) - 0.5 * np.log(d[ok])))
+        ax.plot(d, anchor * d**0.5, "k-", lw=1, label="$\\delta_0^{1/2}$ (jamming)")
+    ax.set_title(f"exponent {float(scaling.exponent_delta_z):.3f} [{float(scaling.exponent_delta_z_low):.3f}, "
+                 f"{float(scaling.exponent_delta_z_high):.3f}]", fontsize=9)
+    _log_axes(ax, "$\\delta_0$ (diameters)", "$\\Delta z$", legend_size=7)
+    fig.tight_layout()
     return save(fig, stem)
 
 

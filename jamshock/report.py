@@ -11,28 +11,44 @@ import numpy as np
 import yaml
 
 from .io import provenance
-from .scaling import PAPER_EXPONENTS
 
-EXPONENT_ROWS = [
-    ("exponent_v_s0", "v_S(0) ~ δ0^a", "1/4"),
-    ("exponent_u_p_star", "u_P* ~ δ0^b", "5/4"),
-    ("exponent_strong", "v_S ~ u_P^s (strong runs, free slope)", "1/5"),
-    ("slope_energy", "K ~ U^k behind strong fronts", "1 (linear)"),
-]
-PAPER_KEYS = {"exponent_v_s0": "v_s0", "exponent_u_p_star": "u_p_star",
-              "exponent_strong": "strong", "slope_energy": "energy"}
+def _interval(scaling, name, digits=3):
+    return (f"{float(scaling[name]):.{digits}f} [{float(scaling[name + '_low']):.{digits}f}, "
+            f"{float(scaling[name + '_high']):.{digits}f}]")
+
+
+def _per_delta0(scaling, values, coordinate="delta0"):
+    return ", ".join(f"{float(d):.0e}: {float(v):.3f}" for d, v in zip(scaling[coordinate].values, values))
 
 
 def exponent_table(scaling):
-    rows = []
-    for name, law, paper_text in EXPONENT_ROWS:
-        value, low, high = (float(scaling[name]), float(scaling[name + "_low"]), float(scaling[name + "_high"]))
-        paper = PAPER_EXPONENTS[PAPER_KEYS[name]]
-        inside = low <= paper <= high
-        rows.append(dict(law=law, paper=paper_text, value=value, low=low, high=high,
-                         verdict="agrees (paper value inside the 95 % interval)" if inside else
-                         f"disagrees: paper value outside [{low:.3f}, {high:.3f}], off by {value - paper:+.3f}"))
-    return rows
+    """The headline table: per claim, the free fit, its local values, the corrected or
+    like-for-like value, and the verdict with its reason (all from results/scaling.nc)."""
+    rows = [
+        ("exponent_v_s0", "v_S(0) ~ δ0^a", "1/4",
+         "between neighbouring δ0 (at their geometric mean): " + _per_delta0(scaling, scaling.local_exponent_v_s0.values, "delta0_mid"),
+         "corrections fit, a of A δ0^a (1 + b δ0^1/2)^1/2: " + _interval(scaling, "exponent_v_s0_asymptotic")
+         + f", b = {float(scaling.correction_v_s0):.3g}"),
+        ("exponent_u_p_star", "u_P* ~ δ0^b", "5/4",
+         "u_P*/u* per δ0: " + _per_delta0(scaling, scaling.u_p_star_over_u_star.values),
+         "exponent of u_P*/u* (model 0): " + _interval(scaling, "exponent_crossover_ratio")),
+        ("crossover_ratio_mean", "u_P*/u*, the crossover of the master curve", "2.25 (model)",
+         "per δ0: " + _per_delta0(scaling, scaling.u_p_star_over_u_star.values), "(the model's value itself)"),
+        ("exponent_strong", "v_S ~ u_P^s, strong runs, one slope with an intercept per packing", "1/5",
+         "per δ0: " + _per_delta0(scaling, scaling.exponent_strong_per_delta0.values),
+         f"the model's slope over the same u_P/u_P*: {float(scaling.model_slope_strong):.3f}"),
+        ("exponent_strong_prefactor", "strong prefactor A(δ0) ~ δ0^p at that slope", "0", "",
+         f"the model at the same parameters: {float(scaling.model_strong_prefactor):.3f}"),
+        ("slope_energy", "K ~ U^k behind strong fronts", "1 (linear)", "",
+         f"the 1D model at the same δ_S/δ0: {float(scaling.model_energy):.3f}"),
+        ("exponent_delta_z", "Δz = Z − 4 ~ δ0^z (load-bearing grains)", "1/2 (jamming)",
+         "Δz per δ0: " + _per_delta0(scaling, scaling.delta_z.values), ""),
+        ("exponent_v_s0_asymptotic", "asymptotic a of v_S(0) (corrections fit)", "1/4", "", ""),
+    ]
+    return [dict(name=name, law=law, paper=paper, value=float(scaling[name]), low=float(scaling[name + "_low"]),
+                 high=float(scaling[name + "_high"]), local=local, like=like,
+                 verdict=scaling[name].attrs["verdict"], reason=scaling[name].attrs["verdict_reason"])
+            for name, law, paper, local, like in rows]
 
 
 def deviation_table(scaling):
@@ -101,6 +117,11 @@ def render(scaling, shocks, chain, ordered, curved, figures, widths, config, out
         rule_times=rule_times(benchmark_dir) if benchmark_dir and Path(benchmark_dir).exists() else [],
         runs=int(np.isfinite(shocks.v_s.values).sum()), runs_total=int(shocks.v_s.size),
         weak_max=scaling.attrs["weak_max"], strong_min=scaling.attrs["strong_min"],
+        strain_max=scaling.attrs["strain_max"], interval_method=scaling.attrs["interval_method"],
+        n_seeds=int(scaling.attrs["n_seeds"]), runs_outside_hertz=int(scaling.runs_outside_hertz),
+        unfitted=[dict(range=label, median=float(scaling[f"deviation_unfitted_median_{label}"]),
+                       worst=float(scaling[f"deviation_unfitted_worst_{label}"]))
+                  for label in ("weak", "crossover", "strong")],
         n_grains=config["packing"]["n"], aspect=config["packing"]["aspect"],
         alpha=config["model"]["alpha"], prefactor_form=config["model"]["prefactor_form"],
         dt_factor=config["shock"]["dt_factor"],

@@ -1,25 +1,53 @@
 """Scaling analysis of the collected shocks (`results/shocks.nc` -> `results/scaling.nc`).
 
-  v_s0        low-u_P limit of v_S: linear extrapolation of v_S(u_P) to u_P = 0 over the weak
-              runs (u_P ratio <= weak_max), per seed
-  u_p_star    crossover speed from matching v_S(0) to the strong asymptote v_S = A u_P^(1/5)
-              fitted (A only) over the strong runs (u_P ratio >= strong_min): u_P* = (v_S(0)/A)^5
-  exponents   power-law fits with 95 % intervals from a bootstrap over seeds:
-              v_S(0) ~ delta0^a (paper 1/4), u_P* ~ delta0^b (paper 5/4), free slope of
-              log v_S vs log u_P over strong runs (paper 1/5), slope of log K vs log U behind
-              strong fronts (paper: linear, 1)
-  master curve  Eqs. 2 + 5 as v_S/v_S(0) against u_P/u_P* with u_P* = 2.25 u*, no fitted
-              parameter; the data over the model per run and its summary per range
+Per packing (delta0, seed), from its runs:
+  strain          u_P / v_S, the uniaxial strain behind the front.  Runs above `strain_max` are
+                  outside Hertz's small-strain range: kept in the data, left out of every fit
+  v_s0            v_S(0): straight line through the weak runs (u_P ratio <= weak_max) at u_P = 0
+  master fit      v_S = V0 F(u_P / u_P*), F the model's master curve (Eqs. 2 + 5), V0 and u_P*
+                  free; u_P*/u* with u* = V0 delta0 / (2R - delta0) (the model says 2.25)
+
+Across delta0 and seeds (every interval: 95 %, delete-one-seed jackknife with Student's t on
+n_seeds - 1 degrees of freedom; its coverage is measured in tests/test_scaling.py):
+  exponent_v_s0             free power law v_S(0) ~ delta0^a (paper 1/4), with local exponents
+                            between neighbouring delta0 and the corrections-to-scaling fit
+                            v_S(0) = A delta0^a (1 + b delta0^(1/2))^(1/2), b >= 0
+  exponent_u_p_star         u_P* ~ delta0^b (paper 5/4); its non-trivial part, the exponent of
+                            u_P*/u* (model 0), and the mean u_P*/u* (model 2.25)
+  exponent_strong           one slope of log v_S on log u_P over the strong runs with an intercept
+                            per (delta0, seed), judged against the model's slope over the same
+                            u_P/u_P* (model_slope_strong) and the asymptotic 1/5
+  exponent_strong_prefactor A(delta0) at that slope ~ delta0^p (paper 0: v_S independent of P)
+  slope_energy              one slope of log K on log U behind strong fronts, an intercept per
+                            (delta0, seed) (paper 1), against the 1D model at the same delta_S/delta0
+  exponent_delta_z          Delta z = Z - 4 of the load-bearing grains ~ delta0^z (jamming: 1/2)
+Each exponent carries the attributes `verdict` and `verdict_reason` (see `verdict`).
 """
+
+from functools import lru_cache
 
 import numpy as np
 import xarray as xr
+from scipy import stats
+from scipy.optimize import minimize_scalar
 
-from .theory import crossover_factor, front_speed_ratio, piston_speed_ratio
+from .theory import crossover_factor, crossover_speed, front_speed_ratio, piston_speed_ratio
 
-PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "energy": 1.0}
+PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "strong_prefactor": 0.0,
+                   "energy": 1.0, "crossover_ratio": 0.0, "delta_z": 0.5}
 RANGES = {"weak": (0.0, 0.3), "crossover": (0.3, 3.0), "strong": (3.0, np.inf)}
+CONFIDENCE = 0.95
+# Z_iso = 2d for frictionless disks
+ISOSTATIC_CONTACT_NUMBER = 4.0
+# the exponent of the shear-to-bulk ratio G/B ~ Delta z ~ delta0^(1/2) near jamming (O'Hern et al.,
+# PRE 68, 011306, 2003): the correction-to-scaling term of the sound speed
+CORRECTION_EXPONENT = 0.5
+# Largest b delta0_max^(1/2) the corrections fit may use: G up to 10 B at the largest delta0.
+CORRECTION_BOUND = 10.0
+VERDICTS = ("agrees", "agrees with corrections", "disagrees", "undecided")
 
+
+# --- per-packing estimates -------------------------------------------------------------------
 
 def low_speed_limit(u_p, v_s):
     """v_S(0): intercept of a straight line through (u_P, v_S); the single value if only one."""
@@ -31,79 +59,279 @@ def low_speed_limit(u_p, v_s):
     return float(np.polyfit(u_p[ok], v_s[ok], 1)[1])
 
 
-def strong_prefactor(u_p, v_s, exponent=0.2):
-    """A of v_S = A u_P^exponent: geometric mean of v_S / u_P^exponent."""
-    ok = np.isfinite(u_p) & np.isfinite(v_s) & (u_p > 0)
-    return float(np.exp(np.mean(np.log(v_s[ok] / u_p[ok] ** exponent)))) if ok.any() else np.nan
+@lru_cache(maxsize=8)
+def master_curve(alpha=2.5, points=400):
+    """(u_P/u_P*, v_S/v_S(0)) of Eqs. 2 + 5 with u_P* = (alpha-1)^(1/(alpha-2)) u*, v_S(0) = c."""
+    x = 1.0 + np.logspace(-6, 4, points)
+    return piston_speed_ratio(x, alpha) / crossover_factor(alpha), front_speed_ratio(x, alpha)
 
+
+def model_ratio(up_over_star, alpha=2.5):
+    """Model v_S/v_S(0) at given u_P/u_P* (log-log interpolation of the master curve; below its
+    first point, u_P/u_P* < 2e-7, the weak limit 1 to within 1e-7)."""
+    grid_u, grid_v = master_curve(alpha, 4000)
+    return np.exp(np.interp(np.log(up_over_star), np.log(grid_u), np.log(grid_v)))
+
+
+def master_curve_fit(u_p, v_s, alpha=2.5):
+    """(V0, u_P*) of v_S = V0 F(u_P/u_P*), least squares in log v_S over the finite runs.
+
+    u_P* is searched over two decades beyond the runs on either side; an optimum at that edge
+    (no run near enough to the crossover to place it) gives NaN for u_P*.
+    """
+    ok = np.isfinite(u_p) & np.isfinite(v_s) & (u_p > 0) & (v_s > 0)
+    if ok.sum() < 2:
+        return np.nan, np.nan
+    log_u, log_v = np.log(u_p[ok]), np.log(v_s[ok])
+
+    def misfit(log_star):
+        residual = log_v - np.log(model_ratio(np.exp(log_u - np.atleast_1d(log_star)[:, None]), alpha))
+        return np.sum((residual - residual.mean(axis=-1, keepdims=True)) ** 2, axis=-1)
+
+    grid = np.linspace(log_u.min() - np.log(100.0), log_u.max() + np.log(100.0), 241)
+    k = int(np.argmin(misfit(grid)))
+    if k in (0, grid.size - 1):
+        return float(np.exp(np.mean(log_v))), np.nan
+    best = minimize_scalar(lambda g: float(misfit(g)[0]), bounds=(grid[k - 1], grid[k + 1]),
+                           method="bounded", options={"xatol": 1e-10})
+    log_star = best.x
+    v0 = float(np.exp(np.mean(log_v - np.log(model_ratio(np.exp(log_u - log_star), alpha)))))
+    return v0, float(np.exp(log_star))
+
+
+def model_energies(compression, alpha=2.5):
+    """(K, U) per grain of the 1D chain behind a steady front at x = delta_S/delta0, in units of
+    eps delta0^alpha: K = m u_P^2 / 2 with u_P from Eqs. 2 + 5, U = eps (delta_S^alpha -
+    delta0^alpha) / alpha (the rise of one contact's energy)."""
+    x = np.asarray(compression, dtype=float)
+    return 0.5 * (x ** (alpha - 1.0) - 1.0) * (x - 1.0), (x**alpha - 1.0) / alpha
+
+
+# --- estimators over many packings -----------------------------------------------------------
 
 def power_law(x, y):
     """Slope and prefactor of log y = slope log x + log prefactor (least squares)."""
     ok = np.isfinite(x) & np.isfinite(y) & (x > 0) & (y > 0)
-    if ok.sum() < 2:
+    if ok.sum() < 2 or np.ptp(np.log(x[ok])) == 0:
         return np.nan, np.nan
     slope, intercept = np.polyfit(np.log(x[ok]), np.log(y[ok]), 1)
     return float(slope), float(np.exp(intercept))
 
 
-def per_seed(shocks, weak_max, strong_min):
-    """v_S(0), A and u_P* over (delta0, seed)."""
+def within_slope(x, y):
+    """One slope of y on x with a separate intercept per group (fixed effects).
+
+    x, y: arrays (..., k), one group per index of the leading axes, k points each; NaNs are left
+    out, and a group with fewer than two points adds nothing.  NaN if no group spans x.
+    """
+    ok = np.isfinite(x) & np.isfinite(y)
+    n = np.maximum(ok.sum(axis=-1, keepdims=True), 1)
+    x0, y0 = np.where(ok, x, 0.0), np.where(ok, y, 0.0)
+    dx = np.where(ok, x0 - x0.sum(axis=-1, keepdims=True) / n, 0.0)
+    dy = np.where(ok, y0 - y0.sum(axis=-1, keepdims=True) / n, 0.0)
+    sxx = float(np.sum(dx * dx))
+    return float(np.sum(dx * dy) / sxx) if sxx > 0 else np.nan
+
+
+def corrected_power_law(delta0, c, order=CORRECTION_EXPONENT, bound=CORRECTION_BOUND,
+                        confidence=CONFIDENCE):
+    """a of c = A delta0^a (1 + b delta0^order)^(1/2), b >= 0, least squares in log c, with its
+    profile-likelihood interval.  Returns (a, low, high, b).
+
+    b >= 0 because the correction is the shear modulus adding to the bulk modulus (M = B + G,
+    G >= 0); g = b max(delta0)^order runs over [0, bound].  The points (one per packing) are
+    independent, so the interval is {a: SSE_min(a) - SSE_min <= s^2 F(1, n - 3)}, s^2 =
+    SSE_min / (n - 3), the standard interval of a nonlinear least-squares parameter.  A jackknife
+    over seeds is not used here: along the near-degeneracy of a and b the fit is far from linear,
+    and the jackknife interval of noisy model data missed the truth.
+    """
+    ok = np.isfinite(delta0) & np.isfinite(c) & (delta0 > 0) & (c > 0)
+    n = int(ok.sum())
+    if np.unique(delta0[ok]).size < 3 or n < 5:
+        return np.nan, np.nan, np.nan, np.nan
+    log_d, log_c, s = np.log(delta0[ok]), np.log(c[ok]), delta0[ok] ** order
+    free = power_law(delta0[ok], c[ok])[0]
+    a = np.linspace(free - 1.0, free + 0.5, 601)
+    g = np.concatenate([[0.0], np.geomspace(1e-3, bound, 100)])
+    # residual of log c - a log d - log(1 + g s/s_max)/2 about its mean (the best log A): (a, g, point)
+    y = log_c[None, None, :] - a[:, None, None] * log_d - 0.5 * np.log1p(g[None, :, None] * s / s.max())
+    sse = np.sum((y - y.mean(axis=-1, keepdims=True)) ** 2, axis=-1)
+    profile = sse.min(axis=1)
+    k, j = np.unravel_index(np.argmin(sse), sse.shape)
+    scale = profile[k] / (n - 3)
+    excess = profile - profile[k] - scale * stats.f.ppf(confidence, 1, n - 3)
+    inside = np.flatnonzero(excess <= 0)
+    # the estimate itself: g refined between its grid neighbours, (log A, a) linear for each g
+    design = np.column_stack([log_d, np.ones_like(log_d)])
+
+    def fit(g_value):
+        y_g = log_c - 0.5 * np.log1p(g_value * s / s.max())
+        coef, *_ = np.linalg.lstsq(design, y_g, rcond=None)
+        return coef[0], float(np.sum((y_g - design @ coef) ** 2))
+
+    lo, hi = g[max(j - 1, 0)], g[min(j + 1, g.size - 1)]
+    g_best = minimize_scalar(lambda x: fit(x)[1], bounds=(lo, hi), method="bounded",
+                             options={"xatol": 1e-10}).x
+    if fit(g[j])[1] < fit(g_best)[1]:
+        g_best = g[j]
+    estimate = float(fit(g_best)[0])
+    if inside[0] == 0 or inside[-1] == a.size - 1:
+        return estimate, -np.inf, np.inf, float(g_best / s.max())
+    # the interval's ends where the profile crosses the threshold, between grid points
+    first, last = inside[0], inside[-1]
+    low = np.interp(0.0, [excess[first], excess[first - 1]], [a[first], a[first - 1]])
+    high = np.interp(0.0, [excess[last], excess[last + 1]], [a[last], a[last + 1]])
+    return estimate, float(min(low, estimate)), float(max(high, estimate)), float(g_best / s.max())
+
+
+def jackknife(statistic, n_seeds, confidence=CONFIDENCE):
+    """Delete-one-seed jackknife of `statistic(seeds) -> {name: value or array}`.
+
+    Returns {name: (estimate, low, high)}: the estimate on all seeds and the interval
+    estimate -+ t_(n-1) SE_jack, SE_jack^2 = (n-1)/n sum_j (theta_(-j) - mean theta_(-j))^2.
+    For the mean of per-seed values this is the Student t interval exactly.  NaN bounds with
+    fewer than 3 seeds.
+    """
+    seeds = np.arange(n_seeds)
+    full = {k: np.asarray(v, dtype=float) for k, v in statistic(seeds).items()}
+    if n_seeds < 3:
+        return {k: (v, np.full_like(v, np.nan), np.full_like(v, np.nan)) for k, v in full.items()}
+    leave_out = [statistic(np.delete(seeds, j)) for j in range(n_seeds)]
+    t = stats.t.ppf(0.5 + confidence / 2, n_seeds - 1)
+    out = {}
+    for k, v in full.items():
+        draws = np.array([np.asarray(d[k], dtype=float) for d in leave_out])
+        se = np.sqrt((n_seeds - 1) / n_seeds * np.sum((draws - draws.mean(axis=0)) ** 2, axis=0))
+        out[k] = (v, v - t * se, v + t * se)
+    return out
+
+
+# --- verdicts ----------------------------------------------------------------------------------
+
+def undecided_half_width(claim):
+    """Half-width above which an interval cannot tell a claimed exponent from one 20 % off (0.05
+    for claims of 0 or small values)."""
+    return max(0.2 * abs(claim), 0.05)
+
+
+def _interval(value, low, high):
+    return f"{value:.3f} [{low:.3f}, {high:.3f}]"
+
+
+def verdict(fit, claim, claim_text, corrected=None):
+    """(verdict, reason) of a fitted exponent against a claimed value.
+
+    fit: (value, low, high) of the free fit; corrected: optional (value, low, high, target,
+    description), a like-for-like estimate (a corrections fit, or the data against the model
+    at the same finite parameters) and the value it should include.
+      agrees                   the claim lies in the free fit's interval
+      agrees with corrections  the free fit excludes it, the like-for-like interval includes its target
+      disagrees                both exclude theirs
+      undecided                the interval that would decide is wider than -+ undecided_half_width
+    """
+    value, low, high = fit
+    width = undecided_half_width(claim)
+    free = f"free fit {_interval(value, low, high)}"
+    if not np.all(np.isfinite([value, low, high])):
+        return "undecided", f"{free}: no interval (too few seeds or runs)"
+    if low <= claim <= high:
+        if (high - low) / 2 > width:
+            return "undecided", (f"{free} includes {claim_text} but is wider than -+{width:.3f}, "
+                                 "so it cannot tell it from a value 20 % off")
+        return "agrees", f"{free} includes {claim_text}"
+    outcome = f"{free} excludes {claim_text} (off by {value - claim:+.3f})"
+    if corrected is not None:
+        c_value, c_low, c_high, target, description, target_text = corrected
+        c_text = f"{description} {_interval(c_value, c_low, c_high)}"
+        if not np.all(np.isfinite([c_value, c_low, c_high, target])):
+            return "undecided", (f"{outcome}; {c_text} is unbounded or missing, so it cannot tell "
+                                 f"whether {target_text} is within reach")
+        if c_low <= target <= c_high:
+            if (c_high - c_low) / 2 > undecided_half_width(target):
+                return "undecided", (f"{outcome}; {c_text} includes {target_text} but is wider than "
+                                     f"-+{undecided_half_width(target):.3f}")
+            return "agrees with corrections", f"{outcome}; {c_text} includes {target_text}"
+        return "disagrees", f"{outcome}; {c_text} excludes {target_text} too"
+    return "disagrees", outcome
+
+
+# --- the dataset -----------------------------------------------------------------------------
+
+def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
+    """Everything estimated from one packing's runs, as arrays over (delta0, seed[, up_ratio])."""
+    u, v = shocks.u_p.values, shocks.v_s.values
+    delta0 = shocks.delta0_measured.values
     ratios = shocks.up_ratio.values
+    strain = u / v
+    hertz = np.isfinite(strain) & (strain <= strain_max)
     weak = ratios <= weak_max
     if weak.sum() == 0:
         weak = ratios == ratios.min()
-    strong = ratios >= strong_min
-    shape = shocks.delta0_measured.shape
-    v_s0, prefactor = np.full(shape, np.nan), np.full(shape, np.nan)
+    shape = delta0.shape
+    v_s0, v0_fit, u_star_p = np.full(shape, np.nan), np.full(shape, np.nan), np.full(shape, np.nan)
     for i in range(shape[0]):
         for j in range(shape[1]):
-            u = shocks.u_p.values[i, j]
-            v = shocks.v_s.values[i, j]
-            v_s0[i, j] = low_speed_limit(u[weak], v[weak])
-            prefactor[i, j] = strong_prefactor(u[strong], v[strong])
-    return v_s0, prefactor, (v_s0 / prefactor) ** 5
+            v_s0[i, j] = low_speed_limit(u[i, j, weak], v[i, j, weak])
+            use = hertz[i, j]
+            v0_fit[i, j], u_star_p[i, j] = master_curve_fit(u[i, j, use], v[i, j, use], alpha)
+    u_star = crossover_speed(v0_fit, delta0)
+    model_v = v0_fit[:, :, None] * model_ratio(u / u_star_p[:, :, None], alpha)
+    strong = (ratios >= strong_min)[None, None, :] & hertz
+    compression = shocks.delta_s.values / delta0[:, :, None]
+    model_k, model_u = model_energies(compression, alpha)
+    return dict(
+        u=u, v=v, delta0=delta0, strain=strain, hertz=hertz, strong=strong,
+        v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p, u_star=u_star,
+        crossover_ratio=u_star_p / u_star, model_v=model_v,
+        kinetic=shocks.kinetic_energy.values, potential=shocks.potential_energy.values,
+        model_kinetic=model_k, model_potential=model_u,
+        delta_z=shocks.z.values - ISOSTATIC_CONTACT_NUMBER if "z" in shocks else np.full(shape, np.nan),
+    )
 
 
-def exponents(shocks, v_s0, u_p_star, strong_min):
-    """The four fitted exponents from per-seed arrays (seeds may repeat: bootstrap samples)."""
-    delta0 = np.broadcast_to(shocks.delta0_measured.values, v_s0.shape)
-    strong = shocks.up_ratio.values >= strong_min
-    u = shocks.u_p.values[:, :, strong]
+def _strong_logs(p, speed, seeds):
+    mask = p["strong"][:, seeds]
+    log_u = np.where(mask, np.log(p["u"][:, seeds]), np.nan)
+    return log_u, np.where(mask, np.log(speed[:, seeds]), np.nan)
+
+
+def _prefactor_exponent(p, speed, seeds, slope):
+    log_u, log_v = _strong_logs(p, speed, seeds)
+    with np.errstate(invalid="ignore"):
+        prefactor = np.exp(np.nanmean(log_v - slope * log_u, axis=-1))
+    return power_law(p["delta0"][:, seeds].ravel(), prefactor.ravel())[0]
+
+
+def _energy_slope(kinetic, potential, mask):
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return within_slope(np.where(mask, np.log(potential), np.nan), np.where(mask, np.log(kinetic), np.nan))
+
+
+def statistics(p, seeds):
+    """Every pooled estimate on the packings of `seeds` (the jackknife's statistic)."""
+    d = p["delta0"][:, seeds]
+    log_u, log_v = _strong_logs(p, p["v"], seeds)
+    _, log_model = _strong_logs(p, p["model_v"], seeds)
+    slope = within_slope(log_u, log_v)
+    model_slope = within_slope(log_u, log_model)
+    v_s0 = p["v_s0"][:, seeds]
+    pairs = [(i, i + 1) for i in range(d.shape[0] - 1)]
+    mask = p["strong"][:, seeds]
     return {
-        "v_s0": power_law(delta0.ravel(), v_s0.ravel())[0],
-        "u_p_star": power_law(delta0.ravel(), u_p_star.ravel())[0],
-        "strong": power_law(u.ravel(), shocks.v_s.values[:, :, strong].ravel())[0],
-        "energy": power_law(shocks.potential_energy.values[:, :, strong].ravel(),
-                            shocks.kinetic_energy.values[:, :, strong].ravel())[0],
+        "v_s0": power_law(d.ravel(), v_s0.ravel())[0],
+        "local_v_s0": np.array([power_law(d[[i, k]].ravel(), v_s0[[i, k]].ravel())[0] for i, k in pairs]),
+        "u_p_star": power_law(d.ravel(), p["u_p_star"][:, seeds].ravel())[0],
+        "crossover_ratio": power_law(d.ravel(), p["crossover_ratio"][:, seeds].ravel())[0],
+        "crossover_ratio_mean": np.nanmean(p["crossover_ratio"][:, seeds]),
+        "strong": slope,
+        "model_strong": model_slope,
+        "strong_per_delta0": np.array([within_slope(log_u[i], log_v[i]) for i in range(d.shape[0])]),
+        "strong_prefactor": _prefactor_exponent(p, p["v"], seeds, slope),
+        "model_strong_prefactor": _prefactor_exponent(p, p["model_v"], seeds, model_slope),
+        "energy": _energy_slope(p["kinetic"][:, seeds], p["potential"][:, seeds], mask),
+        "model_energy": _energy_slope(p["model_kinetic"][:, seeds], p["model_potential"][:, seeds], mask),
+        "delta_z": power_law(d.ravel(), p["delta_z"][:, seeds].ravel())[0],
     }
-
-
-def bootstrap_exponents(shocks, weak_max, strong_min, samples=1000, seed=0):
-    """Exponents of the data and their 95 % percentile intervals, resampling seeds."""
-    rng = np.random.default_rng(seed)
-    v_s0, _, u_p_star = per_seed(shocks, weak_max, strong_min)
-    best = exponents(shocks, v_s0, u_p_star, strong_min)
-    n_seeds = shocks.sizes["seed"]
-    draws = {name: [] for name in best}
-    for _ in range(samples):
-        pick = rng.integers(0, n_seeds, n_seeds)
-        resampled = shocks.isel(seed=pick)
-        values = exponents(resampled, v_s0[:, pick], u_p_star[:, pick], strong_min)
-        for name, value in values.items():
-            draws[name].append(value)
-    return {name: (best[name], *np.nanpercentile(draws[name], [2.5, 97.5])) for name in best}
-
-
-def master_curve(alpha=2.5, points=400):
-    """(u_P/u_P*, v_S/v_S(0)) of Eqs. 2 + 5 with u_P* = (alpha-1)^(1/(alpha-2)) u*, v_S(0) = c."""
-    x = 1.0 + np.logspace(-4, 3, points)
-    return piston_speed_ratio(x, alpha) / crossover_factor(alpha), front_speed_ratio(x, alpha)
-
-
-def model_ratio(up_over_star, alpha=2.5):
-    """Model v_S/v_S(0) at given u_P/u_P* (interpolated on the master curve in log space)."""
-    grid_u, grid_v = master_curve(alpha, 2000)
-    return np.exp(np.interp(np.log(up_over_star), np.log(grid_u), np.log(grid_v)))
 
 
 def mean_and_error(values, axis=1):
@@ -114,56 +342,165 @@ def mean_and_error(values, axis=1):
     return mean, err
 
 
-def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, samples=1000, alpha=2.5):
-    """Everything `results/scaling.nc` holds, as a Dataset."""
-    v_s0, prefactor, u_p_star = per_seed(shocks, weak_max, strong_min)
-    v_s0_mean, v_s0_err = mean_and_error(v_s0)
-    star_mean, star_err = mean_and_error(u_p_star)
-    fits = bootstrap_exponents(shocks, weak_max, strong_min, samples)
-    # data against the model, run by run, with each seed's own v_S(0) and u_P*
-    up_ratio = shocks.u_p.values / u_p_star[:, :, None]
-    vs_ratio = shocks.v_s.values / v_s0[:, :, None]
-    deviation = vs_ratio / model_ratio(up_ratio, alpha)
-    dims3 = ("delta0", "seed", "up_ratio")
-    data = {
-        "v_s0_seed": (("delta0", "seed"), v_s0, "v_S(0) per seed: weak-branch extrapolation to u_P = 0", "v_g"),
-        "strong_prefactor": (("delta0", "seed"), prefactor, "A in v_S = A u_P^(1/5) over the strong runs", "v_g^(4/5)"),
-        "u_p_star_seed": (("delta0", "seed"), u_p_star, "u_P* per seed: (v_S(0) / A)^5", "v_g"),
-        "v_s0": ("delta0", v_s0_mean, "v_S(0), mean over seeds", "v_g"),
-        "v_s0_err": ("delta0", v_s0_err, "standard error of v_S(0) over seeds", "v_g"),
-        "u_p_star": ("delta0", star_mean, "crossover speed u_P*, mean over seeds", "v_g"),
-        "u_p_star_err": ("delta0", star_err, "standard error of u_P* over seeds", "v_g"),
-        "c_modulus_mean": ("delta0", np.nanmean(shocks.c_modulus.values, axis=1), "c_M from the uniaxial modulus, mean over seeds", "v_g"),
-        "v_s0_over_c_modulus": ("delta0", v_s0_mean / np.nanmean(shocks.c_modulus.values, axis=1), "v_S(0) / c_M", "1"),
-        "data_u_p_ratio": (dims3, up_ratio, "u_P / u_P* (each seed's own u_P*)", "1"),
-        "data_v_s_ratio": (dims3, vs_ratio, "v_S / v_S(0) (each seed's own v_S(0))", "1"),
-        "model_deviation": (dims3, deviation, "data over model: (v_S/v_S(0)) / Eqs. 2+5 at the same u_P/u_P*", "1"),
-        "delta_s_eq2": (dims3, shocks.delta0_measured.values[:, :, None] + shocks.u_p.values * (1 - shocks.delta0_measured.values[:, :, None]) / shocks.v_s.values,
-                        "delta_S predicted by Eq. 2 from the measured v_S and u_P", "diameter"),
-        "delta_s_over_eq2": (dims3, None, "measured delta_S over Eq. 2's prediction", "1"),
+EXPONENTS = {
+    # name in scaling.nc: (statistic, long name, claim key, claim text)
+    "exponent_v_s0": ("v_s0", "exponent a of v_S(0) ~ delta0^a, free power law", "v_s0", "the paper's 1/4"),
+    "exponent_v_s0_asymptotic": ("v_s0_asymptotic", "asymptotic exponent a of v_S(0) = A delta0^a (1 + b delta0^(1/2))^(1/2)",
+                                 "v_s0", "the paper's 1/4"),
+    "exponent_u_p_star": ("u_p_star", "exponent b of u_P* ~ delta0^b, free power law", "u_p_star", "the paper's 5/4"),
+    "exponent_crossover_ratio": ("crossover_ratio", "exponent r of u_P*/u* ~ delta0^r (u* = v_S(0) delta0/(2R - delta0))",
+                                 "crossover_ratio", "the model's 0"),
+    "exponent_strong": ("strong", "slope of log v_S on log u_P over strong runs in Hertz's range, an intercept per (delta0, seed)",
+                        "strong", "the asymptotic 1/5"),
+    "exponent_strong_prefactor": ("strong_prefactor", "exponent p of the strong prefactor A(delta0) ~ delta0^p at the fitted slope",
+                                  "strong_prefactor", "the paper's 0 (v_S independent of P)"),
+    "slope_energy": ("energy", "slope of log K on log U behind strong fronts in Hertz's range, an intercept per (delta0, seed)",
+                     "energy", "the paper's 1 (K ~ U)"),
+    "exponent_delta_z": ("delta_z", "exponent z of Delta z = Z - 4 ~ delta0^z, load-bearing grains", "delta_z",
+                         "jamming's 1/2"),
+}
+
+
+def _like_for_like(fits):
+    """What each claim is judged on when the free fit excludes it: (value, low, high, target,
+    description, target text), a corrections fit or the data against the model at the same
+    finite parameters."""
+    model = {key: float(fits[key][0]) for key in ("model_strong", "model_strong_prefactor", "model_energy")}
+    return {
+        "exponent_v_s0": (*fits["v_s0_asymptotic"], PAPER_EXPONENTS["v_s0"],
+                          "the corrections fit's asymptotic exponent", "1/4"),
+        "exponent_u_p_star": (*fits["crossover_ratio"], 0.0, "the exponent of u_P*/u*",
+                              "0, the model at the same delta0 (u_P* = 2.25 u*)"),
+        "exponent_strong": (*fits["strong"], model["model_strong"], "the same fit",
+                            f"the model's slope {model['model_strong']:.3f} over the same u_P/u_P*"),
+        "exponent_strong_prefactor": (*fits["strong_prefactor"], model["model_strong_prefactor"], "the same fit",
+                                      f"the model's {model['model_strong_prefactor']:.3f} at the same parameters"),
+        "slope_energy": (*fits["energy"], model["model_energy"], "the same fit",
+                         f"the 1D model's slope {model['model_energy']:.3f} at the same delta_S/delta0"),
     }
-    data["delta_s_over_eq2"] = (dims3, shocks.delta_s.values / data["delta_s_eq2"][1], *data["delta_s_over_eq2"][2:])
-    ds = xr.Dataset({name: (dims, value, {"long_name": ln, "units": units})
-                     for name, (dims, value, ln, units) in data.items()},
-                    coords={name: shocks[name] for name in ("delta0", "seed", "up_ratio")})
-    theory_u, theory_v = master_curve(alpha)
-    ds["theory_v_s_ratio"] = ("theory_u_p_ratio", theory_v, {"long_name": "model v_S / v_S(0), Eqs. 2 and 5", "units": "1"})
-    ds = ds.assign_coords(theory_u_p_ratio=("theory_u_p_ratio", theory_u, {"long_name": "model u_P / u_P*", "units": "1"}))
-    names = {"v_s0": "exponent_v_s0", "u_p_star": "exponent_u_p_star", "strong": "exponent_strong", "energy": "slope_energy"}
-    for key, name in names.items():
-        best, low, high = fits[key]
-        long = {"v_s0": "exponent of v_S(0) ~ delta0^a", "u_p_star": "exponent of u_P* ~ delta0^b",
-                "strong": "free slope of log v_S vs log u_P, strong runs", "energy": "slope of log K vs log U behind strong fronts"}[key]
-        ds[name] = ((), best, {"long_name": long, "units": "1", "paper": PAPER_EXPONENTS[key]})
-        ds[name + "_low"] = ((), low, {"long_name": long + ", 2.5 % bootstrap quantile", "units": "1"})
-        ds[name + "_high"] = ((), high, {"long_name": long + ", 97.5 % bootstrap quantile", "units": "1"})
+
+
+def exponent_fits(p, n_seeds):
+    """{statistic: (estimate, low, high)} of every pooled estimate of `statistics`, the
+    corrections fit of v_S(0) included; p from `per_packing`."""
+    fits = jackknife(lambda seeds: statistics(p, seeds), n_seeds)
+    asymptotic, low, high, correction = corrected_power_law(p["delta0"].ravel(), p["v_s0"].ravel())
+    fits["v_s0_asymptotic"] = (asymptotic, low, high)
+    fits["correction_v_s0"] = (correction, np.nan, np.nan)
+    return fits
+
+
+def verdicts(fits, alpha=2.5):
+    """{name in scaling.nc: (verdict, reason, claim)} of every exponent and of the mean u_P*/u*."""
+    corrected = _like_for_like(fits)
+    out = {}
+    for name, (key, _, claim_key, claim_text) in EXPONENTS.items():
+        claim = PAPER_EXPONENTS[claim_key]
+        like = corrected.get(name) if name != "exponent_v_s0_asymptotic" else None
+        out[name] = (*verdict(tuple(float(x) for x in fits[key]), claim, claim_text, like), claim)
+    factor = crossover_factor(alpha)
+    out["crossover_ratio_mean"] = (*verdict(tuple(float(x) for x in fits["crossover_ratio_mean"]), factor,
+                                            f"the model's {factor:.3g}"), factor)
+    return out
+
+
+def _deviation_summaries(up_ratio, hertz, deviations):
+    """Median and worst data/model per range of u_P/u_P*, runs in Hertz's range only."""
+    out = {}
     for label, (lo, hi) in RANGES.items():
-        sel = (up_ratio >= lo) & (up_ratio < hi) & np.isfinite(deviation)
-        dev = deviation[sel]
-        ds[f"deviation_median_{label}"] = ((), float(np.median(dev)) if dev.size else np.nan,
-                                           {"long_name": f"median data/model, u_P/u_P* in [{lo}, {hi})", "units": "1"})
-        ds[f"deviation_worst_{label}"] = ((), float(dev[np.argmax(np.abs(np.log(dev)))]) if dev.size else np.nan,
-                                          {"long_name": f"worst data/model, u_P/u_P* in [{lo}, {hi})", "units": "1"})
-        ds[f"runs_{label}"] = ((), int(sel.sum()), {"long_name": f"runs with u_P/u_P* in [{lo}, {hi})", "units": "1"})
-    ds.attrs.update({"weak_max": weak_max, "strong_min": strong_min, "bootstrap_samples": samples})
+        sel = (up_ratio >= lo) & (up_ratio < hi) & hertz & np.isfinite(deviations["deviation"])
+        for name, values in deviations.items():
+            dev = values[sel & np.isfinite(values)]
+            what = name.replace("_", " ")
+            out[f"{name}_median_{label}"] = ((), float(np.median(dev)) if dev.size else np.nan,
+                                             f"median {what} (data/model), u_P/u_P* in [{lo}, {hi}), Hertz's range", "1")
+            out[f"{name}_worst_{label}"] = ((), float(dev[np.argmax(np.abs(np.log(dev)))]) if dev.size else np.nan,
+                                            f"worst {what} (data/model), u_P/u_P* in [{lo}, {hi}), Hertz's range", "1")
+        out[f"runs_{label}"] = ((), int(sel.sum()), f"runs with u_P/u_P* in [{lo}, {hi}), Hertz's range", "1")
+    return out
+
+
+def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alpha=2.5):
+    """Everything `results/scaling.nc` holds, as a Dataset."""
+    p = per_packing(shocks, weak_max, strong_min, strain_max, alpha)
+    n_seeds = shocks.sizes["seed"]
+    fits = exponent_fits(p, n_seeds)
+    delta0 = p["delta0"]
+    c_modulus = np.nanmean(shocks.c_modulus.values, axis=1)
+    # data against the model with each packing's own V0 and u_P* (the collapse), and with no
+    # fitted parameter at all: v_S(0) = c_M and u_P* = 2.25 c_M delta0 / (2R - delta0)
+    up_ratio = p["u"] / p["u_p_star"][:, :, None]
+    c_m = shocks.c_modulus.values[:, :, None]
+    deviations = {
+        "deviation": p["v"] / p["model_v"],
+        "deviation_unfitted": p["v"] / (c_m * model_ratio(
+            p["u"] / (crossover_factor(alpha) * crossover_speed(c_m, delta0[:, :, None])), alpha)),
+    }
+    delta_s_eq2 = delta0[:, :, None] + p["u"] * (1 - delta0[:, :, None]) / p["v"]
+    dims2, dims3 = ("delta0", "seed"), ("delta0", "seed", "up_ratio")
+    v = {  # name: (dims, values, long name, units)
+        "strain": (dims3, p["strain"], "strain behind the front u_P / v_S", "1"),
+        "in_hertz_range": (dims3, p["hertz"].astype(np.int8),
+                           f"run inside Hertz's range, strain <= {strain_max:g} (1) or not (0)", "1"),
+        "v_s0_seed": (dims2, p["v_s0"], "v_S(0) per packing: weak-branch extrapolation to u_P = 0", "v_g"),
+        "v_s0_fit_seed": (dims2, p["v0_fit"], "V0 of the master-curve fit v_S = V0 F(u_P/u_P*)", "v_g"),
+        "u_p_star_seed": (dims2, p["u_p_star"], "u_P* per packing: master-curve fit", "v_g"),
+        "u_p_star_over_u_star_seed": (dims2, p["crossover_ratio"], "u_P*/u* per packing (model: 2.25)", "1"),
+        "delta_z_seed": (dims2, p["delta_z"], "Delta z = Z - 4 of the load-bearing grains", "1"),
+        "c_modulus_mean": ("delta0", c_modulus, "c_M from the uniaxial modulus, mean over seeds", "v_g"),
+        "data_u_p_ratio": (dims3, up_ratio, "u_P / u_P* (each packing's own u_P*)", "1"),
+        "data_v_s_ratio": (dims3, p["v"] / p["v0_fit"][:, :, None], "v_S / V0 (each packing's own master-curve V0)", "1"),
+        "model_deviation": (dims3, deviations["deviation"], "data over model: v_S / (V0 F(u_P/u_P*)), Eqs. 2 + 5", "1"),
+        "model_deviation_unfitted": (dims3, deviations["deviation_unfitted"], "data over model with no fitted "
+                                     "parameter: v_S / (c_M F(u_P / (2.25 c_M delta0 / (2R - delta0))))", "1"),
+        "delta_s_eq2": (dims3, delta_s_eq2, "delta_S predicted by Eq. 2 from the measured v_S and u_P", "diameter"),
+        "delta_s_over_eq2": (dims3, shocks.delta_s.values / delta_s_eq2, "measured delta_S over Eq. 2's prediction", "1"),
+        "exponent_strong_per_delta0": ("delta0", fits["strong_per_delta0"][0],
+                                       "slope of log v_S on log u_P over the strong runs of each delta0, an intercept per seed", "1"),
+        "model_slope_strong": ((), fits["model_strong"][0], "model's slope of log v_S on log u_P at the same strong runs' u_P/u_P*", "1"),
+        "model_strong_prefactor": ((), fits["model_strong_prefactor"][0],
+                                   "model's exponent of the strong prefactor at the same parameters", "1"),
+        "model_energy": ((), fits["model_energy"][0], "1D model's slope of log K on log U at the same delta_S/delta0", "1"),
+        "correction_v_s0": ((), fits["correction_v_s0"][0], "b of v_S(0) = A delta0^a (1 + b delta0^(1/2))^(1/2)", "1"),
+        "runs_outside_hertz": ((), int((np.isfinite(p["strain"]) & ~p["hertz"]).sum()),
+                               f"runs with strain u_P/v_S above {strain_max:g}", "1"),
+    }
+    for name, per_seed, long, units in (("v_s0", p["v_s0"], "v_S(0)", "v_g"), ("u_p_star", p["u_p_star"], "crossover speed u_P*", "v_g"),
+                                        ("u_p_star_over_u_star", p["crossover_ratio"], "u_P*/u* (model: 2.25)", "1"),
+                                        ("delta_z", p["delta_z"], "Delta z = Z - 4", "1")):
+        mean, err = mean_and_error(per_seed)
+        v[name] = ("delta0", mean, f"{long}, mean over seeds", units)
+        v[name + "_err"] = ("delta0", err, f"standard error of {long} over seeds", units)
+    v["v_s0_over_c_modulus"] = ("delta0", v["v_s0"][1] / c_modulus, "v_S(0) / c_M", "1")
+    v.update(_deviation_summaries(up_ratio, p["hertz"], deviations))
+    for suffix, bound in (("", 0), ("_low", 1), ("_high", 2)):
+        v["local_exponent_v_s0" + suffix] = ("delta0_mid", fits["local_v_s0"][bound],
+                                             "local exponent of v_S(0) between neighbouring delta0"
+                                             + {"": "", "_low": ", lower 95 % bound", "_high": ", upper 95 % bound"}[suffix], "1")
+    judged = verdicts(fits, alpha)
+    longs = {name: long for name, (_, long, _, _) in EXPONENTS.items()} | {"crossover_ratio_mean": "u_P*/u*, mean over all packings"}
+    keys = {name: key for name, (key, _, _, _) in EXPONENTS.items()} | {"crossover_ratio_mean": "crossover_ratio_mean"}
+    attrs = {}
+    for name, (outcome, reason, claim) in judged.items():
+        value, low, high = (float(x) for x in fits[keys[name]])
+        v[name] = ((), value, longs[name], "1")
+        v[name + "_low"] = ((), low, longs[name] + ", lower 95 % bound", "1")
+        v[name + "_high"] = ((), high, longs[name] + ", upper 95 % bound", "1")
+        attrs[name] = {"paper": claim, "verdict": outcome, "verdict_reason": reason}
+    theory_u, theory_v = master_curve(alpha)
+    v["theory_v_s_ratio"] = ("theory_u_p_ratio", theory_v, "model v_S / v_S(0), Eqs. 2 and 5", "1")
+    d_mid = np.sqrt(shocks.delta0.values[:-1] * shocks.delta0.values[1:])
+    coords = {name: shocks[name] for name in ("delta0", "seed", "up_ratio")} | {
+        "theory_u_p_ratio": ("theory_u_p_ratio", theory_u, {"long_name": "model u_P / u_P*", "units": "1"}),
+        "delta0_mid": ("delta0_mid", d_mid, {"long_name": "geometric mean of neighbouring delta0", "units": "diameter"}),
+    }
+    ds = xr.Dataset({name: (dims, value, {"long_name": ln, "units": units} | attrs.get(name, {}))
+                     for name, (dims, value, ln, units) in v.items()}, coords=coords)
+    ds.attrs.update({
+        "weak_max": weak_max, "strong_min": strong_min, "strain_max": strain_max, "n_seeds": n_seeds,
+        "interval_method": (f"{CONFIDENCE:.0%} intervals: delete-one-seed jackknife over the {n_seeds} seeds, "
+                            f"estimate -+ t_{n_seeds - 1} SE (Student's t); for the corrections fit of v_S(0), the "
+                            "profile-likelihood interval; coverage measured on synthetic model data in "
+                            "tests/test_scaling.py"),
+    })
     return ds

@@ -144,11 +144,13 @@ def scaling_stage(params, inputs, output):
     from .scaling import scaling_dataset
 
     shocks = read_dataset(inputs[0])
-    ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["bootstrap_samples"],
+    ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["strain_max"],
                          alpha=params["alpha"])
-    for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong", "slope_energy"):
-        log.info("%s = %.4f [%.4f, %.4f] (paper %s)", name, float(ds[name]), float(ds[name + "_low"]),
-                 float(ds[name + "_high"]), ds[name].attrs["paper"])
+    for name, var in ds.data_vars.items():
+        if "verdict" in var.attrs:
+            log.info("%s = %.4f [%.4f, %.4f] (paper %s): %s: %s", name, float(var),
+                     float(ds[name + "_low"]), float(ds[name + "_high"]), var.attrs["paper"],
+                     var.attrs["verdict"], var.attrs["verdict_reason"])
     write_dataset(ds, output, params)
 
 
@@ -164,6 +166,7 @@ def figures_stage(params, inputs, output):
     figures.collapse(scaling, out / "fig3b")
     figures.pressure_scaling(scaling, out / "fig3c")
     figures.energies(shocks, scaling, out / "fig3d")
+    figures.local_exponents(scaling, out / "exponents")
     chain = read_dataset(chain_path)
     figures.ordered_profile(read_dataset(ordered_path), out / "fig2b")
     figures.curved_fronts(read_dataset(curved_path), out / "fig2c")

@@ -225,6 +225,7 @@ FIGURES = [
     "fig3d",
     "fig4a",
     "fig4b",
+    "exponents",
 ]
 
 

@@ -1,54 +1,172 @@
-"""Scaling analysis on synthetic data built from known power laws and the model itself."""
+"""Scaling analysis on synthetic runs that obey Eqs. 2 + 5 exactly (tests/synthetic.py), for a
+law c(delta0) that follows the paper, one with the shear modulus's delta0^(1/2) correction, and
+one that breaks the paper's law."""
 
 import numpy as np
 import pytest
-import xarray as xr
 
-from jamshock.scaling import master_curve, model_ratio, scaling_dataset
+from jamshock.scaling import (
+    corrected_power_law,
+    exponent_fits,
+    jackknife,
+    master_curve,
+    master_curve_fit,
+    model_ratio,
+    per_packing,
+    scaling_dataset,
+    verdict,
+    within_slope,
+)
+from tests.synthetic import DELTA0, corrected_law, model_shocks, pure_law, violating_law
 
-
-def _synthetic(noise, seed=0, a=0.25, alpha=2.5):
-    """shocks.nc-like data whose v_S follows Eqs. 2 + 5 exactly with c = 0.8 delta0^a."""
-    rng = np.random.default_rng(seed)
-    delta0 = np.array([1e-4, 3e-4, 1e-3, 3e-3])
-    seeds = np.arange(10)
-    ratios = np.array([0.01, 0.03, 0.1, 1.0, 10.0, 30.0, 100.0, 300.0, 1000.0])
-    c = 0.8 * delta0[:, None] ** a * (1 + noise * rng.normal(size=(delta0.size, seeds.size)))
-    u_star = c * delta0[:, None]
-    u_p = ratios[None, None, :] * 2.25 * u_star[:, :, None]
-    v_s = c[:, :, None] * model_ratio(u_p / (2.25 * u_star[:, :, None]), alpha)
-    pe = u_p**2 * (1 + noise * rng.normal(size=u_p.shape))
-    dims = ("delta0", "seed", "up_ratio")
-    ds = xr.Dataset(
-        {"u_p": (dims, u_p), "v_s": (dims, v_s), "kinetic_energy": (dims, 0.8 * pe),
-         "potential_energy": (dims, pe), "c_modulus": (dims[:2], c),
-         "delta0_measured": (dims[:2], np.broadcast_to(delta0[:, None], c.shape).copy()),
-         "delta_s": (dims, np.full(u_p.shape, 2e-3))},
-        coords={"delta0": delta0, "seed": seeds, "up_ratio": ratios},
-    )
-    return ds
+LAWS = {"pure": pure_law, "corrected": corrected_law, "violating": violating_law}
+# Six delta0 over 2.5 decades: four over 1.5 decades cannot tell a delta0^(1/2) correction from a
+# changed exponent (the corrections fit's interval is then too wide or, 1 time in 20, misses).
+WIDE = np.array([1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3])
 
 
-def test_recovers_exponents_from_the_model():
-    ds = scaling_dataset(_synthetic(noise=0.03), weak_max=0.03, strong_min=100.0, samples=300)
-    for name, expected in (("exponent_v_s0", 0.25), ("exponent_u_p_star", 1.25), ("slope_energy", 1.0)):
-        assert float(ds[name + "_low"]) <= expected <= float(ds[name + "_high"]), name
-        assert float(ds[name]) == pytest.approx(expected, abs=0.05)
-    # the model approaches 1/5 far above the crossover (pooled over noisy delta0)
-    assert float(ds.exponent_strong) == pytest.approx(0.2, abs=0.015)
-    # data made from the model deviate from it only through the v_S(0), u_P* estimates
-    assert float(ds.deviation_median_weak) == pytest.approx(1.0, abs=0.01)
-    assert float(ds.deviation_median_strong) == pytest.approx(1.0, abs=0.05)
+def exact(law, **kwargs):
+    return scaling_dataset(model_shocks(law, seed_scatter=0.0, run_noise=0.0, **kwargs))
 
 
-def test_wrong_exponent_is_detected():
-    ds = scaling_dataset(_synthetic(noise=0.02, a=0.35), weak_max=0.03, strong_min=100.0, samples=300)
-    assert not float(ds.exponent_v_s0_low) <= 0.25 <= float(ds.exponent_v_s0_high)
-    assert float(ds.exponent_v_s0) == pytest.approx(0.35, abs=0.03)
+@pytest.mark.parametrize("law", sorted(LAWS))
+def test_estimators_recover_exact_model_data(law):
+    ds = exact(LAWS[law])
+    # the issue's bounds: strong slope within 0.005 of the model's own over the same ratios,
+    # u_P*/u* within 1 % of 2.25, collapse medians within 1e-3 of 1 (measured: 1e-7, 2e-7, 3e-8,
+    # the interpolation of the master curve)
+    assert abs(float(ds.exponent_strong) - float(ds.model_slope_strong)) < 0.005
+    np.testing.assert_allclose(ds.u_p_star_over_u_star, 2.25, rtol=0.01)
+    for label in ("weak", "crossover", "strong"):
+        assert float(ds[f"deviation_median_{label}"]) == pytest.approx(1.0, abs=1e-3), label
+        assert float(ds[f"deviation_unfitted_median_{label}"]) == pytest.approx(1.0, abs=1e-3), label
+    # the model's slope over ratios 10 to 100 is below the asymptotic 1/5 (the issue: 0.1875)
+    assert 0.18 < float(ds.model_slope_strong) < 0.195
+    # the 1D model's energies at the same delta_S/delta0 are what the data carry
+    assert float(ds.slope_energy) == pytest.approx(float(ds.model_energy), abs=1e-9)
+    # v_S(0) from the weak branch is the packing's c
+    truth = LAWS[law](DELTA0)
+    np.testing.assert_allclose(ds.v_s0, truth, rtol=1e-3)
 
 
-def test_master_curve_limits():
+def test_exponents_of_exact_laws():
+    pure, corrected, violating = (exact(LAWS[k]) for k in ("pure", "corrected", "violating"))
+    assert float(pure.exponent_v_s0) == pytest.approx(0.25, abs=1e-6)
+    assert float(violating.exponent_v_s0) == pytest.approx(0.35, abs=1e-6)
+    # u_P* = 2.25 c delta0 / (1 - delta0): 1 + 1/4, plus 3e-3 at most from (1 - delta0)
+    assert float(pure.exponent_u_p_star) == pytest.approx(1.25, abs=2e-3)
+    assert float(pure.exponent_crossover_ratio) == pytest.approx(0.0, abs=1e-5)
+    # the correction raises the free exponent; the corrections fit finds the asymptote and b
+    assert float(corrected.exponent_v_s0) > 0.28
+    assert float(corrected.exponent_v_s0_asymptotic) == pytest.approx(0.25, abs=1e-3)
+    assert float(corrected.correction_v_s0) == pytest.approx(10.0, rel=0.05)
+    np.testing.assert_allclose(pure.local_exponent_v_s0, 0.25, atol=1e-6)
+    assert np.all(np.diff(corrected.local_exponent_v_s0.values) > 0)
+
+
+def test_verdicts_follow_the_rules():
+    pure = scaling_dataset(model_shocks(pure_law))
+    corrected = scaling_dataset(model_shocks(corrected_law, delta0=WIDE))
+    violating = scaling_dataset(model_shocks(violating_law))
+    assert pure.exponent_v_s0.attrs["verdict"] == "agrees"
+    assert corrected.exponent_v_s0.attrs["verdict"] == "agrees with corrections"
+    assert "corrections fit" in corrected.exponent_v_s0.attrs["verdict_reason"]
+    assert violating.exponent_v_s0.attrs["verdict"] == "disagrees"
+    # u_P* of the violating law: the free fit excludes 5/4, but u_P* = 2.25 u* holds, so the
+    # failure is v_S(0)'s and the verdict says so
+    assert violating.exponent_u_p_star.attrs["verdict"] == "agrees with corrections"
+    assert "u_P*/u*" in violating.exponent_u_p_star.attrs["verdict_reason"]
+    for ds in (pure, corrected, violating):
+        # data made of the model: the strong slope is the model's (below 1/5 at these ratios)
+        assert ds.exponent_strong.attrs["verdict"] == "agrees with corrections"
+        assert ds.crossover_ratio_mean.attrs["verdict"] == "agrees"
+        for name, var in ds.data_vars.items():
+            if "verdict" in var.attrs:
+                assert var.attrs["verdict"] in ("agrees", "agrees with corrections", "disagrees", "undecided")
+                assert var.attrs["verdict_reason"], name
+
+
+def test_verdict_rules():
+    assert verdict((0.26, 0.24, 0.28), 0.25, "1/4")[0] == "agrees"
+    assert verdict((0.26, 0.10, 0.42), 0.25, "1/4")[0] == "undecided"
+    assert verdict((0.30, 0.29, 0.31), 0.25, "1/4")[0] == "disagrees"
+    assert verdict((0.30, 0.29, 0.31), 0.25, "1/4", (0.26, 0.24, 0.28, 0.25, "fit", "1/4"))[0] == "agrees with corrections"
+    assert verdict((0.30, 0.29, 0.31), 0.25, "1/4", (0.20, 0.18, 0.22, 0.25, "fit", "1/4"))[0] == "disagrees"
+    assert verdict((0.30, 0.29, 0.31), 0.25, "1/4", (0.2, -np.inf, np.inf, 0.25, "fit", "1/4"))[0] == "undecided"
+    assert verdict((0.30, np.nan, np.nan), 0.25, "1/4")[0] == "undecided"
+
+
+def test_runs_outside_hertz_range_are_flagged_and_left_out():
+    shocks = model_shocks(pure_law)
+    ds = scaling_dataset(shocks, strain_max=0.05)
+    strain = (shocks.u_p / shocks.v_s).values
+    np.testing.assert_array_equal(ds.in_hertz_range.values, (strain <= 0.05).astype(np.int8))
+    assert int(ds.runs_outside_hertz) == int((strain > 0.05).sum()) > 0
+    # runs outside the range, broken without changing their strain, change nothing
+    broken = shocks.copy(deep=True)
+    outside = strain > 0.05
+    for name in ("u_p", "v_s", "kinetic_energy"):
+        broken[name].values[outside] *= 3.0
+    again = scaling_dataset(broken, strain_max=0.05)
+    for name in ("exponent_strong", "slope_energy", "exponent_u_p_star", "crossover_ratio_mean"):
+        assert float(again[name]) == float(ds[name]), name
+
+
+def test_within_slope_ignores_group_offsets():
+    rng = np.random.default_rng(1)
+    x = rng.uniform(0, 1, size=(5, 3, 4))
+    y = 0.3 * x + rng.normal(size=(5, 3, 1)) * 10
+    assert within_slope(x, y) == pytest.approx(0.3, abs=1e-12)
+    x[0, 0, 1:] = np.nan  # a one-point group adds nothing
+    assert within_slope(x, y) == pytest.approx(0.3, abs=1e-12)
+
+
+def test_master_curve_fit_and_limits():
     u, v = master_curve()
-    assert v[0] == pytest.approx(1.0, abs=1e-3)
+    assert v[0] == pytest.approx(1.0, abs=1e-6)
     # strong asymptote: v = (alpha-1)^(-1/alpha) (2.25 u)^(1/5)
     assert v[-1] == pytest.approx(1.5**-0.4 * (2.25 * u[-1]) ** 0.2, rel=2e-2)
+    ratios = np.array([0.05, 0.5, 2.0, 20.0])
+    v0, star = master_curve_fit(ratios * 3e-4, 0.1 * model_ratio(ratios), 2.5)
+    assert (v0, star) == (pytest.approx(0.1, rel=1e-6), pytest.approx(3e-4, rel=1e-5))
+    # weak runs alone cannot place the crossover
+    assert np.isnan(master_curve_fit(np.array([1e-6, 2e-6]), np.array([0.1, 0.1]), 2.5)[1])
+
+
+def test_jackknife_is_the_t_interval_of_a_mean():
+    from scipy import stats
+
+    values = np.array([1.0, 1.3, 0.8, 1.1, 0.9])
+    (mean, low, high), = jackknife(lambda s: {"m": values[s].mean()}, values.size).values()
+    half = stats.t.ppf(0.975, 4) * values.std(ddof=1) / np.sqrt(5)
+    assert (low, high) == (pytest.approx(mean - half), pytest.approx(mean + half))
+
+
+def test_corrected_power_law_bounds():
+    d = np.repeat(WIDE, 3)
+    a, low, high, b = corrected_power_law(d, corrected_law(d))
+    assert a == pytest.approx(0.25, abs=1e-3) and b == pytest.approx(10.0, rel=0.05)
+    assert low <= a <= high
+
+
+@pytest.mark.slow
+def test_interval_coverage():
+    """400 replicas of model data with the default's 4 delta0 and 8 seeds, 1.5 % seed to seed
+    scatter of c and 0.3 % per-run scatter of v_S and K: each 95 % interval covers the truth
+    (the estimator on the noise-free data) 0.90 to 0.98 of the time.  400 replicas put the
+    binomial error of a true 0.95 at 0.011, so a calibrated interval lies in the window."""
+    names = ["v_s0", "v_s0_asymptotic", "local_v_s0", "u_p_star", "crossover_ratio", "crossover_ratio_mean",
+             "strong", "strong_prefactor", "energy", "delta_z"]
+    truth = exponent_fits(per_packing(model_shocks(corrected_law, seed_scatter=0.0, run_noise=0.0), 0.1, 10.0, 0.05), 8)
+    truth["delta_z"] = (0.5,)  # Delta z = 3.5 delta0^(1/2) with 5 % scatter
+    replicas = 400
+    hits = {name: 0.0 for name in names}
+    for r in range(replicas):
+        fits = exponent_fits(per_packing(model_shocks(corrected_law, rng_seed=1000 + r), 0.1, 10.0, 0.05), 8)
+        for name in names:
+            value, low, high = (np.asarray(x) for x in fits[name])
+            hits[name] += np.mean((low <= truth[name][0]) & (truth[name][0] <= high))
+    coverage = {name: round(hits[name] / replicas, 4) for name in names}
+    print("coverage of the 95 % intervals:", coverage)
+    for name, value in coverage.items():
+        assert 0.90 <= value <= 0.98, f"{name}: {coverage}"

@@ -41,11 +41,14 @@ def test_html_is_valid_and_complete(smoke_run):
     checker = _Checker()
     checker.feed(text)
     assert not checker.errors and not checker.stack, (checker.errors, checker.stack)
-    assert len(checker.images) == 10
+    # every figure the figures rule made is on the page
+    figures = sorted(p.name for p in (smoke_run / "results" / "figures").glob("*.png"))
+    assert sorted(Path(src).name for src in checker.images) == figures and len(figures) == 11
     for src in checker.images + checker.links:
         assert (page.parent / src).exists(), src
     assert "http://" not in text and "https://" not in text  # works offline
-    for word in ("exponent", "1/4", "5/4", "1/5", "Provenance", "git_commit"):
+    for word in ("exponent", "1/4", "5/4", "1/5", "Provenance", "git_commit", "undecided", "jackknife",
+                 "Corrections to scaling", "Hertz's small-strain range"):
         assert word in text
 
 
@@ -75,6 +78,6 @@ def test_page_in_headless_chromium(smoke_run):
         errors = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]
     finally:
         driver.quit()
-    assert len(sizes) == 10
+    assert len(sizes) == 11
     assert all(done and w > 0 and h > 0 for done, w, h in sizes), sizes
     assert not errors, errors

@@ -129,7 +129,12 @@ def _check_collect(path):
 def _check_scaling(path):
     ds = xr.open_dataset(path)
     assert 0.1 < float(ds.exponent_v_s0) < 0.5
-    assert float(ds.exponent_v_s0_low) <= float(ds.exponent_v_s0) <= float(ds.exponent_v_s0_high)
+    # two seeds give no interval, and the verdicts say so instead of judging
+    assert np.isnan(float(ds.exponent_v_s0_low))
+    for name, var in ds.data_vars.items():
+        if "verdict" in var.attrs:
+            assert var.attrs["verdict"] == "undecided", name
+            assert "too few seeds" in var.attrs["verdict_reason"], name
 
 
 def _check_figure(path):
@@ -239,3 +244,27 @@ def test_truncated_packing_gives_a_clear_error(smoke_run, tmp_path):
     assert "Delete it and rerun" in log
     assert "Traceback" not in log
     assert not (workdir / target).exists()
+
+
+@pytest.mark.parametrize("law, verdict", [("pure", "agrees"), ("corrected", "agrees with corrections"),
+                                          ("violating", "disagrees")])
+def test_scaling_rule_on_model_data(smoke_run, tmp_path, law, verdict):
+    """The scaling rule itself, fed runs that obey Eqs. 2 + 5 exactly (tests/synthetic.py) in
+    place of results/shocks.nc: the verdict on v_S(0) ~ delta0^(1/4) comes out by the rules."""
+    import shutil
+
+    from tests.synthetic import corrected_law, model_shocks, pure_law, violating_law
+
+    laws = {"pure": pure_law, "corrected": corrected_law, "violating": violating_law}
+    workdir = tmp_path / "w"
+    shutil.copytree(smoke_run, workdir, symlinks=True)
+    delta0 = np.array([1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3])
+    model_shocks(laws[law], delta0=delta0).to_netcdf(workdir / "results" / "shocks.nc")
+    snakemake(workdir, "results/scaling.nc", "--allowed-rules", "scaling", "--configfile", "config/smoke.yaml")
+    ds = xr.open_dataset(workdir / "results" / "scaling.nc")
+    assert ds.exponent_v_s0.attrs["verdict"] == verdict
+    np.testing.assert_allclose(ds.u_p_star_over_u_star, 2.25, rtol=0.01)
+    assert ds.exponent_strong.attrs["verdict"] == "agrees with corrections"
+    assert abs(float(ds.exponent_strong) - float(ds.model_slope_strong)) < 0.005
+    log = (workdir / "logs" / "scaling.log").read_text()
+    assert f"exponent_v_s0 = {float(ds.exponent_v_s0):.4f}" in log and verdict in log

@@ -1,0 +1,63 @@
+"""shocks.nc-like data built from the model itself, with known truth, for the scaling tests.
+
+Every run obeys Eqs. 2 + 5 exactly: a packing of sound speed c at overlap delta0 driven at
+u_P = ratio 2.25 u*, u* = c delta0 / (2R - delta0), has v_S = c F with F from the exact
+compression ratio (theory.compression_ratio, not the interpolated master curve the estimators
+use), delta_S = x delta0, and the 1D chain's energies behind the front.  Noise: a per-packing
+scatter of c (the seed to seed scatter of a packing's sound speed) and a per-run scatter of v_S
+(the front-speed error).
+"""
+
+import numpy as np
+import xarray as xr
+
+from jamshock.scaling import model_energies
+from jamshock.theory import compression_ratio, crossover_factor, front_speed_ratio
+
+DELTA0 = np.array([1e-4, 3e-4, 1e-3, 3e-3])
+RATIOS = np.array([0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0])
+
+
+def pure_law(delta0):
+    """The paper's c = 0.8 delta0^(1/4)."""
+    return 0.8 * delta0**0.25
+
+
+def corrected_law(delta0, b=10.0):
+    """c = 0.8 delta0^(1/4) (1 + b delta0^(1/2))^(1/2): the shear modulus's correction."""
+    return 0.8 * delta0**0.25 * np.sqrt(1.0 + b * np.sqrt(delta0))
+
+
+def violating_law(delta0):
+    """c ~ delta0^0.35: a packing that breaks the paper's law."""
+    return 0.8 * delta0**0.35
+
+
+def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0, alpha=2.5,
+                 delta0=DELTA0, ratios=RATIOS):
+    rng = np.random.default_rng(rng_seed)
+    shape = (delta0.size, n_seeds)
+    c = law(delta0)[:, None] * (1.0 + seed_scatter * rng.normal(size=shape))
+    d = np.broadcast_to(delta0[:, None], shape).copy()
+    x = np.array([compression_ratio(crossover_factor(alpha) * r, alpha) for r in ratios])
+    u_star = c * d / (1.0 - d)
+    u_p = crossover_factor(alpha) * ratios * u_star[:, :, None]
+    v_s = c[:, :, None] * front_speed_ratio(x, alpha) * (1.0 + run_noise * rng.normal(size=u_p.shape))
+    kinetic, potential = model_energies(x, alpha)
+    scale = d[:, :, None] ** alpha
+    dims = ("delta0", "seed", "up_ratio")
+    return xr.Dataset(
+        {
+            "u_p": (dims, u_p), "v_s": (dims, v_s),
+            "kinetic_energy": (dims, scale * kinetic * (1.0 + run_noise * rng.normal(size=u_p.shape))),
+            "potential_energy": (dims, scale * potential * np.ones(u_p.shape)),
+            "delta_s": (dims, d[:, :, None] * x * np.ones(u_p.shape)),
+            "c_modulus": (dims[:2], c), "delta0_measured": (dims[:2], d),
+            "z": (dims[:2], 4.0 + 3.5 * np.sqrt(d) * (1.0 + 0.05 * rng.normal(size=shape))),
+        },
+        coords={
+            "delta0": ("delta0", delta0, {"long_name": "target mean overlap delta0", "units": "diameter"}),
+            "seed": ("seed", np.arange(1, n_seeds + 1), {"long_name": "packing seed", "units": "1"}),
+            "up_ratio": ("up_ratio", ratios, {"long_name": "u_P over u_P*_est", "units": "1"}),
+        },
+    )
