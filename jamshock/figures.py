@@ -205,7 +205,7 @@ def local_exponents(scaling, stem):
     """Corrections to scaling: (a) the local exponent of v_S(0) between neighbouring delta0 with
     the free, asymptotic and paper values; (b) the strong slope per delta0 against the model's
     slope over the same u_P/u_P* and the asymptotic 1/5; (c) Delta z against delta0."""
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.8))
     ax = axes[0]
     mid = scaling.delta0_mid.values
     local = scaling.local_exponent_v_s0.values
@@ -224,10 +224,15 @@ def local_exponents(scaling, stem):
     ax.set_xlim(scaling.delta0.values.min() / 2, scaling.delta0.values.max() * 2)
     ax.set_xlabel("$\\delta_0$ (diameters)")
     ax.set_ylabel("exponent")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
     ax = axes[1]
     d = scaling.delta0.values
-    ax.plot(d, scaling.exponent_strong_per_delta0.values, "s", color="tab:blue", label="strong slope per $\\delta_0$")
+    per = scaling.exponent_strong_per_delta0.values
+    ax.errorbar(d, per, yerr=[per - scaling.exponent_strong_per_delta0_low.values,
+                              scaling.exponent_strong_per_delta0_high.values - per],
+                fmt="s", color="tab:blue", label="strong slope per $\\delta_0$")
+    ax.plot(d, scaling.model_slope_strong_per_delta0.values, "x", color="k", ms=8,
+            label="model per $\\delta_0$, same $u_P/u_P^*$")
     ax.axhline(float(scaling.exponent_strong), color="tab:blue", ls="--", lw=1,
                label=f"common slope {float(scaling.exponent_strong):.3f}")
     ax.axhspan(float(scaling.exponent_strong_low), float(scaling.exponent_strong_high), color="tab:blue", alpha=0.12)
@@ -238,7 +243,7 @@ def local_exponents(scaling, stem):
     ax.set_xlim(d.min() / 2, d.max() * 2)
     ax.set_xlabel("$\\delta_0$ (diameters)")
     ax.set_ylabel("slope of log $v_S$ on log $u_P$")
-    ax.legend(fontsize=7)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
     ax = axes[2]
     dz, err = scaling.delta_z.values, scaling.delta_z_err.values
     ax.errorbar(d, dz, yerr=err, fmt="o", color="tab:green", label="$\\Delta z = Z - 4$")

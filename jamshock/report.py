@@ -35,10 +35,13 @@ def exponent_table(scaling):
         ("crossover_ratio_mean", "u_P*/u*, the crossover of the master curve", "2.25 (model)",
          "per δ0: " + _per_delta0(scaling, scaling.u_p_star_over_u_star.values), "(the model's value itself)"),
         ("exponent_strong", "v_S ~ u_P^s, strong runs, one slope with an intercept per packing", "1/5",
-         "per δ0: " + _per_delta0(scaling, scaling.exponent_strong_per_delta0.values),
+         "per δ0 (model in brackets): " + ", ".join(
+             f"{float(d):.0e}: {float(v):.3f} ({float(m):.3f})" for d, v, m in zip(
+                 scaling.delta0.values, scaling.exponent_strong_per_delta0.values,
+                 scaling.model_slope_strong_per_delta0.values)),
          f"the model's slope over the same u_P/u_P*: {float(scaling.model_slope_strong):.3f}"),
         ("exponent_strong_prefactor", "strong prefactor A(δ0) ~ δ0^p at that slope", "0", "",
-         f"the model at the same parameters: {float(scaling.model_strong_prefactor):.3f}"),
+         f"the model at the same u_P/u_P* with c ~ δ0^1/4: {float(scaling.model_strong_prefactor):.3f}"),
         ("slope_energy", "K ~ U^k behind strong fronts", "1 (linear)", "",
          f"the 1D model at the same δ_S/δ0: {float(scaling.model_energy):.3f}"),
         ("exponent_delta_z", "Δz = Z − 4 ~ δ0^z (load-bearing grains)", "1/2 (jamming)",
@@ -47,8 +50,15 @@ def exponent_table(scaling):
     ]
     return [dict(name=name, law=law, paper=paper, value=float(scaling[name]), low=float(scaling[name + "_low"]),
                  high=float(scaling[name + "_high"]), local=local, like=like,
-                 verdict=scaling[name].attrs["verdict"], reason=scaling[name].attrs["verdict_reason"])
+                 verdict=scaling[name].attrs["verdict"], reason=_reason(scaling[name].attrs))
             for name, law, paper, local, like in rows]
+
+
+def _reason(attrs):
+    if "verdict_asymptotic" in attrs:
+        return (f"{attrs['verdict_reason']}. Against the asymptotic value alone: "
+                f"{attrs['verdict_asymptotic']} ({attrs['verdict_asymptotic_reason']})")
+    return attrs["verdict_reason"]
 
 
 def deviation_table(scaling):

@@ -4,6 +4,7 @@ Per packing (delta0, seed), from its runs:
   strain          u_P / v_S, the uniaxial strain behind the front.  Runs above `strain_max` are
                   outside Hertz's small-strain range: kept in the data, left out of every fit
   v_s0            v_S(0): straight line through the weak runs (u_P ratio <= weak_max) at u_P = 0
+                  (u_P ratio: u_P over u_P*_est = 2.25 c_M delta0 / (2R - delta0), as in the config)
   master fit      v_S = V0 F(u_P / u_P*), F the model's master curve (Eqs. 2 + 5), V0 and u_P*
                   free; u_P*/u* with u* = V0 delta0 / (2R - delta0) (the model says 2.25)
 
@@ -35,6 +36,8 @@ from .theory import crossover_factor, crossover_speed, front_speed_ratio, piston
 
 PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "strong_prefactor": 0.0,
                    "energy": 1.0, "crossover_ratio": 0.0, "delta_z": 0.5}
+# ranges of u_P/u_P* (each packing's fitted u_P*) for the data/model summaries; weak_max and
+# strong_min of the config are u_P ratios to u_P*_est and pick the runs of the fits
 RANGES = {"weak": (0.0, 0.3), "crossover": (0.3, 3.0), "strong": (3.0, np.inf)}
 CONFIDENCE = 0.95
 # Z_iso = 2d for frictionless disks
@@ -45,6 +48,8 @@ CORRECTION_EXPONENT = 0.5
 # Largest b delta0_max^(1/2) the corrections fit may use: G up to 10 B at the largest delta0.
 CORRECTION_BOUND = 10.0
 VERDICTS = ("agrees", "agrees with corrections", "disagrees", "undecided")
+# how far outside an interval a value may lie and still count as inside it (round-off)
+ROUND_OFF = 1e-6
 
 
 # --- per-packing estimates -------------------------------------------------------------------
@@ -133,55 +138,67 @@ def within_slope(x, y):
     return float(np.sum(dx * dy) / sxx) if sxx > 0 else np.nan
 
 
-def corrected_power_law(delta0, c, order=CORRECTION_EXPONENT, bound=CORRECTION_BOUND,
+def _demean(values, groups):
+    """values (..., n) less the mean of their group along the last axis; groups: (n,) labels."""
+    out = np.array(values, dtype=float)
+    for g in np.unique(groups):
+        at = groups == g
+        out[..., at] -= out[..., at].mean(axis=-1, keepdims=True)
+    return out
+
+
+def corrected_power_law(delta0, c, groups=None, order=CORRECTION_EXPONENT, bound=CORRECTION_BOUND,
                         confidence=CONFIDENCE):
-    """a of c = A delta0^a (1 + b delta0^order)^(1/2), b >= 0, least squares in log c, with its
-    profile-likelihood interval.  Returns (a, low, high, b).
+    """a of c = A_g delta0^a (1 + b delta0^order)^(1/2), b >= 0, least squares in log c with its
+    own prefactor A_g per group (seed), and a's profile-likelihood interval.  Returns
+    (a, low, high, b).
 
     b >= 0 because the correction is the shear modulus adding to the bulk modulus (M = B + G,
-    G >= 0); g = b max(delta0)^order runs over [0, bound].  The points (one per packing) are
-    independent, so the interval is {a: SSE_min(a) - SSE_min <= s^2 F(1, n - 3)}, s^2 =
-    SSE_min / (n - 3), the standard interval of a nonlinear least-squares parameter.  A jackknife
-    over seeds is not used here: along the near-degeneracy of a and b the fit is far from linear,
-    and the jackknife interval of noisy model data missed the truth.
+    G >= 0); g = b max(delta0)^order runs over [0, bound].  A seed's packings share their radii
+    and starting positions at every delta0, so a seed may sit high or low at all of them: the
+    prefactor per seed takes that out, and the points left are independent.  The interval is
+    {a: SSE_min(a) - SSE_min <= s^2 F(1, n - G - 2)}, s^2 = SSE_min / (n - G - 2).  A jackknife
+    over seeds is not used here: along the near-degeneracy of a and b the fit is far from
+    linear.  An interval that reaches the edge of the search grid is returned as (-inf, inf).
     """
+    groups = np.zeros(np.shape(delta0), dtype=int) if groups is None else np.asarray(groups)
     ok = np.isfinite(delta0) & np.isfinite(c) & (delta0 > 0) & (c > 0)
-    n = int(ok.sum())
-    if np.unique(delta0[ok]).size < 3 or n < 5:
+    delta0, c, groups = delta0[ok], c[ok], groups[ok]
+    dof = delta0.size - np.unique(groups).size - 2
+    if np.unique(delta0).size < 3 or dof < 2:
         return np.nan, np.nan, np.nan, np.nan
-    log_d, log_c, s = np.log(delta0[ok]), np.log(c[ok]), delta0[ok] ** order
-    free = power_law(delta0[ok], c[ok])[0]
+    log_d, log_c, s = np.log(delta0), np.log(c), delta0**order
+    free = power_law(delta0, c)[0]
     a = np.linspace(free - 1.0, free + 0.5, 601)
     g = np.concatenate([[0.0], np.geomspace(1e-3, bound, 100)])
-    # residual of log c - a log d - log(1 + g s/s_max)/2 about its mean (the best log A): (a, g, point)
+    # residual of log c - a log d - log(1 + g s/s_max)/2 about its group means: (a, g, point)
     y = log_c[None, None, :] - a[:, None, None] * log_d - 0.5 * np.log1p(g[None, :, None] * s / s.max())
-    sse = np.sum((y - y.mean(axis=-1, keepdims=True)) ** 2, axis=-1)
+    sse = np.sum(_demean(y, groups) ** 2, axis=-1)
     profile = sse.min(axis=1)
     k, j = np.unravel_index(np.argmin(sse), sse.shape)
-    scale = profile[k] / (n - 3)
-    excess = profile - profile[k] - scale * stats.f.ppf(confidence, 1, n - 3)
+    excess = profile - profile[k] - profile[k] / dof * stats.f.ppf(confidence, 1, dof)
     inside = np.flatnonzero(excess <= 0)
-    # the estimate itself: g refined between its grid neighbours, (log A, a) linear for each g
-    design = np.column_stack([log_d, np.ones_like(log_d)])
+    # the estimate itself: g refined between its grid neighbours, a linear for each g
+    dx = _demean(log_d, groups)
 
     def fit(g_value):
-        y_g = log_c - 0.5 * np.log1p(g_value * s / s.max())
-        coef, *_ = np.linalg.lstsq(design, y_g, rcond=None)
-        return coef[0], float(np.sum((y_g - design @ coef) ** 2))
+        dy = _demean(log_c - 0.5 * np.log1p(g_value * s / s.max()), groups)
+        slope = float(np.sum(dx * dy) / np.sum(dx * dx))
+        return slope, float(np.sum((dy - slope * dx) ** 2))
 
     lo, hi = g[max(j - 1, 0)], g[min(j + 1, g.size - 1)]
     g_best = minimize_scalar(lambda x: fit(x)[1], bounds=(lo, hi), method="bounded",
                              options={"xatol": 1e-10}).x
     if fit(g[j])[1] < fit(g_best)[1]:
         g_best = g[j]
-    estimate = float(fit(g_best)[0])
+    estimate, b = fit(g_best)[0], float(g_best / s.max())
     if inside[0] == 0 or inside[-1] == a.size - 1:
-        return estimate, -np.inf, np.inf, float(g_best / s.max())
+        return estimate, -np.inf, np.inf, b
     # the interval's ends where the profile crosses the threshold, between grid points
     first, last = inside[0], inside[-1]
     low = np.interp(0.0, [excess[first], excess[first - 1]], [a[first], a[first - 1]])
     high = np.interp(0.0, [excess[last], excess[last + 1]], [a[last], a[last + 1]])
-    return estimate, float(min(low, estimate)), float(max(high, estimate)), float(g_best / s.max())
+    return estimate, float(min(low, estimate)), float(max(high, estimate)), b
 
 
 def jackknife(statistic, n_seeds, confidence=CONFIDENCE):
@@ -218,23 +235,26 @@ def _interval(value, low, high):
     return f"{value:.3f} [{low:.3f}, {high:.3f}]"
 
 
-def verdict(fit, claim, claim_text, corrected=None):
+def verdict(fit, claim, claim_text, corrected=None, what="free fit"):
     """(verdict, reason) of a fitted exponent against a claimed value.
 
     fit: (value, low, high) of the free fit; corrected: optional (value, low, high, target,
-    description), a like-for-like estimate (a corrections fit, or the data against the model
-    at the same finite parameters) and the value it should include.
+    description, target text), a like-for-like estimate (a corrections fit, or the data against
+    the model at the same finite parameters) and the value it should include.
       agrees                   the claim lies in the free fit's interval
       agrees with corrections  the free fit excludes it, the like-for-like interval includes its target
       disagrees                both exclude theirs
-      undecided                the interval that would decide is wider than -+ undecided_half_width
+      undecided                the interval that would decide is wider than -+ undecided_half_width,
+                               or there is no finite interval
+    Bounds are widened by 1e-6 so that exact (noise-free) data with a zero-width interval are
+    judged by their value, not by round-off.
     """
     value, low, high = fit
     width = undecided_half_width(claim)
-    free = f"free fit {_interval(value, low, high)}"
+    free = f"{what} {_interval(value, low, high)}"
     if not np.all(np.isfinite([value, low, high])):
-        return "undecided", f"{free}: no interval (too few seeds or runs)"
-    if low <= claim <= high:
+        return "undecided", f"{free}: no finite interval (too few seeds or runs, or a profile unbounded within its search grid)"
+    if low - ROUND_OFF <= claim <= high + ROUND_OFF:
         if (high - low) / 2 > width:
             return "undecided", (f"{free} includes {claim_text} but is wider than -+{width:.3f}, "
                                  "so it cannot tell it from a value 20 % off")
@@ -246,7 +266,7 @@ def verdict(fit, claim, claim_text, corrected=None):
         if not np.all(np.isfinite([c_value, c_low, c_high, target])):
             return "undecided", (f"{outcome}; {c_text} is unbounded or missing, so it cannot tell "
                                  f"whether {target_text} is within reach")
-        if c_low <= target <= c_high:
+        if c_low - ROUND_OFF <= target <= c_high + ROUND_OFF:
             if (c_high - c_low) / 2 > undecided_half_width(target):
                 return "undecided", (f"{outcome}; {c_text} includes {target_text} but is wider than "
                                      f"-+{undecided_half_width(target):.3f}")
@@ -271,32 +291,39 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
     v_s0, v0_fit, u_star_p = np.full(shape, np.nan), np.full(shape, np.nan), np.full(shape, np.nan)
     for i in range(shape[0]):
         for j in range(shape[1]):
-            v_s0[i, j] = low_speed_limit(u[i, j, weak], v[i, j, weak])
+            v_s0[i, j] = low_speed_limit(u[i, j, weak & hertz[i, j]], v[i, j, weak & hertz[i, j]])
             use = hertz[i, j]
             v0_fit[i, j], u_star_p[i, j] = master_curve_fit(u[i, j, use], v[i, j, use], alpha)
     u_star = crossover_speed(v0_fit, delta0)
-    model_v = v0_fit[:, :, None] * model_ratio(u / u_star_p[:, :, None], alpha)
+    position = u / u_star_p[:, :, None]
+    model_v = v0_fit[:, :, None] * model_ratio(position, alpha)
+    # the model at the same positions u_P/u_P* with the paper's c ~ delta0^((alpha-2)/2) instead of
+    # the data's V0: what P-independence of the strong branch means at these finite ratios
+    c_paper = (delta0 ** ((alpha - 2.0) / 2.0))[:, :, None]
+    paper_u = position * crossover_factor(alpha) * crossover_speed(c_paper, delta0[:, :, None])
+    paper_v = c_paper * model_ratio(position, alpha)
     strong = (ratios >= strong_min)[None, None, :] & hertz
     compression = shocks.delta_s.values / delta0[:, :, None]
     model_k, model_u = model_energies(compression, alpha)
     return dict(
         u=u, v=v, delta0=delta0, strain=strain, hertz=hertz, strong=strong,
         v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p, u_star=u_star,
-        crossover_ratio=u_star_p / u_star, model_v=model_v,
+        crossover_ratio=u_star_p / u_star, model_v=model_v, paper_u=paper_u, paper_v=paper_v,
         kinetic=shocks.kinetic_energy.values, potential=shocks.potential_energy.values,
         model_kinetic=model_k, model_potential=model_u,
         delta_z=shocks.z.values - ISOSTATIC_CONTACT_NUMBER if "z" in shocks else np.full(shape, np.nan),
     )
 
 
-def _strong_logs(p, speed, seeds):
+def _strong_logs(p, u, v, seeds):
+    """log u_P and log v_S of the strong runs in Hertz's range (NaN elsewhere), seeds selected."""
     mask = p["strong"][:, seeds]
-    log_u = np.where(mask, np.log(p["u"][:, seeds]), np.nan)
-    return log_u, np.where(mask, np.log(speed[:, seeds]), np.nan)
+    return np.where(mask, np.log(u[:, seeds]), np.nan), np.where(mask, np.log(v[:, seeds]), np.nan)
 
 
-def _prefactor_exponent(p, speed, seeds, slope):
-    log_u, log_v = _strong_logs(p, speed, seeds)
+def _prefactor_exponent(p, u, v, seeds, slope):
+    """Exponent in delta0 of the strong prefactor A = exp(mean(log v_S - slope log u_P)) per packing."""
+    log_u, log_v = _strong_logs(p, u, v, seeds)
     with np.errstate(invalid="ignore"):
         prefactor = np.exp(np.nanmean(log_v - slope * log_u, axis=-1))
     return power_law(p["delta0"][:, seeds].ravel(), prefactor.ravel())[0]
@@ -310,13 +337,15 @@ def _energy_slope(kinetic, potential, mask):
 def statistics(p, seeds):
     """Every pooled estimate on the packings of `seeds` (the jackknife's statistic)."""
     d = p["delta0"][:, seeds]
-    log_u, log_v = _strong_logs(p, p["v"], seeds)
-    _, log_model = _strong_logs(p, p["model_v"], seeds)
+    log_u, log_v = _strong_logs(p, p["u"], p["v"], seeds)
+    _, log_model = _strong_logs(p, p["u"], p["model_v"], seeds)
     slope = within_slope(log_u, log_v)
     model_slope = within_slope(log_u, log_model)
     v_s0 = p["v_s0"][:, seeds]
     pairs = [(i, i + 1) for i in range(d.shape[0] - 1)]
     mask = p["strong"][:, seeds]
+    energy = _energy_slope(p["kinetic"][:, seeds], p["potential"][:, seeds], mask)
+    model_energy = _energy_slope(p["model_kinetic"][:, seeds], p["model_potential"][:, seeds], mask)
     return {
         "v_s0": power_law(d.ravel(), v_s0.ravel())[0],
         "local_v_s0": np.array([power_law(d[[i, k]].ravel(), v_s0[[i, k]].ravel())[0] for i, k in pairs]),
@@ -325,11 +354,15 @@ def statistics(p, seeds):
         "crossover_ratio_mean": np.nanmean(p["crossover_ratio"][:, seeds]),
         "strong": slope,
         "model_strong": model_slope,
+        # data and model share each packing's fitted u_P*: their difference gets its own interval
+        "strong_minus_model": slope - model_slope,
         "strong_per_delta0": np.array([within_slope(log_u[i], log_v[i]) for i in range(d.shape[0])]),
-        "strong_prefactor": _prefactor_exponent(p, p["v"], seeds, slope),
-        "model_strong_prefactor": _prefactor_exponent(p, p["model_v"], seeds, model_slope),
-        "energy": _energy_slope(p["kinetic"][:, seeds], p["potential"][:, seeds], mask),
-        "model_energy": _energy_slope(p["model_kinetic"][:, seeds], p["model_potential"][:, seeds], mask),
+        "model_strong_per_delta0": np.array([within_slope(log_u[i], log_model[i]) for i in range(d.shape[0])]),
+        "strong_prefactor": _prefactor_exponent(p, p["u"], p["v"], seeds, slope),
+        "model_strong_prefactor": _prefactor_exponent(p, p["paper_u"], p["paper_v"], seeds, slope),
+        "energy": energy,
+        "model_energy": model_energy,
+        "energy_minus_model": energy - model_energy,
         "delta_z": power_law(d.ravel(), p["delta_z"][:, seeds].ravel())[0],
     }
 
@@ -348,7 +381,7 @@ EXPONENTS = {
     "exponent_v_s0_asymptotic": ("v_s0_asymptotic", "asymptotic exponent a of v_S(0) = A delta0^a (1 + b delta0^(1/2))^(1/2)",
                                  "v_s0", "the paper's 1/4"),
     "exponent_u_p_star": ("u_p_star", "exponent b of u_P* ~ delta0^b, free power law", "u_p_star", "the paper's 5/4"),
-    "exponent_crossover_ratio": ("crossover_ratio", "exponent r of u_P*/u* ~ delta0^r (u* = v_S(0) delta0/(2R - delta0))",
+    "exponent_crossover_ratio": ("crossover_ratio", "exponent r of u_P*/u* ~ delta0^r (u* = V0 delta0/(2R - delta0), V0 of the master-curve fit)",
                                  "crossover_ratio", "the model's 0"),
     "exponent_strong": ("strong", "slope of log v_S on log u_P over strong runs in Hertz's range, an intercept per (delta0, seed)",
                         "strong", "the asymptotic 1/5"),
@@ -361,22 +394,25 @@ EXPONENTS = {
 }
 
 
+# Claims judged like for like on the model's own value from the same estimator at the same
+# finite parameters, through the interval of data minus model (both use each packing's fitted
+# u_P*); the paper's asymptotic value is judged beside it, as verdict_asymptotic.
+JUDGED_ON_MODEL = {
+    "exponent_strong": ("model_strong", "strong_minus_model", "the model's slope {:.3f} over the same u_P/u_P* (Eqs. 2 + 5)"),
+    "slope_energy": ("model_energy", "energy_minus_model", "the 1D model's slope {:.3f} at the same delta_S/delta0"),
+}
+
+
 def _like_for_like(fits):
-    """What each claim is judged on when the free fit excludes it: (value, low, high, target,
-    description, target text), a corrections fit or the data against the model at the same
-    finite parameters."""
-    model = {key: float(fits[key][0]) for key in ("model_strong", "model_strong_prefactor", "model_energy")}
+    """What a claim is judged on when the free fit excludes the paper's value: (value, low, high,
+    target, description, target text), a corrections fit or the model at the same finite
+    parameters."""
+    model_prefactor = float(fits["model_strong_prefactor"][0])
     return {
         "exponent_v_s0": (*fits["v_s0_asymptotic"], PAPER_EXPONENTS["v_s0"],
                           "the corrections fit's asymptotic exponent", "1/4"),
-        "exponent_u_p_star": (*fits["crossover_ratio"], 0.0, "the exponent of u_P*/u*",
-                              "0, the model at the same delta0 (u_P* = 2.25 u*)"),
-        "exponent_strong": (*fits["strong"], model["model_strong"], "the same fit",
-                            f"the model's slope {model['model_strong']:.3f} over the same u_P/u_P*"),
-        "exponent_strong_prefactor": (*fits["strong_prefactor"], model["model_strong_prefactor"], "the same fit",
-                                      f"the model's {model['model_strong_prefactor']:.3f} at the same parameters"),
-        "slope_energy": (*fits["energy"], model["model_energy"], "the same fit",
-                         f"the 1D model's slope {model['model_energy']:.3f} at the same delta_S/delta0"),
+        "exponent_strong_prefactor": (*fits["strong_prefactor"], model_prefactor, "the same fit",
+                                      f"{model_prefactor:.3f}, the model at the same u_P/u_P* with the paper's c ~ delta0^(1/4)"),
     }
 
 
@@ -384,23 +420,53 @@ def exponent_fits(p, n_seeds):
     """{statistic: (estimate, low, high)} of every pooled estimate of `statistics`, the
     corrections fit of v_S(0) included; p from `per_packing`."""
     fits = jackknife(lambda seeds: statistics(p, seeds), n_seeds)
-    asymptotic, low, high, correction = corrected_power_law(p["delta0"].ravel(), p["v_s0"].ravel())
+    seed_of = np.broadcast_to(np.arange(n_seeds), p["delta0"].shape)
+    asymptotic, low, high, correction = corrected_power_law(p["delta0"].ravel(), p["v_s0"].ravel(), seed_of.ravel())
     fits["v_s0_asymptotic"] = (asymptotic, low, high)
     fits["correction_v_s0"] = (correction, np.nan, np.nan)
     return fits
 
 
+def _crossover_verdict(fits, fit, claim, claim_text, v_s0_verdict):
+    """u_P* ~ delta0^b: b = 1 + (exponent of v_S(0)) + (exponent of u_P*/u*), so when the free fit
+    excludes 5/4 the verdict follows its non-trivial part, u_P*/u* (model: constant), and the
+    verdict on v_S(0)."""
+    outcome, reason = verdict(fit, claim, claim_text)
+    if outcome != "disagrees":
+        return outcome, reason
+    ratio, ratio_reason = verdict(tuple(float(x) for x in fits["crossover_ratio"]), 0.0, "0",
+                                  what="the exponent of u_P*/u*")
+    if ratio != "agrees":
+        return ("undecided" if ratio == "undecided" else "disagrees"), f"{reason}; {ratio_reason}"
+    if v_s0_verdict in ("agrees", "agrees with corrections"):
+        return "agrees with corrections", (f"{reason}; {ratio_reason} (u_P* = 2.25 u* as in the model) and "
+                                           f"v_S(0) {v_s0_verdict}, so the offset is v_S(0)'s finite-delta0 correction")
+    return ("undecided" if v_s0_verdict == "undecided" else "disagrees"), (
+        f"{reason}; {ratio_reason} (u_P* = 2.25 u* as in the model), so the offset is v_S(0)'s, whose verdict is {v_s0_verdict}")
+
+
 def verdicts(fits, alpha=2.5):
-    """{name in scaling.nc: (verdict, reason, claim)} of every exponent and of the mean u_P*/u*."""
+    """{name in scaling.nc: (verdict, reason, paper's value, asymptotic (verdict, reason) or
+    None)} of every exponent and of the mean u_P*/u*."""
     corrected = _like_for_like(fits)
     out = {}
     for name, (key, _, claim_key, claim_text) in EXPONENTS.items():
         claim = PAPER_EXPONENTS[claim_key]
-        like = corrected.get(name) if name != "exponent_v_s0_asymptotic" else None
-        out[name] = (*verdict(tuple(float(x) for x in fits[key]), claim, claim_text, like), claim)
+        fit = tuple(float(x) for x in fits[key])
+        if name in JUDGED_ON_MODEL:
+            model_key, difference_key, model_text = JUDGED_ON_MODEL[name]
+            text = model_text.format(float(fits[model_key][0]))
+            outcome, reason = verdict(tuple(float(x) for x in fits[difference_key]), 0.0, "0",
+                                      what=f"against {text}, data minus model")
+            out[name] = (outcome, f"free fit {_interval(*fit)}; {reason}", claim, verdict(fit, claim, claim_text))
+        elif name == "exponent_u_p_star":
+            out[name] = (*_crossover_verdict(fits, fit, claim, claim_text, out["exponent_v_s0"][0]), claim, None)
+        else:
+            like = corrected.get(name) if name != "exponent_v_s0_asymptotic" else None
+            out[name] = (*verdict(fit, claim, claim_text, like), claim, None)
     factor = crossover_factor(alpha)
     out["crossover_ratio_mean"] = (*verdict(tuple(float(x) for x in fits["crossover_ratio_mean"]), factor,
-                                            f"the model's {factor:.3g}"), factor)
+                                            f"the model's {factor:.3g}"), factor, None)
     return out
 
 
@@ -446,7 +512,8 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         "v_s0_fit_seed": (dims2, p["v0_fit"], "V0 of the master-curve fit v_S = V0 F(u_P/u_P*)", "v_g"),
         "u_p_star_seed": (dims2, p["u_p_star"], "u_P* per packing: master-curve fit", "v_g"),
         "u_p_star_over_u_star_seed": (dims2, p["crossover_ratio"], "u_P*/u* per packing (model: 2.25)", "1"),
-        "delta_z_seed": (dims2, p["delta_z"], "Delta z = Z - 4 of the load-bearing grains", "1"),
+        "delta_z_seed": (dims2, p["delta_z"], "Delta z = Z - 4 of the load-bearing grains (Z_iso = 4, "
+                         "no finite-N correction)", "1"),
         "c_modulus_mean": ("delta0", c_modulus, "c_M from the uniaxial modulus, mean over seeds", "v_g"),
         "data_u_p_ratio": (dims3, up_ratio, "u_P / u_P* (each packing's own u_P*)", "1"),
         "data_v_s_ratio": (dims3, p["v"] / p["v0_fit"][:, :, None], "v_S / V0 (each packing's own master-curve V0)", "1"),
@@ -457,11 +524,17 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         "delta_s_over_eq2": (dims3, shocks.delta_s.values / delta_s_eq2, "measured delta_S over Eq. 2's prediction", "1"),
         "exponent_strong_per_delta0": ("delta0", fits["strong_per_delta0"][0],
                                        "slope of log v_S on log u_P over the strong runs of each delta0, an intercept per seed", "1"),
+        "exponent_strong_per_delta0_low": ("delta0", fits["strong_per_delta0"][1], "strong slope per delta0, lower 95 % bound", "1"),
+        "exponent_strong_per_delta0_high": ("delta0", fits["strong_per_delta0"][2], "strong slope per delta0, upper 95 % bound", "1"),
+        "model_slope_strong_per_delta0": ("delta0", fits["model_strong_per_delta0"][0],
+                                          "model's strong slope per delta0 at the same u_P/u_P*", "1"),
         "model_slope_strong": ((), fits["model_strong"][0], "model's slope of log v_S on log u_P at the same strong runs' u_P/u_P*", "1"),
         "model_strong_prefactor": ((), fits["model_strong_prefactor"][0],
-                                   "model's exponent of the strong prefactor at the same parameters", "1"),
+                                   "model's exponent of the strong prefactor at the same u_P/u_P* with c ~ delta0^(1/4)", "1"),
         "model_energy": ((), fits["model_energy"][0], "1D model's slope of log K on log U at the same delta_S/delta0", "1"),
         "correction_v_s0": ((), fits["correction_v_s0"][0], "b of v_S(0) = A delta0^a (1 + b delta0^(1/2))^(1/2)", "1"),
+        "delta_z_nonpositive": ((), int((p["delta_z"] <= 0).sum()),
+                                "packings with Z <= 4 (left out of the Delta z power law)", "1"),
         "runs_outside_hertz": ((), int((np.isfinite(p["strain"]) & ~p["hertz"]).sum()),
                                f"runs with strain u_P/v_S above {strain_max:g}", "1"),
     }
@@ -481,12 +554,14 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
     longs = {name: long for name, (_, long, _, _) in EXPONENTS.items()} | {"crossover_ratio_mean": "u_P*/u*, mean over all packings"}
     keys = {name: key for name, (key, _, _, _) in EXPONENTS.items()} | {"crossover_ratio_mean": "crossover_ratio_mean"}
     attrs = {}
-    for name, (outcome, reason, claim) in judged.items():
+    for name, (outcome, reason, claim, asymptotic) in judged.items():
         value, low, high = (float(x) for x in fits[keys[name]])
         v[name] = ((), value, longs[name], "1")
         v[name + "_low"] = ((), low, longs[name] + ", lower 95 % bound", "1")
         v[name + "_high"] = ((), high, longs[name] + ", upper 95 % bound", "1")
         attrs[name] = {"paper": claim, "verdict": outcome, "verdict_reason": reason}
+        if asymptotic is not None:
+            attrs[name] |= {"verdict_asymptotic": asymptotic[0], "verdict_asymptotic_reason": asymptotic[1]}
     theory_u, theory_v = master_curve(alpha)
     v["theory_v_s_ratio"] = ("theory_u_p_ratio", theory_v, "model v_S / v_S(0), Eqs. 2 and 5", "1")
     d_mid = np.sqrt(shocks.delta0.values[:-1] * shocks.delta0.values[1:])

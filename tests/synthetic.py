@@ -4,8 +4,9 @@ Every run obeys Eqs. 2 + 5 exactly: a packing of sound speed c at overlap delta0
 u_P = ratio 2.25 u*, u* = c delta0 / (2R - delta0), has v_S = c F with F from the exact
 compression ratio (theory.compression_ratio, not the interpolated master curve the estimators
 use), delta_S = x delta0, and the 1D chain's energies behind the front.  Noise: a per-packing
-scatter of c (the seed to seed scatter of a packing's sound speed) and a per-run scatter of v_S
-(the front-speed error).
+scatter of c (the seed to seed scatter of a packing's sound speed), a part of it shared by a
+seed's packings at every delta0 (they share radii and starting positions), and a per-run
+scatter of v_S and K (the front-speed and energy errors).
 """
 
 import numpy as np
@@ -34,10 +35,14 @@ def violating_law(delta0):
 
 
 def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0, alpha=2.5,
-                 delta0=DELTA0, ratios=RATIOS):
+                 delta0=DELTA0, ratios=RATIOS, shared_scatter=None):
+    """shared_scatter: the part of c's relative scatter common to a seed at every delta0
+    (default: two thirds of seed_scatter)."""
     rng = np.random.default_rng(rng_seed)
     shape = (delta0.size, n_seeds)
-    c = law(delta0)[:, None] * (1.0 + seed_scatter * rng.normal(size=shape))
+    shared = 2.0 * seed_scatter / 3.0 if shared_scatter is None else shared_scatter
+    own = np.sqrt(max(seed_scatter**2 - shared**2, 0.0))
+    c = law(delta0)[:, None] * (1.0 + own * rng.normal(size=shape) + shared * rng.normal(size=n_seeds))
     d = np.broadcast_to(delta0[:, None], shape).copy()
     x = np.array([compression_ratio(crossover_factor(alpha) * r, alpha) for r in ratios])
     u_star = c * d / (1.0 - d)

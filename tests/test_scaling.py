@@ -72,13 +72,19 @@ def test_verdicts_follow_the_rules():
     assert corrected.exponent_v_s0.attrs["verdict"] == "agrees with corrections"
     assert "corrections fit" in corrected.exponent_v_s0.attrs["verdict_reason"]
     assert violating.exponent_v_s0.attrs["verdict"] == "disagrees"
-    # u_P* of the violating law: the free fit excludes 5/4, but u_P* = 2.25 u* holds, so the
-    # failure is v_S(0)'s and the verdict says so
-    assert violating.exponent_u_p_star.attrs["verdict"] == "agrees with corrections"
-    assert "u_P*/u*" in violating.exponent_u_p_star.attrs["verdict_reason"]
+    # u_P* = 2.25 u* holds in all three: its free fit's offset from 5/4 is v_S(0)'s, a finite-delta0
+    # correction for the corrected law and a failure for the violating one
+    assert corrected.exponent_u_p_star.attrs["verdict"] == "agrees with corrections"
+    assert violating.exponent_u_p_star.attrs["verdict"] == "disagrees"
+    assert "offset is v_S(0)'s" in violating.exponent_u_p_star.attrs["verdict_reason"]
+    # P-independence of the strong branch: the violating law's prefactor depends on delta0
+    assert violating.exponent_strong_prefactor.attrs["verdict"] == "disagrees"
+    assert pure.exponent_strong_prefactor.attrs["verdict"] in ("agrees", "agrees with corrections")
     for ds in (pure, corrected, violating):
         # data made of the model: the strong slope is the model's (below 1/5 at these ratios)
-        assert ds.exponent_strong.attrs["verdict"] == "agrees with corrections"
+        assert ds.exponent_strong.attrs["verdict"] == "agrees"
+        assert ds.exponent_strong.attrs["verdict_asymptotic"] == "disagrees"
+        assert ds.slope_energy.attrs["verdict"] == "agrees"
         assert ds.crossover_ratio_mean.attrs["verdict"] == "agrees"
         for name, var in ds.data_vars.items():
             if "verdict" in var.attrs:

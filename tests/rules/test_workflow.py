@@ -264,7 +264,7 @@ def test_scaling_rule_on_model_data(smoke_run, tmp_path, law, verdict):
     ds = xr.open_dataset(workdir / "results" / "scaling.nc")
     assert ds.exponent_v_s0.attrs["verdict"] == verdict
     np.testing.assert_allclose(ds.u_p_star_over_u_star, 2.25, rtol=0.01)
-    assert ds.exponent_strong.attrs["verdict"] == "agrees with corrections"
+    assert ds.exponent_strong.attrs["verdict"] == "agrees"
     assert abs(float(ds.exponent_strong) - float(ds.model_slope_strong)) < 0.005
     log = (workdir / "logs" / "scaling.log").read_text()
     assert f"exponent_v_s0 = {float(ds.exponent_v_s0):.4f}" in log and verdict in log
