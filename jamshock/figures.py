@@ -201,6 +201,21 @@ def energies(shocks, scaling, stem):
     return save(fig, stem)
 
 
+def _bounded_points(ax, x, value, low, high, **style):
+    """Points with error bars from interval bounds (not symmetric errors)."""
+    ax.errorbar(x, value, yerr=[value - low, high - value], **style)
+
+
+def _exponent_axes(ax, delta0, ylabel):
+    """Log delta0 axis with fixed limits (a smoke run may have no finite point to scale it on),
+    legend below the axes."""
+    ax.set_xscale("log")
+    ax.set_xlim(delta0.min() / 2, delta0.max() * 2)
+    ax.set_xlabel("$\\delta_0$ (diameters)")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+
+
 def local_exponents(scaling, stem):
     """Corrections to scaling: (a) the local exponent of v_S(0) between neighbouring delta0 with
     the free, asymptotic and paper values; (b) the strong slope per delta0 against the model's
@@ -209,9 +224,8 @@ def local_exponents(scaling, stem):
     ax = axes[0]
     mid = scaling.delta0_mid.values
     local = scaling.local_exponent_v_s0.values
-    ax.errorbar(mid, local, yerr=[local - scaling.local_exponent_v_s0_low.values,
-                                  scaling.local_exponent_v_s0_high.values - local],
-                fmt="o", color="tab:red", label="local exponent of $v_S(0)$")
+    _bounded_points(ax, mid, local, scaling.local_exponent_v_s0_low.values, scaling.local_exponent_v_s0_high.values,
+                    fmt="o", color="tab:red", label="local exponent of $v_S(0)$")
     for name, style, text in (("exponent_v_s0", "--", "free fit"), ("exponent_v_s0_asymptotic", "-.", "asymptotic (corrections fit)")):
         low, high = float(scaling[name + "_low"]), float(scaling[name + "_high"])
         ax.axhline(float(scaling[name]), color="tab:gray", ls=style, lw=1,
@@ -219,18 +233,13 @@ def local_exponents(scaling, stem):
         if np.isfinite(low) and np.isfinite(high):
             ax.axhspan(low, high, color="tab:gray", alpha=0.12)
     ax.axhline(0.25, color="k", lw=1, label="paper 1/4")
-    ax.set_xscale("log")
-    # fixed limits: a smoke run may have no finite point to scale the axis on
-    ax.set_xlim(scaling.delta0.values.min() / 2, scaling.delta0.values.max() * 2)
-    ax.set_xlabel("$\\delta_0$ (diameters)")
-    ax.set_ylabel("exponent")
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+    _exponent_axes(ax, scaling.delta0.values, "exponent")
     ax = axes[1]
     d = scaling.delta0.values
     per = scaling.exponent_strong_per_delta0.values
-    ax.errorbar(d, per, yerr=[per - scaling.exponent_strong_per_delta0_low.values,
-                              scaling.exponent_strong_per_delta0_high.values - per],
-                fmt="s", color="tab:blue", label="strong slope per $\\delta_0$")
+    _bounded_points(ax, d, per, scaling.exponent_strong_per_delta0_low.values,
+                    scaling.exponent_strong_per_delta0_high.values, fmt="s", color="tab:blue",
+                    label="strong slope per $\\delta_0$")
     ax.plot(d, scaling.model_slope_strong_per_delta0.values, "x", color="k", ms=8,
             label="model per $\\delta_0$, same $u_P/u_P^*$")
     ax.axhline(float(scaling.exponent_strong), color="tab:blue", ls="--", lw=1,
@@ -239,11 +248,7 @@ def local_exponents(scaling, stem):
     ax.axhline(float(scaling.model_slope_strong), color="k", ls="-.", lw=1,
                label=f"model, same $u_P/u_P^*$: {float(scaling.model_slope_strong):.3f}")
     ax.axhline(0.2, color="k", lw=1, label="asymptotic 1/5")
-    ax.set_xscale("log")
-    ax.set_xlim(d.min() / 2, d.max() * 2)
-    ax.set_xlabel("$\\delta_0$ (diameters)")
-    ax.set_ylabel("slope of log $v_S$ on log $u_P$")
-    ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=2)
+    _exponent_axes(ax, d, "slope of log $v_S$ on log $u_P$")
     ax = axes[2]
     dz, err = scaling.delta_z.values, scaling.delta_z_err.values
     ax.errorbar(d, dz, yerr=err, fmt="o", color="tab:green", label="$\\Delta z = Z - 4$")
