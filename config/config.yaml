@@ -23,6 +23,7 @@ scaling:
   weak_max: 0.1
   strong_min: 10.0
   strain_max: 0.05
+  coverage_replicas: 200
 figures:
   delta0: 0.001
   seed: 1

@@ -114,7 +114,7 @@ properties:
     description: Scaling analysis of the collected front speeds.
     type: object
     additionalProperties: false
-    required: [weak_max, strong_min, strain_max]
+    required: [weak_max, strong_min, strain_max, coverage_replicas]
     properties:
       weak_max:
         description: Runs with u_P ratio at most this form the weak branch that v_S(0) is extrapolated from.
@@ -132,6 +132,12 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 0.5
+      coverage_replicas:
+        description: >-
+          Replicas of model data at the run's own design and measured noise on which the coverage of the 95 %
+          intervals is measured and reported (0: not measured; needs 3 seeds or more).
+        type: integer
+        minimum: 0
   figures:
     description: Which runs Figs. 1 and 2a show (values must appear in packing.delta0, packing.seeds, shock.up_ratios).
     type: object

@@ -22,6 +22,7 @@ scaling:
   weak_max: 0.1
   strong_min: 10.0
   strain_max: 0.05
+  coverage_replicas: 20
 figures:
   delta0: 0.004
   seed: 1

@@ -128,6 +128,10 @@ def render(scaling, shocks, chain, ordered, curved, figures, widths, config, out
         runs=int(np.isfinite(shocks.v_s.values).sum()), runs_total=int(shocks.v_s.size),
         weak_max=scaling.attrs["weak_max"], strong_min=scaling.attrs["strong_min"],
         strain_max=scaling.attrs["strain_max"], interval_method=scaling.attrs["interval_method"],
+        coverage=[dict(name=name[len("coverage_"):], value=float(scaling[name]))
+                  for name in scaling.data_vars if name.startswith("coverage_")],
+        coverage_replicas=int(scaling.attrs.get("coverage_replicas", 0)),
+        coverage_noise=scaling.attrs.get("coverage_noise", "not measured"),
         n_seeds=int(scaling.attrs["n_seeds"]), runs_outside_hertz=int(scaling.runs_outside_hertz),
         unfitted=[dict(range=label, median=float(scaling[f"deviation_unfitted_median_{label}"]),
                        worst=float(scaling[f"deviation_unfitted_worst_{label}"]))

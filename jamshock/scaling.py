@@ -32,7 +32,7 @@ import xarray as xr
 from scipy import stats
 from scipy.optimize import minimize_scalar
 
-from .theory import crossover_factor, crossover_speed, front_speed_ratio, piston_speed_ratio
+from .theory import crossover_factor, crossover_speed, front_speed_ratio, model_energies, piston_speed_ratio
 
 PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "strong_prefactor": 0.0,
                    "energy": 1.0, "crossover_ratio": 0.0, "delta_z": 0.5}
@@ -102,14 +102,6 @@ def master_curve_fit(u_p, v_s, alpha=2.5):
     log_star = best.x
     v0 = float(np.exp(np.mean(log_v - np.log(model_ratio(np.exp(log_u - log_star), alpha)))))
     return v0, float(np.exp(log_star))
-
-
-def model_energies(compression, alpha=2.5):
-    """(K, U) per grain of the 1D chain behind a steady front at x = delta_S/delta0, in units of
-    eps delta0^alpha: K = m u_P^2 / 2 with u_P from Eqs. 2 + 5, U = eps (delta_S^alpha -
-    delta0^alpha) / alpha (the rise of one contact's energy)."""
-    x = np.asarray(compression, dtype=float)
-    return 0.5 * (x ** (alpha - 1.0) - 1.0) * (x - 1.0), (x**alpha - 1.0) / alpha
 
 
 # --- estimators over many packings -----------------------------------------------------------
@@ -445,6 +437,58 @@ def _crossover_verdict(fits, fit, claim, claim_text, v_s0_verdict):
         f"{reason}; {ratio_reason} (u_P* = 2.25 u* as in the model), so the offset is v_S(0)'s, whose verdict is {v_s0_verdict}")
 
 
+# the estimates whose interval coverage is measured: name in exponent_fits -> name in scaling.nc
+COVERED = {"v_s0": "exponent_v_s0", "v_s0_asymptotic": "exponent_v_s0_asymptotic", "local_v_s0": "local_exponent_v_s0",
+           "u_p_star": "exponent_u_p_star", "crossover_ratio": "exponent_crossover_ratio",
+           "crossover_ratio_mean": "crossover_ratio_mean", "strong": "exponent_strong",
+           "strong_minus_model": "exponent_strong minus model_slope_strong", "strong_prefactor": "exponent_strong_prefactor",
+           "energy": "slope_energy", "energy_minus_model": "slope_energy minus model_energy", "delta_z": "exponent_delta_z"}
+
+
+def coverage(law, n_seeds, delta0, ratios, noise, replicas, weak_max=0.1, strong_min=10.0, strain_max=0.05,
+             alpha=2.5, rng_seed=0):
+    """Fraction of `replicas` sets of model data (jamshock.synthetic.model_shocks with the given
+    law c(delta0), design and noise = (seed_scatter, shared_scatter, run_noise)) whose 95 %
+    intervals contain the truth, the same estimate on the noise-free data; {name: fraction}
+    over COVERED (local exponents: the mean over the pairs)."""
+    from .synthetic import model_shocks
+
+    design = dict(n_seeds=n_seeds, delta0=np.asarray(delta0, dtype=float), ratios=np.asarray(ratios, dtype=float),
+                  alpha=alpha)
+    seed_scatter, shared, run_noise = noise
+
+    def fits(**kwargs):
+        shocks = model_shocks(law, **design, **kwargs)
+        return exponent_fits(per_packing(shocks, weak_max, strong_min, strain_max, alpha), n_seeds)
+
+    truth = fits(seed_scatter=0.0, run_noise=0.0, shared_scatter=0.0, z_scatter=0.0)
+    hits = dict.fromkeys(COVERED, 0.0)
+    for r in range(replicas):
+        replica = fits(seed_scatter=seed_scatter, shared_scatter=shared, run_noise=run_noise,
+                       rng_seed=rng_seed + r)
+        for name in COVERED:
+            value, low, high = (np.asarray(x) for x in replica[name])
+            hits[name] += float(np.mean((low <= truth[name][0]) & (truth[name][0] <= high)))
+    return {name: hits[name] / replicas for name in COVERED}
+
+
+def noise_levels(p):
+    """(seed_scatter, shared_scatter, run_noise) of the data, relative: the scatter of log v_S(0)
+    about its delta0's mean over seeds, the part of it a seed shares at every delta0 (from the
+    variance of the seeds' means over delta0, var = shared^2 + own^2 / n_delta0), and the
+    scatter of log v_S about each packing's master-curve fit in Hertz's range (model misfit
+    included, so an upper bound on the front-speed noise)."""
+    log_v0 = np.log(p["v_s0"])
+    residual = log_v0 - np.nanmean(log_v0, axis=1, keepdims=True)
+    total = float(np.nanmean(np.nanvar(residual, axis=1, ddof=1)))
+    n_delta0 = residual.shape[0]
+    shared = (float(np.nanvar(np.nanmean(residual, axis=0), ddof=1)) - total / n_delta0) / (1.0 - 1.0 / n_delta0)
+    shared = min(max(shared, 0.0), total)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        run = np.log(p["v"] / p["model_v"])[p["hertz"]]
+    return float(np.sqrt(total)), float(np.sqrt(shared)), float(np.nanstd(run[np.isfinite(run)]))
+
+
 def verdicts(fits, alpha=2.5):
     """{name in scaling.nc: (verdict, reason, paper's value, asymptotic (verdict, reason) or
     None)} of every exponent and of the mean u_P*/u*."""
@@ -486,11 +530,24 @@ def _deviation_summaries(up_ratio, hertz, deviations):
     return out
 
 
-def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alpha=2.5):
-    """Everything `results/scaling.nc` holds, as a Dataset."""
+def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alpha=2.5, coverage_replicas=0):
+    """Everything `results/scaling.nc` holds, as a Dataset.
+
+    coverage_replicas > 0 (and 3 seeds or more): also the measured coverage of the intervals on
+    that many replicas of model data at this run's design (delta0, seeds, u_P ratios) and noise
+    (`noise_levels`), with v_S(0) = 0.8 delta0^(1/4) (1 + b delta0^(1/2))^(1/2), b of the
+    corrections fit.
+    """
     p = per_packing(shocks, weak_max, strong_min, strain_max, alpha)
     n_seeds = shocks.sizes["seed"]
     fits = exponent_fits(p, n_seeds)
+    measured = {}
+    if coverage_replicas > 0 and n_seeds >= 3:
+        noise = noise_levels(p)
+        b = float(fits["correction_v_s0"][0]) if np.isfinite(fits["correction_v_s0"][0]) else 0.0
+        measured = coverage(lambda d: 0.8 * d**0.25 * np.sqrt(1.0 + b * np.sqrt(d)), n_seeds,
+                            shocks.delta0.values, shocks.up_ratio.values, noise, coverage_replicas,
+                            weak_max, strong_min, strain_max, alpha)
     delta0 = p["delta0"]
     c_modulus = np.nanmean(shocks.c_modulus.values, axis=1)
     # data against the model with each packing's own V0 and u_P* (the collapse), and with no
@@ -550,6 +607,9 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         v["local_exponent_v_s0" + suffix] = ("delta0_mid", fits["local_v_s0"][bound],
                                              "local exponent of v_S(0) between neighbouring delta0"
                                              + {"": "", "_low": ", lower 95 % bound", "_high": ", upper 95 % bound"}[suffix], "1")
+    for key, value in measured.items():
+        v[f"coverage_{key}"] = ((), value, f"measured coverage of the 95 % interval of {COVERED[key]} on "
+                                f"{coverage_replicas} replicas of model data at this run's design and noise", "1")
     judged = verdicts(fits, alpha)
     longs = {name: long for name, (_, long, _, _) in EXPONENTS.items()} | {"crossover_ratio_mean": "u_P*/u*, mean over all packings"}
     keys = {name: key for name, (key, _, _, _) in EXPONENTS.items()} | {"crossover_ratio_mean": "crossover_ratio_mean"}
@@ -573,6 +633,9 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
                      for name, (dims, value, ln, units) in v.items()}, coords=coords)
     ds.attrs.update({
         "weak_max": weak_max, "strong_min": strong_min, "strain_max": strain_max, "n_seeds": n_seeds,
+        "coverage_replicas": coverage_replicas if measured else 0,
+        "coverage_noise": (" ".join(f"{name}={value:.4g}" for name, value in zip(
+            ("seed_scatter", "shared_scatter", "run_noise"), noise_levels(p))) if measured else "not measured"),
         "interval_method": (f"{CONFIDENCE:.0%} intervals: delete-one-seed jackknife over the {n_seeds} seeds, "
                             f"estimate -+ t_{n_seeds - 1} SE (Student's t); for the corrections fit of v_S(0), the "
                             "profile-likelihood interval; coverage measured on synthetic model data in "

@@ -145,12 +145,14 @@ def scaling_stage(params, inputs, output):
 
     shocks = read_dataset(inputs[0])
     ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["strain_max"],
-                         alpha=params["alpha"])
+                         alpha=params["alpha"], coverage_replicas=params["coverage_replicas"])
     for name, var in ds.data_vars.items():
         if "verdict" in var.attrs:
             log.info("%s = %.4f [%.4f, %.4f] (paper %s): %s: %s", name, float(var),
                      float(ds[name + "_low"]), float(ds[name + "_high"]), var.attrs["paper"],
                      var.attrs["verdict"], var.attrs["verdict_reason"])
+    for name in (n for n in ds.data_vars if n.startswith("coverage_")):
+        log.info("%s = %.3f (%s)", name, float(ds[name]), ds.attrs["coverage_noise"])
     write_dataset(ds, output, params)
 
 

@@ -102,3 +102,11 @@ def critical_damping(delta_s, delta0, v_s, eps, mass, alpha=2.5, radius=0.5):
     k = eps / (mass * v_s**2)
     curvature = 12.0 * k * (alpha - 1.0) * delta_s ** (alpha - 2.0) - 3.0 / radius**2
     return 2.0 * np.sqrt(max(curvature, 0.0)) * mass * v_s / 12.0
+
+
+def model_energies(compression, alpha=2.5):
+    """(K, U) per grain of the 1D chain behind a steady front at x = delta_S/delta0, in units of
+    eps delta0^alpha: K = m u_P^2 / 2 with u_P from Eqs. 2 + 5, U = eps (delta_S^alpha -
+    delta0^alpha) / alpha (the rise of one contact's energy)."""
+    x = np.asarray(compression, dtype=float)
+    return 0.5 * (x ** (alpha - 1.0) - 1.0) * (x - 1.0), (x**alpha - 1.0) / alpha

@@ -7,17 +7,19 @@ import pytest
 
 from jamshock.scaling import (
     corrected_power_law,
+    coverage,
     exponent_fits,
     jackknife,
     master_curve,
     master_curve_fit,
+    noise_levels,
     model_ratio,
     per_packing,
     scaling_dataset,
     verdict,
     within_slope,
 )
-from tests.synthetic import DELTA0, corrected_law, model_shocks, pure_law, violating_law
+from jamshock.synthetic import DELTA0, RATIOS, corrected_law, model_shocks, pure_law, violating_law
 
 LAWS = {"pure": pure_law, "corrected": corrected_law, "violating": violating_law}
 # Six delta0 over 2.5 decades: four over 1.5 decades cannot tell a delta0^(1/2) correction from a
@@ -158,21 +160,25 @@ def test_corrected_power_law_bounds():
 @pytest.mark.slow
 def test_interval_coverage():
     """400 replicas of model data with the default's 4 delta0 and 8 seeds, 1.5 % seed to seed
-    scatter of c and 0.3 % per-run scatter of v_S and K: each 95 % interval covers the truth
-    (the estimator on the noise-free data) 0.90 to 0.98 of the time.  400 replicas put the
-    binomial error of a true 0.95 at 0.011, so a calibrated interval lies in the window."""
-    names = ["v_s0", "v_s0_asymptotic", "local_v_s0", "u_p_star", "crossover_ratio", "crossover_ratio_mean",
-             "strong", "strong_prefactor", "energy", "delta_z"]
-    truth = exponent_fits(per_packing(model_shocks(corrected_law, seed_scatter=0.0, run_noise=0.0), 0.1, 10.0, 0.05), 8)
-    truth["delta_z"] = (0.5,)  # Delta z = 3.5 delta0^(1/2) with 5 % scatter
-    replicas = 400
-    hits = {name: 0.0 for name in names}
-    for r in range(replicas):
-        fits = exponent_fits(per_packing(model_shocks(corrected_law, rng_seed=1000 + r), 0.1, 10.0, 0.05), 8)
-        for name in names:
-            value, low, high = (np.asarray(x) for x in fits[name])
-            hits[name] += np.mean((low <= truth[name][0]) & (truth[name][0] <= high))
-    coverage = {name: round(hits[name] / replicas, 4) for name in names}
-    print("coverage of the 95 % intervals:", coverage)
-    for name, value in coverage.items():
-        assert 0.90 <= value <= 0.98, f"{name}: {coverage}"
+    scatter of c (1 % of it shared by a seed at every delta0) and 0.3 % per-run scatter of v_S
+    and K: each 95 % interval covers the truth (the estimator on the noise-free data) 0.90 to
+    0.98 of the time.  400 replicas put the binomial error of a true 0.95 at 0.011."""
+    measured = coverage(corrected_law, 8, DELTA0, RATIOS, (0.015, 0.01, 0.003), 400, rng_seed=1000)
+    print("coverage of the 95 % intervals:", {name: round(value, 4) for name, value in measured.items()})
+    for name, value in measured.items():
+        assert 0.90 <= value <= 0.98, f"{name}: {measured}"
+
+
+def test_noise_levels_are_recovered():
+    p = per_packing(model_shocks(pure_law, n_seeds=40, seed_scatter=0.02, shared_scatter=0.015, run_noise=0.004),
+                    0.1, 10.0, 0.05)
+    seed_scatter, shared, run_noise = noise_levels(p)
+    assert seed_scatter == pytest.approx(0.02, rel=0.2)
+    assert shared == pytest.approx(0.015, rel=0.3)
+    assert run_noise == pytest.approx(0.004, rel=0.3)
+
+
+def test_dataset_reports_its_own_coverage():
+    ds = scaling_dataset(model_shocks(pure_law), coverage_replicas=40)
+    assert 0.8 <= float(ds.coverage_v_s0) <= 1.0
+    assert "seed_scatter=" in ds.attrs["coverage_noise"] and ds.attrs["coverage_replicas"] == 40

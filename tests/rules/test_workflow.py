@@ -253,7 +253,7 @@ def test_scaling_rule_on_model_data(smoke_run, tmp_path, law, verdict):
     place of results/shocks.nc: the verdict on v_S(0) ~ delta0^(1/4) comes out by the rules."""
     import shutil
 
-    from tests.synthetic import corrected_law, model_shocks, pure_law, violating_law
+    from jamshock.synthetic import corrected_law, model_shocks, pure_law, violating_law
 
     laws = {"pure": pure_law, "corrected": corrected_law, "violating": violating_law}
     workdir = tmp_path / "w"

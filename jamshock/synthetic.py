@@ -1,4 +1,5 @@
-"""shocks.nc-like data built from the model itself, with known truth, for the scaling tests.
+"""shocks.nc-like data built from the model itself, with known truth: for the scaling tests and
+for the coverage the scaling stage measures at a run's own design.
 
 Every run obeys Eqs. 2 + 5 exactly: a packing of sound speed c at overlap delta0 driven at
 u_P = ratio 2.25 u*, u* = c delta0 / (2R - delta0), has v_S = c F with F from the exact
@@ -12,8 +13,7 @@ scatter of v_S and K (the front-speed and energy errors).
 import numpy as np
 import xarray as xr
 
-from jamshock.scaling import model_energies
-from jamshock.theory import compression_ratio, crossover_factor, front_speed_ratio
+from .theory import compression_ratio, crossover_factor, front_speed_ratio, model_energies
 
 DELTA0 = np.array([1e-4, 3e-4, 1e-3, 3e-3])
 RATIOS = np.array([0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0])
@@ -35,9 +35,9 @@ def violating_law(delta0):
 
 
 def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0, alpha=2.5,
-                 delta0=DELTA0, ratios=RATIOS, shared_scatter=None):
+                 delta0=DELTA0, ratios=RATIOS, shared_scatter=None, z_scatter=0.05):
     """shared_scatter: the part of c's relative scatter common to a seed at every delta0
-    (default: two thirds of seed_scatter)."""
+    (default: two thirds of seed_scatter); z_scatter: relative scatter of Delta z = 3.5 delta0^(1/2)."""
     rng = np.random.default_rng(rng_seed)
     shape = (delta0.size, n_seeds)
     shared = 2.0 * seed_scatter / 3.0 if shared_scatter is None else shared_scatter
@@ -58,7 +58,7 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
             "potential_energy": (dims, scale * potential * np.ones(u_p.shape)),
             "delta_s": (dims, d[:, :, None] * x * np.ones(u_p.shape)),
             "c_modulus": (dims[:2], c), "delta0_measured": (dims[:2], d),
-            "z": (dims[:2], 4.0 + 3.5 * np.sqrt(d) * (1.0 + 0.05 * rng.normal(size=shape))),
+            "z": (dims[:2], 4.0 + 3.5 * np.sqrt(d) * (1.0 + z_scatter * rng.normal(size=shape))),
         },
         coords={
             "delta0": ("delta0", delta0, {"long_name": "target mean overlap delta0", "units": "diameter"}),
