@@ -11,10 +11,10 @@ import numpy as np
 import yaml
 
 from .io import provenance
+from .scaling import format_interval
 
-def _interval(scaling, name, digits=3):
-    return (f"{float(scaling[name]):.{digits}f} [{float(scaling[name + '_low']):.{digits}f}, "
-            f"{float(scaling[name + '_high']):.{digits}f}]")
+def _interval(scaling, name):
+    return format_interval(*(float(scaling[name + suffix]) for suffix in ("", "_low", "_high")))
 
 
 def _per_delta0(scaling, values, coordinate="delta0"):

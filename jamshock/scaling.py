@@ -25,7 +25,7 @@ n_seeds - 1 degrees of freedom; its coverage is measured in tests/test_scaling.p
 Each exponent carries the attributes `verdict` and `verdict_reason` (see `verdict`).
 """
 
-from functools import lru_cache
+from functools import lru_cache, partial
 
 import numpy as np
 import xarray as xr
@@ -47,7 +47,6 @@ ISOSTATIC_CONTACT_NUMBER = 4.0
 CORRECTION_EXPONENT = 0.5
 # Largest b delta0_max^(1/2) the corrections fit may use: G up to 10 B at the largest delta0.
 CORRECTION_BOUND = 10.0
-VERDICTS = ("agrees", "agrees with corrections", "disagrees", "undecided")
 # how far outside an interval a value may lie and still count as inside it (round-off)
 ROUND_OFF = 1e-6
 
@@ -223,7 +222,8 @@ def undecided_half_width(claim):
     return max(0.2 * abs(claim), 0.05)
 
 
-def _interval(value, low, high):
+def format_interval(value, low, high):
+    """'value [low, high]' to three decimals, as verdict reasons and the report quote them."""
     return f"{value:.3f} [{low:.3f}, {high:.3f}]"
 
 
@@ -243,7 +243,7 @@ def verdict(fit, claim, claim_text, corrected=None, what="free fit"):
     """
     value, low, high = fit
     width = undecided_half_width(claim)
-    free = f"{what} {_interval(value, low, high)}"
+    free = f"{what} {format_interval(value, low, high)}"
     if not np.all(np.isfinite([value, low, high])):
         return "undecided", f"{free}: no finite interval (too few seeds or runs, or a profile unbounded within its search grid)"
     if low - ROUND_OFF <= claim <= high + ROUND_OFF:
@@ -254,7 +254,7 @@ def verdict(fit, claim, claim_text, corrected=None, what="free fit"):
     outcome = f"{free} excludes {claim_text} (off by {value - claim:+.3f})"
     if corrected is not None:
         c_value, c_low, c_high, target, description, target_text = corrected
-        c_text = f"{description} {_interval(c_value, c_low, c_high)}"
+        c_text = f"{description} {format_interval(c_value, c_low, c_high)}"
         if not np.all(np.isfinite([c_value, c_low, c_high, target])):
             return "undecided", (f"{outcome}; {c_text} is unbounded or missing, so it cannot tell "
                                  f"whether {target_text} is within reach")
@@ -286,7 +286,7 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
             v_s0[i, j] = low_speed_limit(u[i, j, weak & hertz[i, j]], v[i, j, weak & hertz[i, j]])
             use = hertz[i, j]
             v0_fit[i, j], u_star_p[i, j] = master_curve_fit(u[i, j, use], v[i, j, use], alpha)
-    u_star = crossover_speed(v0_fit, delta0)
+    crossover_ratio = u_star_p / crossover_speed(v0_fit, delta0)
     position = u / u_star_p[:, :, None]
     model_v = v0_fit[:, :, None] * model_ratio(position, alpha)
     # the model at the same positions u_P/u_P* with the paper's c ~ delta0^((alpha-2)/2) instead of
@@ -299,8 +299,8 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
     model_k, model_u = model_energies(compression, alpha)
     return dict(
         u=u, v=v, delta0=delta0, strain=strain, hertz=hertz, strong=strong,
-        v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p, u_star=u_star,
-        crossover_ratio=u_star_p / u_star, model_v=model_v, paper_u=paper_u, paper_v=paper_v,
+        v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p,
+        crossover_ratio=crossover_ratio, model_v=model_v, paper_u=paper_u, paper_v=paper_v,
         kinetic=shocks.kinetic_energy.values, potential=shocks.potential_energy.values,
         model_kinetic=model_k, model_potential=model_u,
         delta_z=shocks.z.values - ISOSTATIC_CONTACT_NUMBER if "z" in shocks else np.full(shape, np.nan),
@@ -502,12 +502,11 @@ def verdicts(fits, alpha=2.5):
             text = model_text.format(float(fits[model_key][0]))
             outcome, reason = verdict(tuple(float(x) for x in fits[difference_key]), 0.0, "0",
                                       what=f"against {text}, data minus model")
-            out[name] = (outcome, f"free fit {_interval(*fit)}; {reason}", claim, verdict(fit, claim, claim_text))
+            out[name] = (outcome, f"free fit {format_interval(*fit)}; {reason}", claim, verdict(fit, claim, claim_text))
         elif name == "exponent_u_p_star":
             out[name] = (*_crossover_verdict(fits, fit, claim, claim_text, out["exponent_v_s0"][0]), claim, None)
         else:
-            like = corrected.get(name) if name != "exponent_v_s0_asymptotic" else None
-            out[name] = (*verdict(fit, claim, claim_text, like), claim, None)
+            out[name] = (*verdict(fit, claim, claim_text, corrected.get(name)), claim, None)
     factor = crossover_factor(alpha)
     out["crossover_ratio_mean"] = (*verdict(tuple(float(x) for x in fits["crossover_ratio_mean"]), factor,
                                             f"the model's {factor:.3g}"), factor, None)
@@ -541,13 +540,14 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
     p = per_packing(shocks, weak_max, strong_min, strain_max, alpha)
     n_seeds = shocks.sizes["seed"]
     fits = exponent_fits(p, n_seeds)
-    measured = {}
+    measured, noise = {}, None
     if coverage_replicas > 0 and n_seeds >= 3:
+        from .synthetic import corrected_law
+
         noise = noise_levels(p)
         b = float(fits["correction_v_s0"][0]) if np.isfinite(fits["correction_v_s0"][0]) else 0.0
-        measured = coverage(lambda d: 0.8 * d**0.25 * np.sqrt(1.0 + b * np.sqrt(d)), n_seeds,
-                            shocks.delta0.values, shocks.up_ratio.values, noise, coverage_replicas,
-                            weak_max, strong_min, strain_max, alpha)
+        measured = coverage(partial(corrected_law, b=b), n_seeds, shocks.delta0.values, shocks.up_ratio.values,
+                            noise, coverage_replicas, weak_max, strong_min, strain_max, alpha)
     delta0 = p["delta0"]
     c_modulus = np.nanmean(shocks.c_modulus.values, axis=1)
     # data against the model with each packing's own V0 and u_P* (the collapse), and with no
@@ -635,7 +635,7 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         "weak_max": weak_max, "strong_min": strong_min, "strain_max": strain_max, "n_seeds": n_seeds,
         "coverage_replicas": coverage_replicas if measured else 0,
         "coverage_noise": (" ".join(f"{name}={value:.4g}" for name, value in zip(
-            ("seed_scatter", "shared_scatter", "run_noise"), noise_levels(p))) if measured else "not measured"),
+            ("seed_scatter", "shared_scatter", "run_noise"), noise)) if measured else "not measured"),
         "interval_method": (f"{CONFIDENCE:.0%} intervals: delete-one-seed jackknife over the {n_seeds} seeds, "
                             f"estimate -+ t_{n_seeds - 1} SE (Student's t); for the corrections fit of v_S(0), the "
                             "profile-likelihood interval; coverage measured on synthetic model data in "
