@@ -17,7 +17,7 @@ shock:
   energy_tolerance: 1.0e-3
 fronts:
   window: [0.3, 0.75]
-  margin: 3.0
+  margin: 2.0
 scaling:
   weak_max: 0.1
   strong_min: 10.0

@@ -107,7 +107,7 @@ properties:
           minimum: 0
           maximum: 1
       margin:
-        description: Distance (diameters) kept from the piston and the front when averaging behind it.
+        description: Front widths (of the fitted front shape) kept between the averaged material and the front's centre when averaging behind it.
         type: number
         minimum: 0
   scaling:

@@ -55,7 +55,7 @@ class PistonParameters:
     t_max             hard stop in time; None: 4 x the expected time to reach stop_fraction
     damping           dashpot coefficient gamma between touching grains (0: none)
     amplitude, wavelength   sinusoidal piston face (amplitude 0: flat)
-    energy_tolerance  largest allowed |W - dK - dU - D| / (W + U0)
+    energy_tolerance  largest allowed |W - dK - dU - D| / W (`budget_error`, `past_startup`)
     snapshot_fronts   take full snapshots when the front passes these fractions of the length
     skin              Verlet skin (diameters)
     """
@@ -245,7 +245,7 @@ SERIES_ATTRS = {
     "potential_total": ("total contact potential energy U", "E* diameter^2"),
     "work": ("work done by the piston W", "E* diameter^2"),
     "dissipated": ("energy dissipated by dashpots D", "E* diameter^2"),
-    "energy_error": ("(K - K0) + (U - U0) + D - W, relative to W + U0", "1"),
+    "energy_error": ("(K - K0) + (U - U0) + D - W, relative to max(W, |K - K0| + |U - U0|)", "1"),
     "front_position_online": ("u_P/2 crossing of u(x) found during the run", "diameter"),
     "max_overlap": ("largest grain-grain or wall overlap", "diameter"),
 }
@@ -443,13 +443,15 @@ def run_piston(packing, params, delta0=None, log=None):
             )
         K = float(0.5 * np.sum(masses * (velocities**2).sum(axis=1)))
         U = float(obs[0].sum())
-        error = ((K - K0) + (U - U0) + dissipated - work) / (work + U0)
+        error = budget_error(K - K0, U - U0, dissipated, work)
+        scale = max(work, abs(K - K0) + abs(U - U0))
         totals = dict(piston_position=params.u_p * t, piston_force=piston_force,
                       wall_force=wall_force, kinetic_total=K,
                       potential_total=U, work=work, dissipated=dissipated,
                       energy_error=error, max_overlap=max_overlap)
         front = recorder.record(t, positions, velocities, masses, obs, totals, params.u_p)
-        if abs(error) > params.energy_tolerance:
+        judged = error if past_startup(front, packing.length) else error * scale / (work + U0)
+        if abs(judged) > params.energy_tolerance:
             raise SimulationError(
                 f"energy budget error {error:.3g} exceeds energy_tolerance="
                 f"{params.energy_tolerance:g} at step {step} (t={t:.4g}); lower dt_factor "
@@ -487,6 +489,32 @@ def run_piston(packing, params, delta0=None, log=None):
         log(f"done: {step} steps in {wall_time:.1f} s ({ds.attrs['ns_per_particle_step']:.1f} ns "
             f"per particle-step), stop: {stop_reason}")
     return ds
+
+
+#: the start-up ends when the front has crossed this fraction of the box length
+STARTUP_FRACTION = 0.05
+
+
+def budget_error(kinetic_change, potential_change, dissipated, work):
+    """Energy budget error dK + dU + D - W, relative to the energy that changed hands: the
+    larger of W and |dK| + |dU| (0 when nothing has moved).
+
+    Not relative to W + U0: a weak wave's W is a few percent of the packing's stored energy U0,
+    and an error measured against U0 would hide a budget that is wrong by as much as the wave's
+    own energy.  |dK| + |dU| takes over where grains move before the piston does work (a curved
+    face starts recessed, releasing the grains that touched the flat wall)."""
+    error = kinetic_change + potential_change + dissipated - work
+    scale = max(work, abs(kinetic_change) + abs(potential_change))
+    return error / scale if scale > 0.0 else 0.0
+
+
+def past_startup(front, length):
+    """Whether the front has left the start-up: past STARTUP_FRACTION of the box length.
+
+    Until then the energy that changed hands is tiny and a fixed O(dt) start-up error of the
+    trapezoid rules (visible with strong dashpots) dominates it, so `run_piston` judges the
+    budget relative to W + U0 there and relative to the energy moved after."""
+    return bool(np.isfinite(front) and front >= STARTUP_FRACTION * length)
 
 
 def _attr(value):

@@ -75,6 +75,38 @@ def test_energy_budget_with_moving_piston(small_packing):
     assert float(last.velocity_x.where(behind).mean()) == pytest.approx(2e-3, rel=0.1)
 
 
+def test_energy_check_fails_a_weak_run_with_a_wrong_piston_force(small_packing, monkeypatch):
+    """At u_P ~ 0.01 u_P* the piston's work is ~2 % of the packing's stored energy U0.  With the
+    piston force 3 % too large in the work it does (a perturbed wall force), the budget is off
+    by 3 % of W: far beyond the tolerance relative to W, but only ~5e-4 of W + U0, which the
+    check relative to W + U0 let through."""
+    import jamshock.piston as piston
+
+    packing, report = small_packing
+    delta0 = report.state.mean_overlap
+    params = PistonParameters(u_p=3e-5, frames=40, snapshot_fronts=())
+    honest = run_piston(packing, params, delta0=delta0)
+    u0 = float(honest.potential_total[0])
+    assert float(honest.work[-1]) < 0.03 * u0
+    assert np.abs(honest.energy_error).max() < 1e-4
+
+    kernel = piston.verlet_steps
+
+    def wrong_piston_force(*args):
+        count, force, dissipation, wall, work, dissipated, rebuilds = kernel(*args)
+        return count, force, dissipation, wall, 1.03 * work, dissipated, rebuilds
+
+    monkeypatch.setattr(piston, "verlet_steps", wrong_piston_force)
+    with pytest.raises(SimulationError, match="energy budget error"):
+        run_piston(packing, params, delta0=delta0)
+    # what the old normalisation would have seen: below its tolerance
+    loose = run_piston(packing, PistonParameters(u_p=3e-5, frames=40, snapshot_fronts=(),
+                                                 energy_tolerance=1.0), delta0=delta0)
+    error_w = np.abs(loose.energy_error.values[1:])
+    old = error_w * loose.work.values[1:] / (loose.work.values[1:] + u0)
+    assert error_w.max() > 0.02 and old.max() < 1e-3
+
+
 @pytest.mark.parametrize("damping", [0.02, 0.3])
 @pytest.mark.parametrize("up_ratio", [0.5, 2.0, 5.0])
 def test_chain_front_obeys_rankine_hugoniot(damping, up_ratio):
