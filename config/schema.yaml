@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the jamshock workflow (reduced units, see README).
 type: object
 additionalProperties: false
-required: [model, packing, shock, fronts, scaling, figures, chain, ordered, curved, resources]
+required: [model, packing, shock, fronts, convergence, scaling, figures, chain, ordered, curved, resources]
 properties:
   model:
     description: The contact law, Eq. 1 of the paper.
@@ -110,6 +110,28 @@ properties:
         description: Front widths (of the fitted front shape) kept between the averaged material and the front's centre when averaging behind it.
         type: number
         minimum: 0
+  convergence:
+    description: Repeats of a few runs with a shorter time step and a tighter packing (results/convergence.nc).
+    type: object
+    additionalProperties: false
+    required: [seed, up_ratios, dt_divisor, tolerance_divisor]
+    properties:
+      seed:
+        description: Packing seed of the repeated runs (one of packing.seeds); the smallest and largest packing.delta0 are used.
+        type: integer
+      up_ratios:
+        description: u_P ratios of the repeated runs (values of shock.up_ratios).
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+      dt_divisor:
+        description: The repeated runs' time step is the workflow's divided by this.
+        type: number
+        exclusiveMinimum: 1
+      tolerance_divisor:
+        description: The repeated runs' packings are relaxed to the packing tolerance divided by this.
+        type: number
+        exclusiveMinimum: 1
   scaling:
     description: Scaling analysis of the collected front speeds.
     type: object
@@ -200,7 +222,7 @@ properties:
     description: Sinusoidal pistons into disordered packings of a wide box (Fig. 2c), one packing per delta0.
     type: object
     additionalProperties: false
-    required: [n, aspect, delta0, seed, tolerance, up_ratio, amplitudes, modes, slab_width, frames, isochrone_fronts]
+    required: [n, aspect, delta0, seed, tolerance, up_ratio, control_up_ratio, amplitudes, modes, slab_width, frames, isochrone_fronts]
     properties:
       n: {description: Grains per packing., type: integer, minimum: 100}
       aspect: {description: Box aspect ratio L/W (a wide box holds several wavelengths)., type: number, exclusiveMinimum: 0}
@@ -212,6 +234,10 @@ properties:
       seed: {description: Random seed of the packings., type: integer, minimum: 0}
       tolerance: {description: Residual force over the mean contact force the packings reach., type: number, exclusiveMinimum: 0}
       up_ratio: {description: Piston speed over u_P*_est of each packing., type: number, exclusiveMinimum: 0}
+      control_up_ratio:
+        description: u_P ratio of the weak-drive control, the same faces driving a nearly linear wave.
+        type: number
+        exclusiveMinimum: 0
       amplitudes:
         description: Piston amplitudes A (diameters); the face is u_P t + A (sin(2 pi y / lambda) - 1).
         type: array

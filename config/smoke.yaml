@@ -18,6 +18,11 @@ shock:
 fronts:
   window: [0.3, 0.75]
   margin: 2.0
+convergence:
+  seed: 1
+  up_ratios: [0.03, 1.0, 20.0]
+  dt_divisor: 2
+  tolerance_divisor: 10
 scaling:
   weak_max: 0.1
   strong_min: 10.0
@@ -49,6 +54,7 @@ curved:
   seed: 1
   tolerance: 1.0e-5
   up_ratio: 30.0
+  control_up_ratio: 0.1
   amplitudes: [1.0]
   modes: [1, 2]
   slab_width: 3.0

@@ -320,10 +320,32 @@ def effective_particle(chain, stem):
     return save(fig, stem)
 
 
+def steady_fronts(fronts, stem):
+    """The running front speed v_S(t) over v_S against the front's position, for a few runs
+    (each a `fronts` Dataset), the steady window shaded: a plateau there is what v_S needs."""
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for front, colour in zip(fronts, _colors(len(fronts))):
+        length = float(front.attrs["box_length"])
+        x = front.front_position.values / length
+        ax.plot(x, front.front_speed.values / float(front.v_s), "-", lw=1, color=colour,
+                label=(f"$\\delta_0$={front.attrs['delta0']:.0e}, $u_P/u_P^*$={front.attrs['up_ratio']:g}: "
+                       f"drift {100 * float(front.v_s_drift):+.0f} ± {100 * float(front.v_s_drift_err):.0f} %"))
+    window = fronts[0].attrs["window"]
+    ax.axvspan(window[0], window[1], color="0.9", zorder=0, label="steady window")
+    ax.axhline(1.0, color="k", lw=0.5)
+    ax.set_xlabel("front position / L")
+    ax.set_ylabel("$v_S(t) / v_S$ (slope over 15 frames)")
+    ax.set_xlim(0, 1)
+    ax.set_ylim(0.5, 1.5)
+    ax.legend(fontsize=6)
+    return save(fig, stem)
+
+
 def curved_fronts(curved, stem):
     """Fig. 2c: the front of a sinusoidal piston as it flattens, drawn as isochrones (the grains
     reached by time t) over the grains coloured by the time they were reached, with the piston
-    face; and the modulation a of every case against the front's position."""
+    face; and the modulation a of every case against the front's position, the weak-drive
+    controls dashed."""
     width, length = curved.attrs["figure_box_width"], curved.attrs["figure_box_length"]
     amplitude, wavelength = curved.attrs["figure_amplitude"], curved.attrs["figure_wavelength"]
     position, arrival = curved.figure_position.values, curved.figure_arrival_time.values
@@ -353,10 +375,12 @@ def curved_fronts(curved, stem):
     cases = [(d0, a, m) for d0 in curved.delta0.values for a in curved.amplitude.values
              for m in curved["mode"].values]
     for (d0, a, m), colour in zip(cases, _colors(len(cases))):
-        case = curved.sel(delta0=d0, amplitude=a, mode=m)
+        case = curved.sel(drive="shock", delta0=d0, amplitude=a, mode=m)
         right.errorbar(case.x.values, case.modulation.values, case.modulation_err.values, fmt=".-",
                        ms=3, lw=0.8, color=colour,
                        label=f"$\\delta_0$={d0:.0e}, A={a:g}, $\\lambda$={float(case.wavelength):.1f}")
+        control = curved.sel(drive="weak", delta0=d0, amplitude=a, mode=m)
+        right.plot(control.x.values, control.modulation.values, "--", lw=0.8, color=colour)
     right.axhline(0.0, color="k", lw=0.5)
     right.set_xlabel("front position $x$ (diameters)")
     right.set_ylabel("front modulation $a$ (diameters)")

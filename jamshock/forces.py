@@ -2,9 +2,9 @@
 
 The box: a left wall (the piston) whose face sits at x_w(y) = piston_x + A (sin(q y) - 1), a flat right
 wall at x = wall_x, periodic y of width W.  A grain touching the left wall has overlap
-delta = R_i - (x_i - x_w(y_i)); its energy eps/alpha delta**alpha is differentiated in both x and
-y, so a curved piston pushes sideways too and the force stays conservative.  A = 0 gives the
-flat piston.
+delta = R_i - d_i, d_i its centre's distance to the face along the face's normal
+(`piston_contact`); the force eps delta**(alpha - 1) acts along that normal, so a curved piston
+pushes sideways too and the force stays conservative.  A = 0 gives the flat piston.
 
 Viscous damping (optional, coefficient gamma) acts along the normal between touching grains,
 F_i = -gamma ((v_i - v_j) . n) n; it is what makes the 1D chain's front steady.
@@ -29,18 +29,38 @@ from .neighbors import minimum_image
 
 
 @nb.njit(cache=True, inline="always")
-def piston_face(y, piston_x, amplitude, wavenumber):
-    """x position of the piston face at height y, and its slope dx_w/dy.
+def piston_contact(x, y, piston_x, amplitude, wavenumber):
+    """Signed distance from a grain centre (x, y) to the piston face along the face's normal,
+    and that unit normal (n_x, n_y), pointing from the face into the packing.
 
-    The face is piston_x + A (sin(q y) - 1): its most advanced point sits at piston_x, so a
-    curved piston starts behind a packing made against a flat wall instead of inside it.
-    Written with numpy functions so that `piston_face.py_func` also takes arrays of y."""
+    The face is X(s) = piston_x + A (sin(q s) - 1): its most advanced point sits at piston_x,
+    so a curved piston starts behind a packing made against a flat wall instead of inside it.
+    A Hertz contact acts along the normal at the face's point nearest the centre, found by
+    Newton's method on d/ds |(x, y) - (X(s), s)|^2 = 0 from s = y (quadratic convergence: the
+    faces' radii of curvature 1 / (A q^2) exceed a grain's radius).  Valid for centres closer
+    to the face than its radius of curvature: callers ask only for grains that can touch it,
+    x - R < piston_x.  Measuring the overlap along x instead would be off by
+    sqrt(1 + (X')^2).
+    Scalars in, scalars out."""
     if amplitude == 0.0:
-        return piston_x, 0.0
-    return (
-        piston_x + amplitude * (np.sin(wavenumber * y) - 1.0),
-        amplitude * wavenumber * np.cos(wavenumber * y),
-    )
+        return x - piston_x, 1.0, 0.0
+    s = y
+    for _ in range(6):
+        offset = x - (piston_x + amplitude * (np.sin(wavenumber * s) - 1.0))
+        slope = amplitude * wavenumber * np.cos(wavenumber * s)
+        curvature = -amplitude * wavenumber * wavenumber * np.sin(wavenumber * s)
+        s = s - (s - y - offset * slope) / (1.0 + slope * slope - offset * curvature)
+    offset = x - (piston_x + amplitude * (np.sin(wavenumber * s) - 1.0))
+    # The distance to any point of the face bounds the nearest one from above, so a Newton
+    # iterate that went astray (a centre beyond the face's centre of curvature, which no
+    # touching grain is) can only understate an overlap, never invent one; the point level
+    # with the centre, (x_w(y), y), is such a bound too.
+    level = x - (piston_x + amplitude * (np.sin(wavenumber * y) - 1.0))
+    if offset * offset + (y - s) * (y - s) > level * level:
+        s = y
+        offset = level
+    gap = math.copysign(math.sqrt(offset * offset + (y - s) * (y - s)), offset)
+    return gap, offset / gap, (y - s) / gap
 
 
 @nb.njit(inline="always")
@@ -175,14 +195,17 @@ def wall_forces(i, positions, radii, alpha, form, piston_x, amplitude, wavenumbe
     ri = radii[i]
     pushed = 0.0
     resisted = 0.0
-    face, slope = piston_face(positions[i, 1], piston_x, amplitude, wavenumber)
-    delta = ri - (positions[i, 0] - face)
+    gap, nx, ny = piston_contact(positions[i, 0], positions[i, 1], piston_x, amplitude, wavenumber)
+    delta = ri - gap
+    push_y = 0.0
     if delta > 0.0:
-        pushed = contact_force(wall_prefactor(ri, form), delta, alpha)
+        force = contact_force(wall_prefactor(ri, form), delta, alpha)
+        pushed = force * nx
+        push_y = force * ny
     delta = ri - (wall_x - positions[i, 0])
     if delta > 0.0:
         resisted = contact_force(wall_prefactor(ri, form), delta, alpha)
-    return pushed - resisted, -pushed * slope, pushed, resisted
+    return pushed - resisted, push_y, pushed, resisted
 
 
 @nb.njit(cache=True, inline="always")
@@ -279,15 +302,18 @@ def contact_observables(
     for i in range(n):
         xi = positions[i, 0]
         ri = radii[i]
-        face, slope = piston_face(positions[i, 1], piston_x, amplitude, wavenumber)
-        delta = ri - (xi - face)
+        gap, nx, ny = xi - piston_x, 1.0, 0.0
+        if xi - ri < piston_x:
+            gap, nx, ny = piston_contact(xi, positions[i, 1], piston_x, amplitude, wavenumber)
+        delta = ri - gap
         if delta > 0.0:
             eps = wall_prefactor(ri, form)
             f = contact_force(eps, delta, alpha)
-            arm = xi - face
             energy[i] += contact_energy(eps, delta, alpha)
-            virial[i, 0] += arm * f
-            virial[i, 2] -= arm * f * slope
+            # arm gap n (centre minus contact point) times the force f n
+            virial[i, 0] += gap * f * nx * nx
+            virial[i, 1] += gap * f * ny * ny
+            virial[i, 2] += gap * f * nx * ny
             wall_contacts[i] += 1
         delta = ri - (wall_x - xi)
         if delta > 0.0:

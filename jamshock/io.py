@@ -155,6 +155,9 @@ def packing_dataset(packing, state=None, extra=None):
             ("rattler_fraction", "fraction of rattlers", "1"),
             ("residual", "max |F_i| of non-rattlers over the mean contact force", "1"),
             ("mean_contact_force", "mean grain-grain contact force", "E* diameter"),
+            ("load_bearing_density", "mass of the non-rattlers per area", "mass / diameter^2"),
+            ("load_bearing_overlap", "mean overlap of the contacts between non-rattlers",
+             "diameter"),
         ):
             ds[name] = ((), getattr(state, name), {"long_name": long_name, "units": units})
     for name, (value, long_name, units) in (extra or {}).items():

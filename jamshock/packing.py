@@ -152,7 +152,9 @@ class PackingState:
     pressure       (sigma_xx + sigma_yy) / 2
     packing_fraction, contact_number (Z over non-rattlers, wall contacts included),
     rattler_fraction, residual (max |F_i| over non-rattlers / mean contact force),
-    mean_contact_force, left_wall_force, right_wall_force (per box, units E* x length)
+    mean_contact_force, left_wall_force, right_wall_force (per box, units E* x length),
+    load_bearing_density   mass of the non-rattlers over W L: what a weak wave sets moving
+    load_bearing_overlap   mean overlap of the contacts between non-rattlers (diameters)
     """
 
     mean_overlap: float
@@ -165,6 +167,8 @@ class PackingState:
     mean_contact_force: float
     left_wall_force: float
     right_wall_force: float
+    load_bearing_density: float
+    load_bearing_overlap: float
 
 
 def mechanical_state(packing, nl=None):
@@ -201,6 +205,8 @@ def mechanical_state(packing, nl=None):
         mean_contact_force=mean_force,
         left_wall_force=float(left),
         right_wall_force=float(right),
+        load_bearing_density=float(packing.masses[stable].sum() / (packing.width * packing.length)),
+        load_bearing_overlap=float(overlap[keep].mean()) if keep.any() else 0.0,
     )
 
 

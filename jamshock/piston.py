@@ -28,7 +28,7 @@ from .forces import (
     force_buffers,
     grain_force,
     pair_forces,
-    piston_face,
+    piston_contact,
 )
 from .fronts import front_position
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
@@ -326,8 +326,10 @@ def _overlaps(positions, radii, contacts, piston, wall_x):
     of the smaller body in its contact (a wall counts as infinitely large): above 1 a grain's
     centre has passed into the other body.  piston = (x, amplitude, wavenumber)."""
     first, second, overlap = contacts
-    face = piston_face.py_func(positions[:, 1], *piston)[0]
-    wall = np.maximum(radii - (positions[:, 0] - face), radii - (wall_x - positions[:, 0]))
+    gap = positions[:, 0] - piston[0]
+    for i in np.flatnonzero(gap < radii):  # only these can touch the face
+        gap[i] = piston_contact(positions[i, 0], positions[i, 1], *piston)[0]
+    wall = np.maximum(radii - gap, radii - (wall_x - positions[:, 0]))
     largest = max(overlap.max(initial=0.0), wall.max())
     relative = max((overlap / np.minimum(radii[first], radii[second])).max(initial=0.0),
                    (wall / radii).max())

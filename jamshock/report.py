@@ -87,18 +87,69 @@ def curved_summary(curved):
     for d0 in curved.delta0.values:
         for a in curved.amplitude.values:
             for m in curved["mode"].values:
-                case = curved.sel(delta0=d0, amplitude=a, mode=m)
-                rows.append({name: float(case[name]) for name in (
-                    "wavelength", "u_p", "v_s", "initial_modulation", "final_modulation", "roughness",
-                    "decay_rate", "decay_rate_err", "flattening_distance", "stable")}
-                            | dict(delta0=float(d0), amplitude=float(a)))
-    return dict(rows=rows, stable=int(curved.stable.sum()), cases=int(curved.stable.size),
-                up_ratio=curved.attrs["up_ratio"], stable_fraction=curved.attrs["stable_fraction"],
-                slab_width=curved.attrs["slab_width"])
+                for drive in curved.drive.values:
+                    case = curved.sel(drive=drive, delta0=d0, amplitude=a, mode=m)
+                    rows.append({name: float(case[name]) for name in (
+                        "wavelength", "u_p", "v_s", "face_amplitude", "initial_modulation",
+                        "final_modulation", "roughness", "decay_rate", "decay_rate_err",
+                        "flattening_distance", "stable")}
+                                | dict(delta0=float(d0), amplitude=float(a), drive=str(drive)))
+    shock = curved.stable.sel(drive="shock")
+    control = curved.stable.sel(drive="weak")
+    return dict(rows=rows, stable=int(shock.sum()), cases=int(shock.size),
+                control_stable=int(control.sum()),
+                up_ratio=curved.attrs["up_ratio"], control_up_ratio=curved.attrs["control_up_ratio"],
+                stable_fraction=curved.attrs["stable_fraction"], slab_width=curved.attrs["slab_width"])
 
 
-def render(scaling, shocks, chain, ordered, curved, figures, widths, config, output, benchmark_dir,
-           data_files, template_dir):
+def validity_summary(scaling):
+    """The run checks of `validity.run_validity` (stored in the scaling file) as table rows."""
+    per_ratio = [dict(up_ratio=float(r), **{name: float(scaling[name].sel(up_ratio=r)) for name in (
+        "v_s_crossing_over_v_s", "v_s_integral_over_v_s", "locator_difference_over_error",
+        "front_width_median", "momentum_ratio_median", "momentum_ratio_load_bearing_median",
+        "energy_error_max_per_ratio")}) for r in scaling.up_ratio.values]
+    per_delta0 = [dict(
+        delta0=float(d), rattlers=float(scaling.rattler_fraction_mean.sel(delta0=d)),
+        predicted=float(scaling.rattler_speed_correction.sel(delta0=d).mean()),
+        measured=float(scaling.v_s_weak_over_c_modulus.sel(delta0=d).mean()),
+        corrected=float(scaling.v_s_weak_over_c_load_bearing.sel(delta0=d).mean()),
+        momentum_predicted=float(scaling.load_bearing_density_ratio.sel(delta0=d).mean()),
+    ) for d in scaling.delta0.values]
+    per_seed = [dict(seed=int(s), measured=float(scaling.v_s_weak_over_c_modulus.sel(seed=s).mean()),
+                     corrected=float(scaling.v_s_weak_over_c_load_bearing.sel(seed=s).mean()))
+                for s in scaling.seed.values]
+    return dict(per_ratio=per_ratio, per_delta0=per_delta0, per_seed=per_seed,
+                not_steady=int(scaling.runs_not_steady),
+                drift=float(scaling.v_s_drift_abs_median),
+                v_s_err=float(scaling.v_s_err_relative_median))
+
+
+def convergence_summary(convergence, shocks):
+    """Rows of the convergence table, and the tighter packings against the workflow's."""
+    rows = [dict(variant=str(v), delta0=float(d), up_ratio=float(r),
+                 **{name: float(convergence[name].sel(variant=v, delta0=d, up_ratio=r)) for name in (
+                     "v_s_base", "v_s_change", "v_s_base_err", "v_s_change_over_err", "delta_s_base",
+                     "delta_s_change", "delta_s_base_err", "delta_s_change_over_err")})
+            for v in convergence.variant.values for d in convergence.delta0.values
+            for r in convergence.up_ratio.values]
+    seed = int(convergence.attrs["seed"])
+    packings = [dict(delta0=float(d),
+                     c_base=float(shocks.c_modulus.sel(delta0=d, seed=seed)),
+                     c_tight=float(convergence.c_modulus_tight.sel(delta0=d)),
+                     z_base=float(shocks.z.sel(delta0=d, seed=seed)),
+                     z_tight=float(convergence.z_tight.sel(delta0=d)),
+                     d_base=float(shocks.delta0_measured.sel(delta0=d, seed=seed)),
+                     d_tight=float(convergence.delta0_tight.sel(delta0=d)))
+                for d in convergence.delta0.values]
+    worst = {name: float(np.nanmax(np.abs(convergence[f"{name}_change_over_err"])))
+             for name in ("v_s", "delta_s")}
+    return dict(rows=rows, packings=packings, worst=worst, dt_divisor=convergence.attrs["dt_divisor"],
+                tolerance=convergence.attrs["tolerance"],
+                tolerance_divisor=convergence.attrs["tolerance_divisor"], seed=seed)
+
+
+def render(scaling, shocks, chain, ordered, curved, convergence, figures, widths, config, output,
+           benchmark_dir, data_files, template_dir):
     """Write the report to `output` (index.html); figure and data paths are made relative."""
     output = Path(output)
     out_dir = output.parent
@@ -116,9 +167,10 @@ def render(scaling, shocks, chain, ordered, curved, figures, widths, config, out
         v_s0_over_c=scaling.v_s0_over_c_modulus.values.tolist(),
         delta_s_over_eq2=[dict(up_ratio=float(r), median=float(np.nanmedian(scaling.delta_s_over_eq2.sel(up_ratio=r))))
                           for r in scaling.up_ratio.values],
-        momentum=[float(np.nanmedian(((shocks.piston_stress - shocks.stress0_xx) / (shocks.density0 * shocks.v_s * shocks.u_p)).sel(up_ratio=r)))
-                  for r in shocks.up_ratio.values],
+        momentum=scaling.momentum_ratio_median.values.tolist(),
         energy_error=float(np.nanmax(shocks.energy_error_max)),
+        validity=validity_summary(scaling),
+        convergence=convergence_summary(convergence, shocks),
         front_widths=widths,
         figures={k: rel(v) for k, v in figures.items()},
         data_files=[dict(name=Path(p).name, path=rel(p)) for p in data_files],
@@ -138,7 +190,7 @@ def render(scaling, shocks, chain, ordered, curved, figures, widths, config, out
                   for label in ("weak", "crossover", "strong")],
         n_grains=config["packing"]["n"], aspect=config["packing"]["aspect"],
         alpha=config["model"]["alpha"], prefactor_form=config["model"]["prefactor_form"],
-        dt_factor=config["shock"]["dt_factor"],
+        dt_factor=config["shock"]["dt_factor"], margin=config["fronts"]["margin"],
         chain=dict(
             eq2_max=float(np.nanmax(np.abs(chain.eq2_error))), eq5_max=float(np.nanmax(np.abs(chain.eq5_error))),
             rows=[dict(damping=float(g), up_ratio=float(r), v_s=float(chain.v_s.sel(damping=g, up_ratio=r)),

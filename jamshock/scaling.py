@@ -270,8 +270,12 @@ def verdict(fit, claim, claim_text, corrected=None, what="free fit"):
 # --- the dataset -----------------------------------------------------------------------------
 
 def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
-    """Everything estimated from one packing's runs, as arrays over (delta0, seed[, up_ratio])."""
-    u, v = shocks.u_p.values, shocks.v_s.values
+    """Everything estimated from one packing's runs, as arrays over (delta0, seed[, up_ratio]).
+
+    Runs whose front speed has no plateau over the steady window (`fronts.steady_speed`) are
+    left out: their v_S is not a steady shock's."""
+    u = shocks.u_p.values
+    v = np.where(shocks.plateau.values == 1, shocks.v_s.values, np.nan)
     delta0 = shocks.delta0_measured.values
     ratios = shocks.up_ratio.values
     strain = u / v

@@ -5,9 +5,11 @@
     python -m jamshock.stages fronts  --params JSON --input RUN.nc --output FRONT.nc
     python -m jamshock.stages collect --params JSON --input F1.nc P1.nc ... --output shocks.nc
     python -m jamshock.stages scaling --params JSON --input shocks.nc --output scaling.nc
+    python -m jamshock.stages convergence --params JSON --output convergence.nc
     python -m jamshock.stages figures --params JSON --input shocks.nc scaling.nc SNAP.nc PROF.nc
-                                      --output FIGURE_DIR
-    python -m jamshock.stages report  --params JSON --input shocks.nc scaling.nc FIGURE_DIR
+                                      chain.nc ordered.nc curved.nc FRONT.nc ... --output FIGURE_DIR
+    python -m jamshock.stages report  --params JSON --input shocks.nc scaling.nc chain.nc
+                                      ordered.nc curved.nc convergence.nc FIGURE_DIR
                                       --output index.html
 
 Progress goes to stderr, which the rules send to their log files.
@@ -58,19 +60,23 @@ def packing_stage(params, inputs, output):
     write_dataset(packing_dataset(packing, report.state, extra), output, params)
 
 
+def piston_parameters(params, u_p):
+    """The PistonParameters of a piston run of the workflow (config section `shock`)."""
+    return PistonParameters(
+        u_p=u_p, dt_factor=params["dt_factor"], frames=params["frames"],
+        bin_width=params["bin_width"], stop_fraction=params["stop_fraction"],
+        energy_tolerance=params["energy_tolerance"],
+        snapshot_fronts=tuple(params.get("snapshot_fronts", (0.5,))),
+    )
+
+
 def shock_stage(params, inputs, output):
     pk = read_dataset(inputs[0])
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
     u_p = params["up_ratio"] * crossover_estimate(float(pk.c_modulus), delta0, packing.alpha)
     log.info("shock: delta0=%.4e u_P/u_P*_est=%g u_P=%.4e", delta0, params["up_ratio"], u_p)
-    piston = PistonParameters(
-        u_p=u_p, dt_factor=params["dt_factor"], frames=params["frames"],
-        bin_width=params["bin_width"], stop_fraction=params["stop_fraction"],
-        energy_tolerance=params["energy_tolerance"],
-        snapshot_fronts=tuple(params.get("snapshot_fronts", (0.5,))),
-    )
-    ds = run_piston(packing, piston, delta0=delta0, log=log.info)
+    ds = run_piston(packing, piston_parameters(params, u_p), delta0=delta0, log=log.info)
     ds.attrs["up_ratio"] = params["up_ratio"]
     write_dataset(ds, output, params)
 
@@ -84,8 +90,10 @@ def fronts_stage(params, inputs, output):
     write_dataset(ds, output, params)
 
 
-SHOCK_VARIABLES = ("u_p", "v_s", "v_s_err", "v_s_integral", "delta_s", "piston_stress",
-                   "kinetic_energy", "potential_energy", "energy_error_max")
+SHOCK_VARIABLES = ("u_p", "v_s", "v_s_err", "v_s_drift", "v_s_drift_err", "plateau",
+                   "v_s_crossing", "v_s_integral", "front_width_mean", "delta_s", "delta_s_err",
+                   "piston_stress", "piston_stress_err", "kinetic_energy", "potential_energy",
+                   "energy_error_max")
 PACKING_VARIABLES = {
     "delta0_measured": (lambda ds: ds.mean_overlap, "measured mean contact overlap delta0", "diameter"),
     "phi": (lambda ds: ds.packing_fraction, "packing fraction phi", "1"),
@@ -96,6 +104,11 @@ PACKING_VARIABLES = {
     "density0": (lambda ds: ds.density, "mass per area rho0 ahead of the front", "mass / diameter^2"),
     "c_modulus": (lambda ds: ds.c_modulus, "linear sound speed c_M = sqrt(M / rho0)", "v_g"),
     "modulus": (lambda ds: ds.modulus, "uniaxial modulus M", "E*"),
+    "rattler_fraction": (lambda ds: ds.rattler_fraction, "fraction of grains that are rattlers", "1"),
+    "density_load_bearing": (lambda ds: ds.load_bearing_density,
+                             "mass per area of the non-rattlers", "mass / diameter^2"),
+    "delta0_load_bearing": (lambda ds: ds.load_bearing_overlap,
+                            "mean overlap of the contacts between non-rattlers", "diameter"),
 }
 
 
@@ -142,10 +155,12 @@ def collect_stage(params, inputs, output):
 
 def scaling_stage(params, inputs, output):
     from .scaling import scaling_dataset
+    from .validity import run_validity
 
     shocks = read_dataset(inputs[0])
     ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["strain_max"],
                          alpha=params["alpha"], coverage_replicas=params["coverage_replicas"])
+    ds = ds.merge(run_validity(shocks, params["weak_max"]))
     for name, var in ds.data_vars.items():
         if "verdict" in var.attrs:
             log.info("%s = %.4f [%.4f, %.4f] (paper %s): %s: %s", name, float(var),
@@ -156,8 +171,28 @@ def scaling_stage(params, inputs, output):
     write_dataset(ds, output, params)
 
 
+def convergence_stage(params, inputs, output):
+    """params: "cases" lists (delta0, packing path, [(up_ratio, front path), ...]); "shock",
+    "fronts" the workflow's sections; "packing_tolerance", "dt_divisor", "tolerance_divisor"."""
+    from .convergence import convergence_study
+
+    cases = [(delta0, packing_from_dataset(read_dataset(path)),
+              {ratio: read_dataset(front) for ratio, front in fronts})
+             for delta0, path, fronts in params["cases"]]
+    ds = convergence_study(
+        cases, piston_parameters(params["shock"], 1.0), tuple(params["fronts"]["window"]),
+        params["fronts"]["margin"], params["dt_divisor"], params["packing_tolerance"],
+        params["tolerance_divisor"], log=log.info)
+    ds.attrs["seed"] = params["seed"]
+    log.info("convergence: largest |change| / error: v_S %.2f, delta_S %.2f",
+             float(np.nanmax(np.abs(ds.v_s_change_over_err))),
+             float(np.nanmax(np.abs(ds.delta_s_change_over_err))))
+    write_dataset(ds, output, params)
+
+
 def figures_stage(params, inputs, output):
     shocks_path, scaling_path, snapshot_path, profile_path, chain_path, ordered_path, curved_path = inputs[:7]
+    steady_paths = inputs[7:]
     from . import figures
 
     shocks, scaling = read_dataset(shocks_path), read_dataset(scaling_path)
@@ -169,6 +204,7 @@ def figures_stage(params, inputs, output):
     figures.pressure_scaling(scaling, out / "fig3c")
     figures.energies(shocks, scaling, out / "fig3d")
     figures.local_exponents(scaling, out / "exponents")
+    figures.steady_fronts([read_dataset(path) for path in steady_paths], out / "steady")
     chain = read_dataset(chain_path)
     figures.ordered_profile(read_dataset(ordered_path), out / "fig2b")
     figures.curved_fronts(read_dataset(curved_path), out / "fig2c")
@@ -179,15 +215,16 @@ def figures_stage(params, inputs, output):
 
 
 def report_stage(params, inputs, output):
-    shocks_path, scaling_path, chain_path, ordered_path, curved_path, figure_dir = inputs[:6]
+    shocks_path, scaling_path, chain_path, ordered_path, curved_path, convergence_path, figure_dir = inputs[:7]
     from .report import render
 
     figure_dir = Path(figure_dir)
     figs = {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}
     widths = json.loads((figure_dir / "fig2a_widths.json").read_text())
     render(read_dataset(scaling_path), read_dataset(shocks_path), read_dataset(chain_path),
-           read_dataset(ordered_path), read_dataset(curved_path), figs, widths, params["config"], output,
-           params["benchmarks"], [shocks_path, scaling_path, chain_path, ordered_path, curved_path],
+           read_dataset(ordered_path), read_dataset(curved_path), read_dataset(convergence_path),
+           figs, widths, params["config"], output, params["benchmarks"],
+           [shocks_path, scaling_path, chain_path, ordered_path, curved_path, convergence_path],
            params["templates"])
     log.info("report written to %s", output)
 
@@ -248,11 +285,14 @@ def curved_stage(params, inputs, output):
         packing, report, _, c_modulus = jammed_packing(dict(params, delta0=delta0))
         measured = report.state.mean_overlap
         packings.append((delta0, packing, crossover_estimate(c_modulus, measured, packing.alpha)))
-    ds = curved_study(packings, params["up_ratio"], params["amplitudes"], params["modes"],
+    ds = curved_study(packings, params["up_ratio"], params["control_up_ratio"],
+                      params["amplitudes"], params["modes"],
                       params["slab_width"], params["frames"], params["isochrone_fronts"],
                       log=log.info)
-    log.info("curved: %d of %d fronts stable (final modulation < %.2f of the initial)",
-             int(ds.stable.sum()), ds.stable.size, ds.attrs["stable_fraction"])
+    for drive in ds.drive.values:
+        stable = ds.stable.sel(drive=drive)
+        log.info("curved, %s: %d of %d fronts stable (final modulation < %.2f of the initial)",
+                 drive, int(stable.sum()), stable.size, ds.attrs["stable_fraction"])
     write_dataset(ds, output, params)
 
 
@@ -260,7 +300,7 @@ STAGES = {
     "packing": packing_stage, "shock": shock_stage, "fronts": fronts_stage,
     "collect": collect_stage, "scaling": scaling_stage, "figures": figures_stage,
     "report": report_stage, "chain": chain_stage, "ordered": ordered_stage,
-    "curved": curved_stage,
+    "curved": curved_stage, "convergence": convergence_stage,
 }
 
 

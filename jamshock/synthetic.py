@@ -34,10 +34,18 @@ def violating_law(delta0):
     return 0.8 * delta0**0.35
 
 
+#: packing fraction of the model packings (grain density 1: rho0)
+DENSITY = 0.85
+
+
 def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0, alpha=2.5,
-                 delta0=DELTA0, ratios=RATIOS, shared_scatter=None, z_scatter=0.05):
+                 delta0=DELTA0, ratios=RATIOS, shared_scatter=None, z_scatter=0.05,
+                 rattler_fraction=0.0):
     """shared_scatter: the part of c's relative scatter common to a seed at every delta0
-    (default: two thirds of seed_scatter); z_scatter: relative scatter of Delta z = 3.5 delta0^(1/2)."""
+    (default: two thirds of seed_scatter); z_scatter: relative scatter of Delta z = 3.5 delta0^(1/2).
+
+    The fronts carry the load-bearing mass (1 - rattler_fraction) rho0 at the speed c of `law`
+    and obey the momentum balance exactly, so c_M = sqrt(M / rho0) = c sqrt(1 - rattler_fraction)."""
     rng = np.random.default_rng(rng_seed)
     shape = (delta0.size, n_seeds)
     shared = 2.0 * seed_scatter / 3.0 if shared_scatter is None else shared_scatter
@@ -51,13 +59,24 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
     kinetic, potential = model_energies(x, alpha)
     scale = d[:, :, None] ** alpha
     dims = ("delta0", "seed", "up_ratio")
+    load_bearing = (1.0 - rattler_fraction) * DENSITY * np.ones(shape)
+    stress0 = DENSITY * c**2 * d / 1.5  # sigma = (2/3) M delta for a Hertz packing: any baseline
+    piston = stress0[:, :, None] + load_bearing[:, :, None] * v_s * u_p
+    ones = np.ones(u_p.shape)
     return xr.Dataset(
         {
-            "u_p": (dims, u_p), "v_s": (dims, v_s),
+            "u_p": (dims, u_p), "v_s": (dims, v_s), "plateau": (dims, np.ones(u_p.shape, dtype=np.int8)),
             "kinetic_energy": (dims, scale * kinetic * (1.0 + run_noise * rng.normal(size=u_p.shape))),
             "potential_energy": (dims, scale * potential * np.ones(u_p.shape)),
             "delta_s": (dims, d[:, :, None] * x * np.ones(u_p.shape)),
-            "c_modulus": (dims[:2], c), "delta0_measured": (dims[:2], d),
+            "v_s_err": (dims, run_noise * v_s), "v_s_drift": (dims, 0.0 * ones),
+            "v_s_crossing": (dims, v_s), "v_s_integral": (dims, v_s), "front_width_mean": (dims, ones),
+            "piston_stress": (dims, piston), "energy_error_max": (dims, 0.0 * ones),
+            "stress0_xx": (dims[:2], stress0), "density0": (dims[:2], DENSITY * np.ones(shape)),
+            "density_load_bearing": (dims[:2], load_bearing),
+            "rattler_fraction": (dims[:2], rattler_fraction * np.ones(shape)),
+            "delta0_load_bearing": (dims[:2], d),
+            "c_modulus": (dims[:2], c * np.sqrt(1.0 - rattler_fraction)), "delta0_measured": (dims[:2], d),
             "z": (dims[:2], 4.0 + 3.5 * np.sqrt(d) * (1.0 + z_scatter * rng.normal(size=shape))),
         },
         coords={

@@ -226,11 +226,109 @@ FIGURES = [
     "fig4a",
     "fig4b",
     "exponents",
+    "steady",
 ]
+
+
+def steady_front_files(wildcards=None):
+    """Front files of the runs shown in the v_S(t) panel: the weakest, a crossover and the
+    strongest u_P, at the figures' delta0 and at the smallest, the figures' seed."""
+    ratios = sorted(UP_RATIOS, key=float)
+    chosen = [ratios[0], ratios[len(ratios) // 2], ratios[-1]]
+    delta0s = sorted({FIG_DELTA0, label(min(DELTA0.values()))}, key=float)
+    return [
+        f"results/fronts/delta0_{d}/seed_{FIG_SEED}/up_{r}.nc"
+        for d in delta0s
+        for r in chosen
+    ]
 
 
 def run_file(up_ratio):
     return f"results/shocks/delta0_{FIG_DELTA0}/seed_{FIG_SEED}/up_{up_ratio}.nc"
+
+
+CONVERGENCE = config["convergence"]
+CONVERGENCE_DELTA0 = [
+    label(min(DELTA0.values())),
+    label(max(DELTA0.values())),
+]
+CONVERGENCE_SEED = str(CONVERGENCE["seed"])
+if CONVERGENCE_SEED not in SEEDS:
+    raise ValueError(
+        f"config convergence.seed={CONVERGENCE['seed']!r} is not allowed; use one of {sorted(SEEDS)}"
+    )
+CONVERGENCE_RATIOS = []
+for ratio in CONVERGENCE["up_ratios"]:
+    if label(ratio) not in UP_RATIOS:
+        raise ValueError(
+            f"config convergence.up_ratios holds {ratio!r}, which is not allowed; use values "
+            f"of shock.up_ratios: {sorted(UP_RATIOS)}"
+        )
+    CONVERGENCE_RATIOS.append(label(ratio))
+
+
+def convergence_packings(wildcards=None):
+    return [
+        f"results/packings/delta0_{d}/seed_{CONVERGENCE_SEED}.nc"
+        for d in CONVERGENCE_DELTA0
+    ]
+
+
+def convergence_fronts(wildcards=None):
+    return [
+        f"results/fronts/delta0_{d}/seed_{CONVERGENCE_SEED}/up_{r}.nc"
+        for d in CONVERGENCE_DELTA0
+        for r in CONVERGENCE_RATIOS
+    ]
+
+
+def convergence_params(wildcards):
+    return to_json(
+        dict(
+            cases=[
+                (
+                    DELTA0[d],
+                    f"results/packings/delta0_{d}/seed_{CONVERGENCE_SEED}.nc",
+                    [
+                        (
+                            UP_RATIOS[r],
+                            f"results/fronts/delta0_{d}/seed_{CONVERGENCE_SEED}/up_{r}.nc",
+                        )
+                        for r in CONVERGENCE_RATIOS
+                    ],
+                )
+                for d in CONVERGENCE_DELTA0
+            ],
+            seed=SEEDS[CONVERGENCE_SEED],
+            shock=config["shock"],
+            fronts=config["fronts"],
+            packing_tolerance=config["packing"]["tolerance"],
+            dt_divisor=CONVERGENCE["dt_divisor"],
+            tolerance_divisor=CONVERGENCE["tolerance_divisor"],
+        )
+    )
+
+
+def convergence_runtime(wildcards):
+    """Minutes for the repeated runs (the halved time step costs dt_divisor times the steps)
+    and the tighter packings (one FIRE relaxation and the modulus each)."""
+    seconds = 0.0
+    for d in CONVERGENCE_DELTA0:
+        seconds += 3 * sizing.packing_seconds(N, DELTA0[d], THREADS)
+        for r in CONVERGENCE_RATIOS:
+            steps = sizing.shock_steps(
+                N,
+                config["packing"]["aspect"],
+                DELTA0[d],
+                UP_RATIOS[r],
+                config["shock"]["dt_factor"],
+                config["shock"]["stop_fraction"],
+                **MODEL,
+            )
+            seconds += (1 + CONVERGENCE["dt_divisor"]) * sizing.md_seconds(
+                steps, N, THREADS
+            )
+    return sizing.minutes(seconds)
 
 
 def scaling_params(wildcards):

@@ -7,6 +7,7 @@ rule figures:
         chain="results/chain.nc",
         ordered="results/ordered.nc",
         curved="results/curved.nc",
+        steady=steady_front_files,
     output:
         **{
             name: report(
@@ -34,6 +35,6 @@ rule figures:
     shell:
         stage_command(
             "figures",
-            "{input.shocks} {input.scaling} {input.snapshot} {input.profile} {input.chain} {input.ordered} {input.curved}",
+            "{input.shocks} {input.scaling} {input.snapshot} {input.profile} {input.chain} {input.ordered} {input.curved} {input.steady}",
             "results/figures",
         )

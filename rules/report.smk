@@ -5,6 +5,7 @@ rule report:
         chain="results/chain.nc",
         ordered="results/ordered.nc",
         curved="results/curved.nc",
+        convergence="results/convergence.nc",
         figures=expand("results/figures/{name}.png", name=FIGURES),
         widths="results/figures/fig2a_widths.json",
         template="report/templates/index.html.j2",
@@ -25,6 +26,6 @@ rule report:
     shell:
         stage_command(
             "report",
-            "{input.shocks} {input.scaling} {input.chain} {input.ordered} {input.curved} results/figures",
+            "{input.shocks} {input.scaling} {input.chain} {input.ordered} {input.curved} {input.convergence} results/figures",
             "{output.html}",
         )

@@ -89,3 +89,34 @@ def test_damping_dissipates_relative_normal_motion():
     elastic = 4 / 3 * 0.25 * 0.1**1.5
     assert forces[0, 0] == pytest.approx(-(elastic + 0.7 * 0.2))
     assert power == pytest.approx(0.7 * 0.2**2)
+
+
+@pytest.mark.parametrize("amplitude, wavelength", [(0.0, 1.0), (1.0, 30.0), (2.0, 16.6)])
+def test_piston_contact_is_the_distance_along_the_face_normal(amplitude, wavelength):
+    """Distance and normal against the nearest point of the face found by bounded scalar
+    minimisation around the nearest of 30 001 samples; the strongest curvature is that of
+    config/paper.yaml (A = 2, lambda = W / 4)."""
+    from scipy.optimize import minimize_scalar
+
+    from jamshock.forces import piston_contact
+
+    q = 2 * np.pi / wavelength
+    rng = np.random.default_rng(3)
+    piston_x = 0.7
+    s = np.linspace(-wavelength, 2 * wavelength, 30_001)
+    step = s[1] - s[0]
+    for _ in range(50):
+        y = rng.uniform(0.0, wavelength)
+        x = piston_x + amplitude * (np.sin(q * y) - 1.0) + rng.uniform(0.01, 0.6)
+
+        def squared(t):
+            return (x - piston_x - amplitude * (np.sin(q * t) - 1.0)) ** 2 + (y - t) ** 2
+
+        start = s[np.argmin(squared(s))]
+        best = minimize_scalar(squared, bounds=(start - step, start + step), method="bounded",
+                               options={"xatol": 1e-12}).x
+        distance = np.sqrt(squared(best))
+        gap, nx, ny = piston_contact(x, y, piston_x, amplitude, q)
+        assert gap == pytest.approx(distance, abs=1e-10)
+        face = piston_x + amplitude * (np.sin(q * best) - 1.0)
+        assert (nx, ny) == pytest.approx(((x - face) / distance, (y - best) / distance), abs=1e-6)

@@ -56,11 +56,17 @@ def test_curved_front_flattens():
     packing, report = make_packing(800, delta0=2e-3, aspect=2.0, seed=1, tolerance=1e-5)
     c_m = uniaxial_modulus(packing, report.state.mean_overlap, tolerance=1e-5)[1]
     u_p_star = crossover_estimate(c_m, report.state.mean_overlap, packing.alpha)
-    ds = curved_study([(2e-3, packing, u_p_star)], 30.0, [1.0], [1], 3.0, 150, [0.3])
-    case = ds.isel(delta0=0, amplitude=0, mode=0)
+    ds = curved_study([(2e-3, packing, u_p_star)], 30.0, 0.1, [1.0], [1], 3.0, 150, [0.3])
+    case = ds.sel(drive="shock").isel(delta0=0, amplitude=0, mode=0)
     assert float(case.initial_modulation) > 3.0
     assert float(case.final_modulation) < 0.25 * float(case.initial_modulation)
     assert int(case.stable) == 1
     assert float(case.decay_rate) > 0
     assert ds.figure_position.shape == (800, 2) and np.isfinite(ds.figure_arrival_time).mean() > 0.8
     assert np.all(np.diff(ds.figure_isochrone_time.values) > 0)
+    # the weak-drive control: a nearly linear wave (v_S near c_M) from a face that imprints the
+    # same A v_S / u_P, which is ~u_P ratio 0.1 / 30 of the shock's face
+    control = ds.sel(drive="weak").isel(delta0=0, amplitude=0, mode=0)
+    assert float(control.v_s) == pytest.approx(c_m, rel=0.1)
+    assert 0.0 < float(control.face_amplitude) < 0.02
+    assert np.isfinite(control.modulation.values).sum() > 5

@@ -70,3 +70,42 @@ def test_uniaxial_modulus_matches_sound_speed_scale(small_packing):
 def test_bad_parameters_raise(kwargs, name):
     with pytest.raises(ValueError, match=name):
         make_packing(**kwargs)
+
+
+def _brute_force_load_bearing(packing):
+    """Rattlers by an all-pairs contact search and iterative pruning (grains with < 3 contacts,
+    walls counted), then the non-rattlers' mass per area and mean contact overlap."""
+    pos, r, width = packing.positions, packing.radii, packing.width
+    dx = pos[:, None, 0] - pos[None, :, 0]
+    dy = pos[:, None, 1] - pos[None, :, 1]
+    dy -= width * np.round(dy / width)
+    overlap = r[:, None] + r[None, :] - np.hypot(dx, dy)
+    np.fill_diagonal(overlap, -1.0)
+    touching = overlap > 0.0
+    walls = ((pos[:, 0] - r) < 0.0).astype(int) + ((pos[:, 0] + r) > packing.length).astype(int)
+    rattler = np.zeros(packing.n, dtype=bool)
+    while True:
+        alive = touching & ~rattler[:, None] & ~rattler[None, :]
+        new = ~rattler & (alive.sum(axis=1) + walls < 3)
+        if not new.any():
+            break
+        rattler |= new
+    keep = np.triu(touching & ~rattler[:, None] & ~rattler[None, :], 1)
+    density = packing.masses[~rattler].sum() / (packing.width * packing.length)
+    return rattler, density, overlap[keep].mean()
+
+
+def test_rattlers_and_the_load_bearing_grains(small_packing):
+    """Five grains shrunk to 60 % of their radius lose their contacts: known rattlers.  The
+    rattler fraction, the non-rattlers' density and mean overlap match an all-pairs search."""
+    packing, _ = small_packing
+    shrunk = packing.rescaled(1.0, 1.0)
+    chosen = np.array([20, 80, 140, 200, 260])
+    shrunk.radii[chosen] *= 0.6
+    state = mechanical_state(shrunk)
+    rattler, density, overlap = _brute_force_load_bearing(shrunk)
+    assert rattler[chosen].all()
+    assert state.rattler_fraction == pytest.approx(rattler.mean(), abs=1e-12)
+    assert state.load_bearing_density == pytest.approx(density, rel=1e-12)
+    assert state.load_bearing_overlap == pytest.approx(overlap, rel=1e-12)
+    assert state.load_bearing_density < shrunk.packing_fraction

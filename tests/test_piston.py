@@ -161,7 +161,9 @@ def test_curved_piston_runs_and_conserves_energy(small_packing):
                     delta0=report.state.mean_overlap)
     assert ds.attrs["stop_reason"] == "front reached stop_fraction"
     assert np.abs(ds.energy_error).max() < 1e-4
-    assert float(ds.max_overlap.max()) < 0.1
+    # no false alarm where the face is recessed: the deepest contact (at the face's slopes,
+    # overlap along the normal) stays far below the radius check's 0.4 of a small grain
+    assert float(ds.max_overlap.max()) < 0.15
 
 
 def test_overlap_is_judged_against_the_smaller_grain_of_its_contact():

@@ -182,3 +182,20 @@ def test_dataset_reports_its_own_coverage():
     ds = scaling_dataset(model_shocks(pure_law), coverage_replicas=40)
     assert 0.8 <= float(ds.coverage_v_s0) <= 1.0
     assert "seed_scatter=" in ds.attrs["coverage_noise"] and ds.attrs["coverage_replicas"] == 40
+
+
+def test_run_checks_on_model_data_with_rattlers():
+    """Model fronts that carry only the load-bearing 96 % of the mass: the momentum ratio with
+    rho0 is 0.96 and 1 with rho_lb, and the weak runs' v_S / c_M exceeds that of a packing
+    without rattlers by exactly the correction sqrt(rho0 / rho_lb)."""
+    from jamshock.validity import run_validity
+
+    kwargs = dict(run_noise=0.003, seed_scatter=0.0)
+    checks = run_validity(model_shocks(pure_law, rattler_fraction=0.04, **kwargs), weak_max=0.1)
+    plain = run_validity(model_shocks(pure_law, **kwargs), weak_max=0.1)
+    assert np.allclose(checks.momentum_ratio, 0.96) and np.allclose(checks.momentum_ratio_load_bearing, 1.0)
+    assert np.allclose(plain.momentum_ratio, 1.0)
+    assert np.allclose(checks.rattler_speed_correction, 1 / np.sqrt(0.96))
+    assert np.allclose(checks.v_s_weak_over_c_load_bearing, plain.v_s_weak_over_c_modulus)
+    assert np.allclose(checks.v_s_weak_over_c_modulus, plain.v_s_weak_over_c_modulus / np.sqrt(0.96))
+    assert int(checks.runs_not_steady) == 0

@@ -43,7 +43,7 @@ def test_html_is_valid_and_complete(smoke_run):
     assert not checker.errors and not checker.stack, (checker.errors, checker.stack)
     # every figure the figures rule made is on the page
     figures = sorted(p.name for p in (smoke_run / "results" / "figures").glob("*.png"))
-    assert sorted(Path(src).name for src in checker.images) == figures and len(figures) == 11
+    assert sorted(Path(src).name for src in checker.images) == figures and len(figures) == 12
     for src in checker.images + checker.links:
         assert (page.parent / src).exists(), src
     assert "http://" not in text and "https://" not in text  # works offline
@@ -78,6 +78,6 @@ def test_page_in_headless_chromium(smoke_run):
         errors = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]
     finally:
         driver.quit()
-    assert len(sizes) == 11
+    assert len(sizes) == 12
     assert all(done and w > 0 and h > 0 for done, w, h in sizes), sizes
     assert not errors, errors

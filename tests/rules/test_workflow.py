@@ -47,12 +47,39 @@ def test_extras_contract(smoke_run):
     ordered = xr.open_dataset(smoke_run / "results" / "ordered.nc")
     assert float(ordered.lattice_overshoot) > 0.3 > float(ordered.disordered_overshoot)
     curved = xr.open_dataset(smoke_run / "results" / "curved.nc")
-    assert curved.stable.dims == ("delta0", "amplitude", "mode")
-    assert np.all(curved.initial_modulation > 2.0)
-    assert np.all(curved.final_modulation < 0.25 * curved.initial_modulation)
-    assert np.all(curved.stable == 1)
+    assert curved.stable.dims == ("drive", "delta0", "amplitude", "mode")
+    shock = curved.sel(drive="shock")
+    assert np.all(shock.initial_modulation > 2.0)
+    assert np.all(shock.final_modulation < 0.25 * shock.initial_modulation)
+    assert np.all(shock.stable == 1)
+    # the weak-drive control: a face far flatter than the shock's, a front that forms anyway
+    control = curved.sel(drive="weak")
+    assert np.all(control.face_amplitude < 0.05 * shock.face_amplitude)
+    assert np.all(np.isfinite(control.initial_modulation)) and np.all(control.v_s < shock.v_s)
     for name in ("modulation", "decay_rate", "flattening_distance", "figure_arrival_time"):
         assert {"units", "long_name"} <= set(curved[name].attrs), name
+
+
+def test_convergence_contract(smoke_run):
+    """Half the time step and a 10x tighter packing move v_S and delta_S by less than their
+    error bars (smoke runs: at most 0.12 of them, measured)."""
+    ds = xr.open_dataset(smoke_run / "results" / "convergence.nc")
+    assert ds.v_s.dims == ("variant", "delta0", "up_ratio")
+    assert list(ds.variant.values) == ["half_time_step", "tighter_packing"]
+    assert np.all(np.isfinite(ds.v_s)) and np.all(np.isfinite(ds.delta_s))
+    assert float(np.abs(ds.v_s_change_over_err).max()) < 1.0
+    assert float(np.abs(ds.delta_s_change_over_err).max()) < 1.0
+    assert np.all(ds.residual_tight <= 1.0e-6)
+
+
+def test_run_checks_in_the_scaling_file(smoke_run):
+    ds = xr.open_dataset(smoke_run / "results" / "scaling.nc")
+    assert ds.momentum_ratio.dims == ("delta0", "seed", "up_ratio")
+    # the load-bearing grains are a subset: their density is below rho0, so the rattler
+    # correction to v_S(0) / c_M is above 1
+    assert np.all(ds.load_bearing_density_ratio <= 1.0) and np.all(ds.rattler_speed_correction >= 1.0)
+    assert np.all(ds.energy_error_max_per_ratio < 1e-3)
+    assert int(ds.runs_not_steady) <= ds.momentum_ratio.size
 
 
 def test_nothing_to_do_on_second_call(smoke_run):
@@ -118,7 +145,9 @@ def _check_shock(path):
 
 def _check_front(path):
     ds = xr.open_dataset(path)
-    assert float(ds.v_s) > 10 * float(ds.u_p) and float(ds.v_s_err) < 0.05 * float(ds.v_s)
+    # the error is the spread over six sub-windows of 10 frames in a 3.5-diameter-wide box:
+    # 12 % of v_S here (measured), where the least-squares error over frames said 1 %
+    assert float(ds.v_s) > 10 * float(ds.u_p) and float(ds.v_s_err) < 0.25 * float(ds.v_s)
 
 
 def _check_collect(path):
