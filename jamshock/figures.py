@@ -11,9 +11,8 @@ import numpy as np  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
 from scipy.interpolate import griddata  # noqa: E402
 from scipy.ndimage import gaussian_filter  # noqa: E402
-from scipy.optimize import curve_fit  # noqa: E402
 
-from .fronts import front_position  # noqa: E402
+from .fronts import fitted_front, front_shape  # noqa: E402
 from .scaling import mean_and_error  # noqa: E402
 
 plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 10})
@@ -71,9 +70,9 @@ def snapshot(run, stem):
     coll = _grains(ax, pos, 2 * run.radius.values, pressure)
     piston = u_p * t
     profile_t = int(np.argmin(np.abs(run.time.values - t)))
-    front = front_position(run.x.values, run.velocity_x.values[profile_t], u_p)
+    front = fitted_front(run.x.values, run.velocity_x.values[profile_t], piston, u_p)[0]
     ax.axvline(piston, color="tab:blue", lw=3, label=f"piston, $u_P$ = {u_p:.2e}")
-    ax.axvline(front, color="tab:green", ls="--", lw=1.5, label="front ($u = u_P/2$)")
+    ax.axvline(front, color="tab:green", ls="--", lw=1.5, label="front (fitted centre)")
     ax.set_xlim(min(0, piston) - 1, run.attrs["box_length"] + 1)
     ax.set_ylim(0, run.attrs["box_width"])
     ax.set_aspect("equal")
@@ -85,17 +84,14 @@ def snapshot(run, stem):
     return save(fig, stem)
 
 
-def _tanh_front(x, x_f, width, u_p):
-    return 0.5 * u_p * (1.0 - np.tanh((x - x_f) / width))
-
-
 def profiles(run, stem, count=6):
-    """Fig. 2a: y-averaged velocity profiles at several times, each with a fitted front shape
-    u = u_P/2 [1 - tanh((x - x_f)/w)] (the empirical fit formula; parameters x_f and w)."""
+    """Fig. 2a: y-averaged velocity profiles at several times, each with the fitted front shape
+    u = u_b/2 [1 - tanh((x - x_f)/w)] (`fronts.fitted_front`, the shape the front locator fits)."""
     u_p = float(run.attrs["u_p"])
     x = run.x.values
-    fronts = np.array([front_position(x, u, u_p) for u in run.velocity_x.values])
-    ok = np.flatnonzero(np.isfinite(fronts) & (fronts > 0.1 * run.attrs["box_length"]))
+    fits = [fitted_front(x, u, xp, u_p) for u, xp in zip(run.velocity_x.values, run.piston_position.values)]
+    centres = np.array([f[0] for f in fits])
+    ok = np.flatnonzero(np.isfinite(centres) & (centres > 0.1 * run.attrs["box_length"]))
     frames = ok[np.linspace(0, ok.size - 1, min(count, ok.size)).astype(int)]
     fig, ax = plt.subplots(figsize=(7, 4))
     widths = []
@@ -103,13 +99,9 @@ def profiles(run, stem, count=6):
         u = run.velocity_x.values[k]
         good = np.isfinite(u) & (x > run.piston_position.values[k] + 1)
         ax.plot(x[good], u[good] / u_p, "o", ms=2.5, color=colour, label=f"t = {run.time.values[k]:.0f}")
-        try:
-            (x_f, w), _ = curve_fit(lambda xx, a, b: _tanh_front(xx, a, b, u_p), x[good], u[good],
-                                    p0=(fronts[k], 3.0))
-            widths.append(abs(w))
-            ax.plot(x[good], _tanh_front(x[good], x_f, w, u_p) / u_p, "-", color="tab:red", lw=1)
-        except RuntimeError:
-            pass
+        centre, width, plateau = fits[k]
+        widths.append(width)
+        ax.plot(x[good], front_shape(x[good], centre, width, plateau) / u_p, "-", color="tab:red", lw=1)
     ax.set_xlabel("$x$ (diameters)")
     ax.set_ylabel("$u / u_P$")
     ax.set_title(f"$\\delta_0$ = {run.attrs['delta0']:.1e}, $u_P$ = {u_p:.2e} (red: tanh fits)")

@@ -162,14 +162,16 @@ def ordered_runtime(wildcards):
 
 
 def curved_runtime(wildcards):
-    """Minutes for the packings (FIRE, plus the modulus) and every curved-piston run."""
+    """Minutes for the packings (FIRE, plus the modulus) and every curved-piston run, the
+    shocks' and their weak-drive controls'."""
     c = config["curved"]
     runs = len(c["amplitudes"]) * len(c["modes"])
     seconds = 0.0
     for delta0 in c["delta0"]:
         seconds += 1.5 * sizing.packing_seconds(c["n"], delta0, THREADS)
-        steps = sizing.shock_steps(c["n"], c["aspect"], delta0, c["up_ratio"], **MODEL)
-        seconds += runs * sizing.md_seconds(steps, c["n"], THREADS)
+        for ratio in (c["up_ratio"], c["control_up_ratio"]):
+            steps = sizing.shock_steps(c["n"], c["aspect"], delta0, ratio, **MODEL)
+            seconds += runs * sizing.md_seconds(steps, c["n"], THREADS)
     return sizing.minutes(seconds)
 
 
