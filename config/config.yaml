@@ -8,7 +8,7 @@ packing:
   aspect: 20.0
   delta0: [0.0001, 0.0003, 0.001, 0.003]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-  tolerance: 1.0e-5
+  tolerance: 1.0e-6
 shock:
   up_ratios: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0]
   dt_factor: 0.05
@@ -53,7 +53,7 @@ curved:
   aspect: 2.0
   delta0: [0.001, 0.003]
   seed: 1
-  tolerance: 1.0e-5
+  tolerance: 1.0e-6
   up_ratio: 30.0
   control_up_ratio: 0.1
   amplitudes: [0.5, 1.0]
