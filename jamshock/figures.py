@@ -320,7 +320,7 @@ def steady_fronts(fronts, stem):
         length = float(front.attrs["box_length"])
         x = front.front_position.values / length
         ax.plot(x, front.front_speed.values / float(front.v_s), "-", lw=1, color=colour,
-                label=(f"$\\delta_0$={front.attrs['delta0']:.0e}, $u_P/u_P^*$={front.attrs['up_ratio']:g}: "
+                label=(f"$\\delta_0$={front.attrs['delta0']:.0e}, $u_P/u^*_{{P,est}}$={front.attrs['up_ratio']:g}: "
                        f"drift {100 * float(front.v_s_drift):+.0f} ± {100 * float(front.v_s_drift_err):.0f} %"))
     window = fronts[0].attrs["window"]
     ax.axvspan(window[0], window[1], color="0.9", zorder=0, label="steady window")
