@@ -19,6 +19,19 @@ BLOCKS = 6
 PLATEAU_TOLERANCE = 0.01
 
 
+#: the start-up ends when the front has crossed this fraction of the box length
+STARTUP_FRACTION = 0.05
+
+
+def past_startup(front, length):
+    """Whether the front has left the start-up: past STARTUP_FRACTION of the box length.
+
+    Until then the energy that changed hands is tiny and a fixed O(dt) start-up error of the
+    trapezoid rules (visible with strong dashpots) dominates it, so `piston.run_piston` judges the
+    budget relative to W + U0 there and relative to the energy moved after."""
+    return bool(np.isfinite(front) and front >= STARTUP_FRACTION * length)
+
+
 def front_position(x, velocity, u_p):
     """Position where the y-averaged velocity profile u(x) last crosses u_P / 2 (from the piston
     side towards the far wall), interpolated linearly between bins.

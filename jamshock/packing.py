@@ -15,6 +15,7 @@ from dataclasses import dataclass, field
 
 import numba
 import numpy as np
+import xarray as xr
 
 from .contact import (
     check_alpha,
@@ -337,3 +338,52 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6):
         sigma.append(state.stress[0])
     modulus = (sigma[0] - sigma[1]) / (2.0 * strain)
     return float(modulus), float(np.sqrt(max(modulus, 0.0) / packing.packing_fraction))
+
+
+def packing_dataset(packing, state=None, extra=None):
+    """A Packing (and optionally its measured PackingState and extra scalars) as a Dataset."""
+    ds = xr.Dataset(
+        {
+            "position": (("grain", "component"), packing.positions,
+                         {"long_name": "grain centre (x, y)", "units": "diameter"}),
+            "radius": ("grain", packing.radii, {"long_name": "grain radius", "units": "diameter"}),
+        },
+        coords={"component": ("component", np.array(["x", "y"]),
+                              {"long_name": "Cartesian component", "units": "1"})},
+    )
+    ds.attrs.update({"box_width": packing.width, "box_length": packing.length,
+                     "alpha": packing.alpha, "prefactor_form": packing.prefactor_form})
+    if state is not None:
+        ds["stress"] = ("stress_component", np.asarray(state.stress),
+                        {"long_name": "total stress (virial plus walls), positive in compression",
+                         "units": "E*"})
+        ds = ds.assign_coords(stress_component=("stress_component", np.array(["xx", "yy", "xy"]),
+                                                {"long_name": "stress tensor component", "units": "1"}))
+        for name, long_name, units in (
+            ("mean_overlap", "mean grain-grain contact overlap delta0", "diameter"),
+            ("pressure", "pressure (sigma_xx + sigma_yy) / 2", "E*"),
+            ("packing_fraction", "packing fraction phi", "1"),
+            ("contact_number", "contact number Z of non-rattlers", "1"),
+            ("rattler_fraction", "fraction of rattlers", "1"),
+            ("residual", "max |F_i| of non-rattlers over the mean contact force", "1"),
+            ("mean_contact_force", "mean grain-grain contact force", "E* diameter"),
+            ("load_bearing_density", "mass of the non-rattlers per area", "mass / diameter^2"),
+            ("load_bearing_overlap", "mean overlap of the contacts between non-rattlers",
+             "diameter"),
+        ):
+            ds[name] = ((), getattr(state, name), {"long_name": long_name, "units": units})
+    for name, (value, long_name, units) in (extra or {}).items():
+        ds[name] = ((), value, {"long_name": long_name, "units": units})
+    return ds
+
+
+def packing_from_dataset(ds):
+    """The Packing stored by `packing_dataset`."""
+    return Packing(
+        positions=np.array(ds["position"].values, dtype=float),
+        radii=np.array(ds["radius"].values, dtype=float),
+        width=float(ds.attrs["box_width"]),
+        length=float(ds.attrs["box_length"]),
+        alpha=float(ds.attrs["alpha"]),
+        prefactor_form=str(ds.attrs["prefactor_form"]),
+    )

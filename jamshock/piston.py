@@ -30,7 +30,7 @@ from .forces import (
     pair_forces,
     piston_contact,
 )
-from .fronts import front_position
+from .fronts import front_position, past_startup
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 from .packing import MEAN_GRAIN_MASS
 from .theory import chain_sound_speed, compression_ratio, crossover_speed, front_speed_ratio
@@ -493,10 +493,6 @@ def run_piston(packing, params, delta0=None, log=None):
     return ds
 
 
-#: the start-up ends when the front has crossed this fraction of the box length
-STARTUP_FRACTION = 0.05
-
-
 def budget_error(kinetic_change, potential_change, dissipated, work):
     """Energy budget error dK + dU + D - W, relative to the energy that changed hands: the
     larger of W and |dK| + |dU| (0 when nothing has moved).
@@ -508,15 +504,6 @@ def budget_error(kinetic_change, potential_change, dissipated, work):
     error = kinetic_change + potential_change + dissipated - work
     scale = max(work, abs(kinetic_change) + abs(potential_change))
     return error / scale if scale > 0.0 else 0.0
-
-
-def past_startup(front, length):
-    """Whether the front has left the start-up: past STARTUP_FRACTION of the box length.
-
-    Until then the energy that changed hands is tiny and a fixed O(dt) start-up error of the
-    trapezoid rules (visible with strong dashpots) dominates it, so `run_piston` judges the
-    budget relative to W + U0 there and relative to the energy moved after."""
-    return bool(np.isfinite(front) and front >= STARTUP_FRACTION * length)
 
 
 def _attr(value):

@@ -28,11 +28,11 @@ from .fronts import (
     front_position,
     integral_front_position,
     material_origin,
+    past_startup,
     running_speed,
     steady_speed,
     steady_window,
 )
-from .piston import past_startup
 
 
 def fitted_fronts(run):

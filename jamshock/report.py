@@ -1,6 +1,7 @@
 """The static HTML report: jinja2 over `report/templates/index.html.j2`, from the scaling and
 shock datasets, the figures, the config and the provenance.  Works offline from the file system."""
 
+import base64
 import csv
 import json
 import os
@@ -148,9 +149,16 @@ def convergence_summary(convergence, shocks):
                 tolerance_divisor=convergence.attrs["tolerance_divisor"], seed=seed)
 
 
+def embedded(path):
+    """A PNG as a data URI: the page carries its figures, so the report folder works copied
+    alone, archived or mailed."""
+    return "data:image/png;base64," + base64.b64encode(Path(path).read_bytes()).decode("ascii")
+
+
 def render(scaling, shocks, chain, ordered, curved, convergence, figures, widths, config, output,
            benchmark_dir, data_files, template_dir):
-    """Write the report to `output` (index.html); figure and data paths are made relative."""
+    """Write the report to `output` (index.html), the figures embedded; data paths are made
+    relative."""
     output = Path(output)
     out_dir = output.parent
     rel = lambda p: os.path.relpath(p, out_dir)  # noqa: E731
@@ -172,7 +180,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, figures, widths
         validity=validity_summary(scaling),
         convergence=convergence_summary(convergence, shocks),
         front_widths=widths,
-        figures={k: rel(v) for k, v in figures.items()},
+        figures={k: embedded(v) for k, v in figures.items()},
         data_files=[dict(name=Path(p).name, path=rel(p)) for p in data_files],
         config_yaml=yaml.safe_dump(config, sort_keys=False),
         provenance=provenance(),

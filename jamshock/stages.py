@@ -25,16 +25,14 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .io import DamagedInputError, packing_dataset, packing_from_dataset, read_dataset, write_dataset
-from .packing import make_packing, uniaxial_modulus
-from .piston import PistonParameters, run_piston
-from .profiles import measure_front
-from .theory import crossover_estimate
+from .io import DamagedInputError, read_dataset, write_dataset
 
 log = logging.getLogger("jamshock")
 
 def jammed_packing(params):
     """A packing at the target delta0 of `params` with its state, modulus M and c_M."""
+    from .packing import make_packing, uniaxial_modulus
+
     packing, report = make_packing(
         params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
         alpha=params["alpha"], prefactor_form=params["prefactor_form"],
@@ -49,6 +47,8 @@ def jammed_packing(params):
 
 
 def packing_stage(params, inputs, output):
+    from .packing import packing_dataset
+
     packing, report, modulus, c_modulus = jammed_packing(params)
     extra = {
         "modulus": (modulus, "uniaxial (P-wave) modulus M along x", "E*"),
@@ -62,6 +62,8 @@ def packing_stage(params, inputs, output):
 
 def piston_parameters(params, u_p):
     """The PistonParameters of a piston run of the workflow (config section `shock`)."""
+    from .piston import PistonParameters
+
     return PistonParameters(
         u_p=u_p, dt_factor=params["dt_factor"], frames=params["frames"],
         bin_width=params["bin_width"], stop_fraction=params["stop_fraction"],
@@ -71,6 +73,10 @@ def piston_parameters(params, u_p):
 
 
 def shock_stage(params, inputs, output):
+    from .packing import packing_from_dataset
+    from .piston import run_piston
+    from .theory import crossover_estimate
+
     pk = read_dataset(inputs[0])
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
@@ -82,6 +88,8 @@ def shock_stage(params, inputs, output):
 
 
 def fronts_stage(params, inputs, output):
+    from .profiles import measure_front
+
     run = read_dataset(inputs[0])
     ds = measure_front(run, window=tuple(params["window"]), margin=params["margin"])
     log.info("fronts: u_P=%.4e v_S=%.5f +- %.5f delta_S=%.4e", float(ds.u_p), float(ds.v_s),
@@ -175,6 +183,7 @@ def convergence_stage(params, inputs, output):
     """params: "cases" lists (delta0, packing path, [(up_ratio, front path), ...]); "shock",
     "fronts" the workflow's sections; "packing_tolerance", "dt_divisor", "tolerance_divisor"."""
     from .convergence import convergence_study
+    from .packing import packing_from_dataset
 
     cases = [(delta0, packing_from_dataset(read_dataset(path)),
               {ratio: read_dataset(front) for ratio, front in fronts})
@@ -245,6 +254,8 @@ def ordered_stage(params, inputs, output):
     """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
     packing_path = inputs[0]
     from .lattice import PLANE_SPACING, plane_velocities, triangular_lattice
+    from .packing import packing_from_dataset
+    from .piston import PistonParameters, run_piston
     from .profiles import velocity_overshoot
 
     lattice = triangular_lattice(params["planes"], params["rows"])
@@ -279,6 +290,7 @@ def ordered_stage(params, inputs, output):
 def curved_stage(params, inputs, output):
     """Fig. 2c: sinusoidal pistons into disordered packings of a wide box, one per delta0."""
     from .curvedstudy import curved_study
+    from .theory import crossover_estimate
 
     packings = []
     for delta0 in params["delta0"]:

@@ -16,6 +16,6 @@ rule collect:
         runtime=10,
     params:
         args=collect_params,
-        code=CODE_VERSION,
+        code=code_version("collect"),
     shell:
         stage_command("collect")

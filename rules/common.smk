@@ -1,30 +1,25 @@
 # Helpers shared by the rules: config validation, wildcards <-> values, code version, sizing.
 
-import hashlib
 import json
+import os
 from pathlib import Path
 
 from snakemake.utils import validate
 
 from jamshock import sizing
+from jamshock.code_version import stage_code_version
 from jamshock.lattice import PLANE_SPACING
 from jamshock.packing import MEAN_RADIUS
 
 validate(config, schema="../config/schema.yaml")
 
 
-def code_version():
-    """Hash of the jamshock sources that the jobs import: a job reruns when they change."""
+def code_version(stage):
+    """Hash of the jamshock code the rule's stage runs (`jamshock.code_version`): a rule
+    reruns when that code changes, and not when another stage's does."""
     import jamshock
 
-    digest = hashlib.sha256()
-    for path in sorted(Path(jamshock.__file__).parent.glob("*.py")):
-        digest.update(path.name.encode())
-        digest.update(path.read_bytes())
-    return digest.hexdigest()[:16]
-
-
-CODE_VERSION = code_version()
+    return stage_code_version(stage, Path(jamshock.__file__).parent)
 
 
 def label(value):
@@ -343,6 +338,7 @@ def report_params(wildcards):
             config=config,
             figures=FIGURES,
             benchmarks="results/benchmarks",
-            templates=str(Path(workflow.basedir) / "report" / "templates"),
+            # relative: a copied or moved project keeps its params (and reruns nothing)
+            templates=os.path.relpath(Path(workflow.basedir) / "report" / "templates"),
         )
     )

@@ -16,6 +16,6 @@ rule convergence:
         runtime=convergence_runtime,
     params:
         args=convergence_params,
-        code=CODE_VERSION,
+        code=code_version("convergence"),
     shell:
         stage_command("convergence", "")

@@ -13,7 +13,7 @@ rule chain:
         runtime=chain_runtime,
     params:
         args=lambda wildcards: to_json(config["chain"]),
-        code=CODE_VERSION,
+        code=code_version("chain"),
     shell:
         stage_command("chain", "")
 
@@ -35,7 +35,7 @@ rule ordered:
         runtime=ordered_runtime,
     params:
         args=lambda wildcards: to_json(config["ordered"]),
-        code=CODE_VERSION,
+        code=code_version("ordered"),
     shell:
         stage_command("ordered")
 
@@ -55,6 +55,6 @@ rule curved:
         runtime=curved_runtime,
     params:
         args=lambda wildcards: to_json(dict(config["curved"], **config["model"])),
-        code=CODE_VERSION,
+        code=code_version("curved"),
     shell:
         stage_command("curved", "")

@@ -31,7 +31,7 @@ rule figures:
         runtime=10,
     params:
         args=lambda wildcards: to_json({}),
-        code=CODE_VERSION,
+        code=code_version("figures"),
     shell:
         stage_command(
             "figures",

@@ -15,6 +15,6 @@ rule fronts:
         runtime=10,
     params:
         args=fronts_params,
-        code=CODE_VERSION,
+        code=code_version("fronts"),
     shell:
         stage_command("fronts")

@@ -13,6 +13,6 @@ rule packing:
         runtime=packing_runtime,
     params:
         args=packing_params,
-        code=CODE_VERSION,
+        code=code_version("packing"),
     shell:
         stage_command("packing")

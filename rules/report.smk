@@ -22,7 +22,7 @@ rule report:
         runtime=10,
     params:
         args=report_params,
-        code=CODE_VERSION,
+        code=code_version("report"),
     shell:
         stage_command(
             "report",

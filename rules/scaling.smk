@@ -15,6 +15,6 @@ rule scaling:
         runtime=10,
     params:
         args=scaling_params,
-        code=CODE_VERSION,
+        code=code_version("scaling"),
     shell:
         stage_command("scaling")

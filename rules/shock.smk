@@ -15,6 +15,6 @@ rule shock:
         runtime=shock_runtime,
     params:
         args=shock_params,
-        code=CODE_VERSION,
+        code=code_version("shock"),
     shell:
         stage_command("shock")

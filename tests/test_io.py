@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from jamshock.io import DamagedInputError, packing_dataset, packing_from_dataset, read_dataset, write_dataset
+from jamshock.io import DamagedInputError, read_dataset, write_dataset
+from jamshock.packing import packing_dataset, packing_from_dataset
 
 
 def test_packing_round_trip_is_exact(small_packing, tmp_path):

@@ -1,3 +1,4 @@
+import os
 import shutil
 import subprocess
 import sys
@@ -20,10 +21,12 @@ def copy_workflow(target):
     return target
 
 
-def snakemake(workdir, *args, check=True):
-    """Run snakemake in workdir; returns the CompletedProcess (stdout and stderr joined)."""
+def snakemake(workdir, *args, check=True, env=None):
+    """Run snakemake in workdir (environment variables `env` added); returns the
+    CompletedProcess (stdout and stderr joined)."""
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *args]
-    result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=900)
+    result = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=900,
+                            env=None if env is None else {**os.environ, **env})
     if check and result.returncode != 0:
         raise AssertionError(f"snakemake {' '.join(args)} failed:\n{result.stdout}\n{result.stderr}")
     return result

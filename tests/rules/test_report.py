@@ -1,5 +1,6 @@
 """The report on the smoke results: valid HTML, every image there, and a real browser shows it."""
 
+import base64
 import html.parser
 import shutil
 from pathlib import Path
@@ -41,10 +42,13 @@ def test_html_is_valid_and_complete(smoke_run):
     checker = _Checker()
     checker.feed(text)
     assert not checker.errors and not checker.stack, (checker.errors, checker.stack)
-    # every figure the figures rule made is on the page
-    figures = sorted(p.name for p in (smoke_run / "results" / "figures").glob("*.png"))
-    assert sorted(Path(src).name for src in checker.images) == figures and len(figures) == 12
-    for src in checker.images + checker.links:
+    # every figure the figures rule made is on the page, embedded byte for byte
+    figures = sorted(p.read_bytes() for p in (smoke_run / "results" / "figures").glob("*.png"))
+    prefix = "data:image/png;base64,"
+    assert all(src.startswith(prefix) for src in checker.images)
+    assert sorted(base64.b64decode(src[len(prefix):]) for src in checker.images) == figures
+    assert len(figures) == 12
+    for src in checker.links:
         assert (page.parent / src).exists(), src
     assert "http://" not in text and "https://" not in text  # works offline
     for word in ("exponent", "1/4", "5/4", "1/5", "Provenance", "git_commit", "undecided", "jackknife",
@@ -59,7 +63,7 @@ def test_snakemake_report(smoke_run):
 
 @pytest.mark.skipif(shutil.which("chromium") is None or shutil.which("chromedriver") is None,
                     reason="needs Debian's chromium and chromium-driver (.ci/run installs them)")
-def test_page_in_headless_chromium(smoke_run):
+def test_page_in_headless_chromium(smoke_run, tmp_path):
     from selenium import webdriver
 
     options = webdriver.ChromeOptions()
@@ -71,8 +75,10 @@ def test_page_in_headless_chromium(smoke_run):
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
     service = webdriver.ChromeService(executable_path=shutil.which("chromedriver"))
     driver = webdriver.Chrome(options=options, service=service)
+    # the report folder alone, copied elsewhere, shows every figure
+    folder = shutil.copytree(smoke_run / "results" / "report", tmp_path / "report")
     try:
-        driver.get(Path(smoke_run / "results" / "report" / "index.html").as_uri())
+        driver.get(Path(folder / "index.html").as_uri())
         sizes = driver.execute_script(
             "return Array.from(document.images).map(i => [i.complete, i.naturalWidth, i.naturalHeight]);")
         errors = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]

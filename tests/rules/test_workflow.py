@@ -1,10 +1,12 @@
 """The workflow end to end on the smoke config, and its rules one at a time."""
 
+import shutil
+
 import numpy as np
 import pytest
 import xarray as xr
 
-from tests.rules.conftest import copy_workflow, snakemake
+from tests.rules.conftest import ROOT, copy_workflow, snakemake
 
 SHOCK_VARS = ["u_p", "v_s", "v_s_err", "delta_s", "piston_stress", "kinetic_energy", "potential_energy"]
 PACKING_VARS = ["delta0_measured", "phi", "z", "stress0", "stress0_xx", "density0", "c_modulus"]
@@ -80,6 +82,53 @@ def test_run_checks_in_the_scaling_file(smoke_run):
     assert np.all(ds.load_bearing_density_ratio <= 1.0) and np.all(ds.rattler_speed_correction >= 1.0)
     assert np.all(ds.energy_error_max_per_ratio < 1e-3)
     assert int(ds.runs_not_steady) <= ds.momentum_ratio.size
+
+
+def _scheduled(result):
+    """{rule: jobs} of a dry run's first job table (empty when there is nothing to do)."""
+    lines = (result.stdout + result.stderr).splitlines()
+    if "Job stats:" not in lines:
+        return {}
+    rows = lines[lines.index("Job stats:") + 3:]
+    jobs = {}
+    for row in rows:
+        name, count = row.split()
+        if name == "total":
+            return jobs
+        jobs[name] = int(count)
+    return jobs
+
+
+def test_reruns_follow_the_code_each_rule_runs(smoke_run, tmp_path):
+    """The finished smoke project, copied, with a copy of the package put first on the path:
+    nothing to do; then an edit of one module at a time schedules exactly the rules whose
+    stages import it (and what depends on their outputs)."""
+    project = tmp_path / "project"
+    shutil.copytree(smoke_run, project, symlinks=True)
+    package = tmp_path / "package" / "jamshock"
+    shutil.copytree(ROOT / "jamshock", package, ignore=shutil.ignore_patterns("__pycache__"))
+    env = {"PYTHONPATH": str(package.parent)}
+
+    def dry_run():
+        return _scheduled(snakemake(project, "--configfile", "config/smoke.yaml", "-n", env=env))
+
+    assert dry_run() == {}
+    everything = set(_scheduled(snakemake(project, "--configfile", "config/smoke.yaml", "-n",
+                                          "--forceall", env=env)))
+    for module, rules in (
+        ("figures.py", {"figures", "report", "all"}),
+        ("report.py", {"report", "all"}),
+        ("scaling.py", {"scaling", "figures", "report", "all"}),
+        ("forces.py", everything),
+    ):
+        path = package / module
+        original = path.read_text()
+        path.write_text(original + "\n# an edit\n")
+        try:
+            assert set(dry_run()) == rules, module
+        finally:
+            path.write_text(original)
+    assert dry_run() == {}
 
 
 def test_nothing_to_do_on_second_call(smoke_run):
