@@ -1,16 +1,23 @@
 """The workflow's stages, one function each, and the command line the rules call:
 
-    python -m jamshock.stages packing --params JSON --output PACKING.nc
-    python -m jamshock.stages shock   --params JSON --input PACKING.nc --output RUN.nc
-    python -m jamshock.stages fronts  --params JSON --input RUN.nc --output FRONT.nc
-    python -m jamshock.stages collect --params JSON --input F1.nc P1.nc ... --output shocks.nc
-    python -m jamshock.stages scaling --params JSON --input shocks.nc --output scaling.nc
-    python -m jamshock.stages convergence --params JSON --output convergence.nc
-    python -m jamshock.stages figures --params JSON --input shocks.nc scaling.nc SNAP.nc PROF.nc
-                                      chain.nc ordered.nc curved.nc FRONT.nc ... --output FIGURE_DIR
-    python -m jamshock.stages report  --params JSON --input shocks.nc scaling.nc chain.nc
-                                      ordered.nc curved.nc convergence.nc FIGURE_DIR
-                                      --output index.html
+    python -m jamshock.stages STAGE --params JSON [--input NAME=PATH [PATH ...] ...]
+                              --output NAME=PATH [NAME=PATH ...]
+
+Inputs and outputs go by the names the rule gives them (`shock`: --input packing=P.nc
+--output run=R.nc); a name followed by several paths stands for a list.  Each stage is
+`<stage>_stage(params, inputs, outputs)` with inputs and outputs as {name: path or [paths]}:
+
+    packing      outputs packing
+    shock        inputs packing; outputs run
+    fronts       inputs run; outputs front
+    collect      outputs shocks (the runs' paths come with their parameters in params)
+    scaling      inputs shocks; outputs scaling
+    convergence  outputs convergence (paths in params, as for collect)
+    figures      inputs shocks, scaling, snapshot, profile, chain, ordered, curved, steady;
+                 outputs figures (a folder)
+    report       inputs shocks, scaling, chain, ordered, curved, convergence, figures;
+                 outputs html
+    chain, curved  outputs chain, curved;  ordered  inputs packing; outputs ordered
 
 Progress goes to stderr, which the rules send to their log files.
 """
@@ -46,7 +53,7 @@ def jammed_packing(params):
     return packing, report, modulus, c_modulus
 
 
-def packing_stage(params, inputs, output):
+def packing_stage(params, inputs, outputs):
     from .packing import packing_dataset
 
     packing, report, modulus, c_modulus = jammed_packing(params)
@@ -57,7 +64,7 @@ def packing_stage(params, inputs, output):
         "iterations": (report.iterations, "FIRE iterations", "1"),
         "wall_time": (report.wall_time, "wall time of the minimisation", "s"),
     }
-    write_dataset(packing_dataset(packing, report.state, extra), output, params)
+    write_dataset(packing_dataset(packing, report.state, extra), outputs["packing"], params)
 
 
 def piston_parameters(params, u_p):
@@ -72,30 +79,30 @@ def piston_parameters(params, u_p):
     )
 
 
-def shock_stage(params, inputs, output):
+def shock_stage(params, inputs, outputs):
     from .packing import packing_from_dataset
     from .piston import run_piston
     from .theory import crossover_estimate
 
-    pk = read_dataset(inputs[0])
+    pk = read_dataset(inputs["packing"])
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
     u_p = params["up_ratio"] * crossover_estimate(float(pk.c_modulus), delta0, packing.alpha)
     log.info("shock: delta0=%.4e u_P/u_P*_est=%g u_P=%.4e", delta0, params["up_ratio"], u_p)
     ds = run_piston(packing, piston_parameters(params, u_p), delta0=delta0, log=log.info)
     ds.attrs["up_ratio"] = params["up_ratio"]
-    write_dataset(ds, output, params)
+    write_dataset(ds, outputs["run"], params)
 
 
-def fronts_stage(params, inputs, output):
+def fronts_stage(params, inputs, outputs):
     from .profiles import measure_front
 
-    run = read_dataset(inputs[0])
+    run = read_dataset(inputs["run"])
     ds = measure_front(run, window=tuple(params["window"]), margin=params["margin"])
     log.info("fronts: u_P=%.4e v_S=%.5f +- %.5f delta_S=%.4e", float(ds.u_p), float(ds.v_s),
              float(ds.v_s_err), float(ds.delta_s))
     ds.attrs["up_ratio"] = run.attrs["up_ratio"]
-    write_dataset(ds, output, params)
+    write_dataset(ds, outputs["front"], params)
 
 
 SHOCK_VARIABLES = ("u_p", "v_s", "v_s_err", "v_s_drift", "v_s_drift_err", "plateau",
@@ -120,7 +127,7 @@ PACKING_VARIABLES = {
 }
 
 
-def collect_stage(params, inputs, output):
+def collect_stage(params, inputs, outputs):
     """One dataset over (delta0, seed, up_ratio) from the per-run front and packing files.
 
     params["fronts"] and params["packings"] list (delta0, seed, up_ratio, path) and
@@ -158,14 +165,14 @@ def collect_stage(params, inputs, output):
                          {"long_name": "u_P over u_P*_est = 2.25 c_M delta0 / (2R - delta0)", "units": "1"}),
         },
     )
-    write_dataset(out, output, params)
+    write_dataset(out, outputs["shocks"], params)
 
 
-def scaling_stage(params, inputs, output):
+def scaling_stage(params, inputs, outputs):
     from .scaling import scaling_dataset
     from .validity import run_validity
 
-    shocks = read_dataset(inputs[0])
+    shocks = read_dataset(inputs["shocks"])
     ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["strain_max"],
                          alpha=params["alpha"], coverage_replicas=params["coverage_replicas"])
     ds = ds.merge(run_validity(shocks, params["weak_max"]))
@@ -176,10 +183,10 @@ def scaling_stage(params, inputs, output):
                      var.attrs["verdict"], var.attrs["verdict_reason"])
     for name in (n for n in ds.data_vars if n.startswith("coverage_")):
         log.info("%s = %.3f (%s)", name, float(ds[name]), ds.attrs["coverage_noise"])
-    write_dataset(ds, output, params)
+    write_dataset(ds, outputs["scaling"], params)
 
 
-def convergence_stage(params, inputs, output):
+def convergence_stage(params, inputs, outputs):
     """params: "cases" lists (delta0, packing path, [(up_ratio, front path), ...]); "shock",
     "fronts" the workflow's sections; "packing_tolerance", "dt_divisor", "tolerance_divisor"."""
     from .convergence import convergence_study
@@ -196,49 +203,51 @@ def convergence_stage(params, inputs, output):
     log.info("convergence: largest |change| / error: v_S %.2f, delta_S %.2f",
              float(np.nanmax(np.abs(ds.v_s_change_over_err))),
              float(np.nanmax(np.abs(ds.delta_s_change_over_err))))
-    write_dataset(ds, output, params)
+    write_dataset(ds, outputs["convergence"], params)
 
 
-def figures_stage(params, inputs, output):
-    shocks_path, scaling_path, snapshot_path, profile_path, chain_path, ordered_path, curved_path = inputs[:7]
-    steady_paths = inputs[7:]
+def figures_stage(params, inputs, outputs):
+    """inputs: shocks, scaling, snapshot and profile (piston runs), chain, ordered, curved, and
+    steady (front files, one or more); outputs: figures (the folder)."""
     from . import figures
 
-    shocks, scaling = read_dataset(shocks_path), read_dataset(scaling_path)
-    out = Path(output)
-    figures.snapshot(read_dataset(snapshot_path), out / "fig1")
-    _, widths = figures.profiles(read_dataset(profile_path), out / "fig2a")
+    data = {name: read_dataset(inputs[name]) for name in (
+        "shocks", "scaling", "snapshot", "profile", "chain", "ordered", "curved")}
+    shocks, scaling, chain = data["shocks"], data["scaling"], data["chain"]
+    out = Path(outputs["figures"])
+    figures.snapshot(data["snapshot"], out / "fig1")
+    _, widths = figures.profiles(data["profile"], out / "fig2a")
     figures.speed_vs_piston(shocks, scaling, out / "fig3a")
     figures.collapse(scaling, out / "fig3b")
     figures.pressure_scaling(scaling, out / "fig3c")
     figures.energies(shocks, scaling, out / "fig3d")
     figures.local_exponents(scaling, out / "exponents")
-    figures.steady_fronts([read_dataset(path) for path in steady_paths], out / "steady")
-    chain = read_dataset(chain_path)
-    figures.ordered_profile(read_dataset(ordered_path), out / "fig2b")
-    figures.curved_fronts(read_dataset(curved_path), out / "fig2c")
+    figures.steady_fronts([read_dataset(path) for path in as_list(inputs["steady"])], out / "steady")
+    figures.ordered_profile(data["ordered"], out / "fig2b")
+    figures.curved_fronts(data["curved"], out / "fig2c")
     figures.chain_profiles(chain, out / "fig4a")
     figures.effective_particle(chain, out / "fig4b")
     (out / "fig2a_widths.json").write_text(json.dumps([float(w) for w in widths]))
     log.info("figures written to %s", out)
 
 
-def report_stage(params, inputs, output):
-    shocks_path, scaling_path, chain_path, ordered_path, curved_path, convergence_path, figure_dir = inputs[:7]
+def report_stage(params, inputs, outputs):
+    """inputs: shocks, scaling, chain, ordered, curved, convergence, figures (the folder);
+    outputs: html."""
     from .report import render
 
-    figure_dir = Path(figure_dir)
+    figure_dir = Path(inputs["figures"])
     figs = {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}
     widths = json.loads((figure_dir / "fig2a_widths.json").read_text())
-    render(read_dataset(scaling_path), read_dataset(shocks_path), read_dataset(chain_path),
-           read_dataset(ordered_path), read_dataset(curved_path), read_dataset(convergence_path),
-           figs, widths, params["config"], output, params["benchmarks"],
-           [shocks_path, scaling_path, chain_path, ordered_path, curved_path, convergence_path],
-           params["templates"])
-    log.info("report written to %s", output)
+    names = ("shocks", "scaling", "chain", "ordered", "curved", "convergence")
+    data = {name: read_dataset(inputs[name]) for name in names}
+    render(data["scaling"], data["shocks"], data["chain"], data["ordered"], data["curved"],
+           data["convergence"], figs, widths, params["config"], outputs["html"],
+           params["benchmarks"], [inputs[name] for name in names], params["templates"])
+    log.info("report written to %s", outputs["html"])
 
 
-def chain_stage(params, inputs, output):
+def chain_stage(params, inputs, outputs):
     from .chainstudy import chain_study
 
     ds = chain_study(params["n"], params["delta0"], params["up_ratios"], params["dampings"],
@@ -247,19 +256,18 @@ def chain_stage(params, inputs, output):
     log.info("chain: largest |Eq. 2 error| %.2e, |Eq. 5 error| %.2e; gamma_c measured %.4g, model %.4g",
              float(np.abs(ds.eq2_error).max()), float(np.abs(ds.eq5_error).max()),
              float(ds.gamma_critical), float(ds.gamma_critical_model))
-    write_dataset(ds, output, params)
+    write_dataset(ds, outputs["chain"], params)
 
 
-def ordered_stage(params, inputs, output):
+def ordered_stage(params, inputs, outputs):
     """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
-    packing_path = inputs[0]
     from .lattice import PLANE_SPACING, plane_velocities, triangular_lattice
     from .packing import packing_from_dataset
     from .piston import PistonParameters, run_piston
     from .profiles import velocity_overshoot
 
     lattice = triangular_lattice(params["planes"], params["rows"])
-    disordered = read_dataset(packing_path)
+    disordered = read_dataset(inputs["packing"])
     u_p = params["u_p"]
     piston = dict(u_p=u_p, frames=params["frames"], snapshot_fronts=(0.6,))
     run_lattice = run_piston(lattice, PistonParameters(bin_width=PLANE_SPACING, **piston),
@@ -284,10 +292,10 @@ def ordered_stage(params, inputs, output):
                                                           run_lattice.snapshot_velocity.values[-1][:, 0]) / u_p,
                              {"long_name": "mean x velocity of each crystal plane over u_P (snapshot)", "units": "1"})
     out.attrs.update({"u_p": u_p, "disordered_delta0": float(disordered.mean_overlap)})
-    write_dataset(out, output, params)
+    write_dataset(out, outputs["ordered"], params)
 
 
-def curved_stage(params, inputs, output):
+def curved_stage(params, inputs, outputs):
     """Fig. 2c: sinusoidal pistons into disordered packings of a wide box, one per delta0."""
     from .curvedstudy import curved_study
     from .theory import crossover_estimate
@@ -305,7 +313,7 @@ def curved_stage(params, inputs, output):
         stable = ds.stable.sel(drive=drive)
         log.info("curved, %s: %d of %d fronts stable (final modulation < %.2f of the initial)",
                  drive, int(stable.sum()), stable.size, ds.attrs["stable_fraction"])
-    write_dataset(ds, output, params)
+    write_dataset(ds, outputs["curved"], params)
 
 
 STAGES = {
@@ -323,18 +331,41 @@ def _stop_on_signal(signum, frame):
                      "limit): no output written; rerun the workflow to finish the work")
 
 
+def as_list(paths):
+    """A named input as a list of paths, one path or several."""
+    return [paths] if isinstance(paths, str) else list(paths)
+
+
+def named_paths(tokens):
+    """['a=x', 'y', 'b=z'] -> {'a': ['x', 'y'], 'b': 'z'}: each NAME=PATH opens an entry and
+    bare paths after it join it as a list."""
+    named = {}
+    name = None
+    for token in tokens:
+        key, sep, path = token.partition("=")
+        if sep and key.isidentifier():
+            name = key
+            named[name] = [path]
+        elif name is None:
+            raise SystemExit(f"path {token!r} has no name: write NAME=PATH")
+        else:
+            named[name].append(token)
+    return {key: paths[0] if len(paths) == 1 else paths for key, paths in named.items()}
+
+
 def main(argv=None):
     signal.signal(signal.SIGTERM, _stop_on_signal)
     parser = argparse.ArgumentParser(prog="python -m jamshock.stages")
     parser.add_argument("stage", choices=sorted(STAGES))
     parser.add_argument("--params", required=True, help="JSON object of the stage's parameters")
-    parser.add_argument("--input", nargs="*", default=[])
-    parser.add_argument("--output", required=True)
+    parser.add_argument("--input", nargs="*", default=[], help="NAME=PATH [PATH ...] ...")
+    parser.add_argument("--output", nargs="+", required=True, help="NAME=PATH ...")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(levelname)s %(message)s")
     try:
-        STAGES[args.stage](json.loads(args.params), args.input, args.output)
+        STAGES[args.stage](json.loads(args.params), named_paths(args.input),
+                           named_paths(args.output))
     except (DamagedInputError, FileNotFoundError) as error:
         # An unreadable input is the user's to fix, not a bug: the message, without a traceback.
         log.error("%s", error)

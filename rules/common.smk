@@ -183,13 +183,19 @@ def memory_mb(wildcards=None):
     return sizing.memory_mb(N)
 
 
-def stage_command(stage, inputs="{input}", output="{output}"):
-    """Shell command of a stage, with Numba's threads and a node-local cache."""
+def stage_command(stage, inputs=(), outputs=()):
+    """Shell command of a stage with its inputs and outputs by name (NAME={input.NAME}; an
+    entry NAME=PATH passes a fixed path), Numba's threads and a node-local cache."""
+
+    def named(kind, names):
+        return " ".join(n if "=" in n else f"{n}={{{kind}.{n}}}" for n in names)
+
+    given = f" --input {named('input', inputs)}" if inputs else ""
     return (
         "export NUMBA_NUM_THREADS={threads} "
         'NUMBA_CACHE_DIR="${{TMPDIR:-/tmp}}/jamshock-numba"; '
-        f"python -m jamshock.stages {stage} --params '{{params.args}}' "
-        f"--input {inputs} --output {output} > {{log}} 2>&1"
+        f"python -m jamshock.stages {stage} --params '{{params.args}}'{given} "
+        f"--output {named('output', outputs)} > {{log}} 2>&1"
     )
 
 

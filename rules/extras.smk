@@ -15,7 +15,7 @@ rule chain:
         args=lambda wildcards: to_json(config["chain"]),
         code=code_version("chain"),
     shell:
-        stage_command("chain", "")
+        stage_command("chain", outputs=["chain"])
 
 
 rule ordered:
@@ -37,7 +37,7 @@ rule ordered:
         args=lambda wildcards: to_json(config["ordered"]),
         code=code_version("ordered"),
     shell:
-        stage_command("ordered")
+        stage_command("ordered", ["packing"], ["ordered"])
 
 
 rule curved:
@@ -57,4 +57,4 @@ rule curved:
         args=lambda wildcards: to_json(dict(config["curved"], **config["model"])),
         code=code_version("curved"),
     shell:
-        stage_command("curved", "")
+        stage_command("curved", outputs=["curved"])

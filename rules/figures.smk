@@ -35,6 +35,15 @@ rule figures:
     shell:
         stage_command(
             "figures",
-            "{input.shocks} {input.scaling} {input.snapshot} {input.profile} {input.chain} {input.ordered} {input.curved} {input.steady}",
-            "results/figures",
+            [
+                "shocks",
+                "scaling",
+                "snapshot",
+                "profile",
+                "chain",
+                "ordered",
+                "curved",
+                "steady",
+            ],
+            ["figures=results/figures"],
         )

@@ -17,4 +17,4 @@ rule fronts:
         args=fronts_params,
         code=code_version("fronts"),
     shell:
-        stage_command("fronts")
+        stage_command("fronts", ["run"], ["front"])

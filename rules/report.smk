@@ -26,6 +26,14 @@ rule report:
     shell:
         stage_command(
             "report",
-            "{input.shocks} {input.scaling} {input.chain} {input.ordered} {input.curved} {input.convergence} results/figures",
-            "{output.html}",
+            [
+                "shocks",
+                "scaling",
+                "chain",
+                "ordered",
+                "curved",
+                "convergence",
+                "figures=results/figures",
+            ],
+            ["html"],
         )

@@ -1,0 +1,27 @@
+"""The stages' command line: inputs and outputs by name, each stage runnable on its own."""
+
+import json
+
+import pytest
+import xarray as xr
+
+from jamshock.stages import main, named_paths
+from jamshock.synthetic import model_shocks, pure_law
+
+
+def test_named_paths():
+    assert named_paths(["a=x", "y", "b=z"]) == {"a": ["x", "y"], "b": "z"}
+    assert named_paths([]) == {}
+    with pytest.raises(SystemExit, match="no name"):
+        named_paths(["x.nc"])
+
+
+def test_scaling_stage_alone_on_model_data(tmp_path):
+    shocks = tmp_path / "shocks.nc"
+    model_shocks(pure_law).to_netcdf(shocks)  # model data: no CF attributes to write
+    params = dict(alpha=2.5, weak_max=0.1, strong_min=10.0, strain_max=0.05, coverage_replicas=0)
+    main(["scaling", "--params", json.dumps(params), "--input", f"shocks={shocks}",
+          "--output", f"scaling={tmp_path / 'scaling.nc'}"])
+    ds = xr.open_dataset(tmp_path / "scaling.nc")
+    assert ds.exponent_v_s0.attrs["verdict"] == "agrees"
+    assert float(ds.momentum_ratio_median.max()) == pytest.approx(1.0)
