@@ -13,6 +13,7 @@ include: "rules/scaling.smk"
 include: "rules/convergence.smk"
 include: "rules/figures.smk"
 include: "rules/extras.smk"
+include: "rules/trajectories.smk"
 include: "rules/report.smk"
 
 
@@ -20,3 +21,4 @@ rule all:
     default_target: True
     input:
         report="results/report/index.html",
+        trajectories=rules.trajectories.output,

@@ -33,6 +33,7 @@ figures:
   delta0: 0.001
   seed: 1
   snapshot_up_ratio: 100.0
+  animation_frames: 16
   profile_up_ratio: 1.0
 chain:
   n: 800

@@ -164,7 +164,7 @@ properties:
     description: Which runs Figs. 1 and 2a show (values must appear in packing.delta0, packing.seeds, shock.up_ratios).
     type: object
     additionalProperties: false
-    required: [delta0, seed, snapshot_up_ratio, profile_up_ratio]
+    required: [delta0, seed, snapshot_up_ratio, animation_frames, profile_up_ratio]
     properties:
       delta0:
         description: delta0 of the runs shown.
@@ -174,6 +174,11 @@ properties:
         description: Seed of the runs shown.
         type: integer
         minimum: 0
+      animation_frames:
+        description: Full snapshots of the Fig. 1 run (one of the shock runs) for its animation and GSD trajectory, evenly spaced in front position.
+        type: integer
+        minimum: 2
+        maximum: 200
       snapshot_up_ratio:
         description: u_P ratio of the strong-shock snapshot (Fig. 1).
         type: number

@@ -32,6 +32,7 @@ figures:
   delta0: 0.004
   seed: 1
   snapshot_up_ratio: 20.0
+  animation_frames: 16
   profile_up_ratio: 1.0
 chain:
   n: 200

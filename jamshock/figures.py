@@ -13,6 +13,7 @@ from scipy.interpolate import griddata  # noqa: E402
 from scipy.ndimage import gaussian_filter  # noqa: E402
 
 from .fronts import fitted_front, front_shape  # noqa: E402
+from .io import write_atomically  # noqa: E402
 from .scaling import mean_and_error  # noqa: E402
 
 plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 10})
@@ -51,37 +52,79 @@ def _disks(ax, positions, diameters, values, cmap, norm=None):
     return coll
 
 
-def _grains(ax, positions, diameters, pressure):
-    """Disks coloured by pressure on a log scale (no colour: no contact)."""
+def _pressure_norm(pressure):
+    """Log colour scale from the 5th percentile of the positive pressures to their largest."""
     positive = pressure[pressure > 0]
-    norm = matplotlib.colors.LogNorm(vmin=max(np.percentile(positive, 5), 1e-12), vmax=positive.max())
+    return matplotlib.colors.LogNorm(vmin=max(np.percentile(positive, 5), 1e-12), vmax=positive.max())
+
+
+def _grains(ax, positions, diameters, pressure, norm=None):
+    """Disks coloured by pressure on a log scale (no colour: no contact)."""
+    norm = norm or _pressure_norm(pressure)
     return _disks(ax, positions, diameters, np.where(pressure > 0, pressure, np.nan), "inferno", norm)
 
 
-def snapshot(run, stem):
-    """Fig. 1: grains coloured by their pressure, the piston and the front marked."""
-    k = run.sizes["snapshot"] - 1
+def _snapshot_fronts(run):
+    """Front position (the on-line u_P/2 crossing) at each full snapshot of a run."""
+    return np.interp(run.snapshot_time.values, run.time.values, run.front_position_online.values)
+
+
+def _draw_snapshot(ax, run, k, norm):
+    """Grains of snapshot k coloured by pressure (colour scale `norm`), piston and front."""
     pos = run.snapshot_position.values[k]
-    pressure = run.snapshot_pressure.values[k]
     t = float(run.snapshot_time.values[k])
     u_p = float(run.attrs["u_p"])
-    ratio = run.attrs["box_length"] / run.attrs["box_width"]
-    fig, ax = plt.subplots(figsize=(10, max(10 / ratio + 1.0, 2.0)))
-    coll = _grains(ax, pos, 2 * run.radius.values, pressure)
+    coll = _grains(ax, pos, 2 * run.radius.values, run.snapshot_pressure.values[k], norm=norm)
     piston = u_p * t
     profile_t = int(np.argmin(np.abs(run.time.values - t)))
     front = fitted_front(run.x.values, run.velocity_x.values[profile_t], piston, u_p)[0]
     ax.axvline(piston, color="tab:blue", lw=3, label=f"piston, $u_P$ = {u_p:.2e}")
     ax.axvline(front, color="tab:green", ls="--", lw=1.5, label="front (fitted centre)")
-    ax.set_xlim(min(0, piston) - 1, run.attrs["box_length"] + 1)
+    ax.set_xlim(-1, run.attrs["box_length"] + 1)
     ax.set_ylim(0, run.attrs["box_width"])
     ax.set_aspect("equal")
     ax.set_xlabel("$x$ (diameters)")
     ax.set_ylabel("$y$")
     ax.set_title(f"t = {t:.1f}, $\\delta_0$ = {run.attrs['delta0']:.1e}")
-    fig.colorbar(coll, ax=ax, label="grain pressure ($E^*$)", shrink=0.8)
     ax.legend(loc="upper right", fontsize=8)
+    return coll
+
+
+def snapshot(run, stem):
+    """Fig. 1: grains coloured by their pressure, the piston and the front marked, at the
+    snapshot whose front is nearest mid-box."""
+    k = int(np.argmin(np.abs(_snapshot_fronts(run) - 0.5 * run.attrs["box_length"])))
+    ratio = run.attrs["box_length"] / run.attrs["box_width"]
+    fig, ax = plt.subplots(figsize=(10, max(10 / ratio + 1.0, 2.0)))
+    coll = _draw_snapshot(ax, run, k, _pressure_norm(run.snapshot_pressure.values[k]))
+    fig.colorbar(coll, ax=ax, label="grain pressure ($E^*$)", shrink=0.8)
     return save(fig, stem)
+
+
+def animation(run, path, fps=6):
+    """Fig. 1 in motion: every full snapshot of the run (the front sweeping the box), grains
+    coloured by pressure on one colour scale, as a VP9 WebM video (ffmpeg of imageio-ffmpeg),
+    written atomically.  Returns path."""
+    import imageio_ffmpeg
+    from matplotlib.animation import FFMpegWriter, FuncAnimation
+
+    plt.rcParams["animation.ffmpeg_path"] = imageio_ffmpeg.get_ffmpeg_exe()
+    ratio = run.attrs["box_length"] / run.attrs["box_width"]
+    fig, ax = plt.subplots(figsize=(10, max(10 / ratio + 1.0, 2.0)))
+    norm = _pressure_norm(run.snapshot_pressure.values)
+    fig.colorbar(plt.cm.ScalarMappable(norm=norm, cmap="inferno"), ax=ax,
+                 label="grain pressure ($E^*$)", shrink=0.8)
+
+    def draw(k):
+        ax.clear()
+        _draw_snapshot(ax, run, k, norm)
+
+    movie = FuncAnimation(fig, draw, frames=run.sizes["snapshot"])
+    writer = FFMpegWriter(fps=fps, codec="libvpx-vp9", extra_args=["-b:v", "0", "-crf", "36"])
+    write_atomically(path, lambda tmp: movie.save(tmp, writer=writer, dpi=100,
+                                                 savefig_kwargs={"format": "rgba"}) or None)
+    plt.close(fig)
+    return path
 
 
 def profiles(run, stem, count=6):

@@ -87,24 +87,30 @@ def new_file_mode():
     return 0o666 & ~mask
 
 
-def write_dataset(ds, path, parameters=None):
-    """Write `ds` to netCDF at `path` atomically, with provenance added to its attributes."""
+def write_atomically(path, write):
+    """Call write(temporary path) in the folder of `path`, give the file the umask's mode and
+    rename it to `path`; on any error the temporary file goes.  Returns path."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    check_cf(ds)
-    ds = ds.copy()
-    ds.attrs.update(provenance(parameters))
-    ds.attrs = {k: (json.dumps(v) if isinstance(v, dict) else v) for k, v in ds.attrs.items()}
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     try:
-        ds.to_netcdf(tmp, engine="netcdf4")
+        write(tmp)
         os.chmod(tmp, new_file_mode())
         os.replace(tmp, path)
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
     return path
+
+
+def write_dataset(ds, path, parameters=None):
+    """Write `ds` to netCDF at `path` atomically, with provenance added to its attributes."""
+    check_cf(ds)
+    ds = ds.copy()
+    ds.attrs.update(provenance(parameters))
+    ds.attrs = {k: (json.dumps(v) if isinstance(v, dict) else v) for k, v in ds.attrs.items()}
+    return write_atomically(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"))
 
 
 def read_dataset(path):

@@ -149,14 +149,14 @@ def convergence_summary(convergence, shocks):
                 tolerance_divisor=convergence.attrs["tolerance_divisor"], seed=seed)
 
 
-def embedded(path):
-    """A PNG as a data URI: the page carries its figures, so the report folder works copied
-    alone, archived or mailed."""
-    return "data:image/png;base64," + base64.b64encode(Path(path).read_bytes()).decode("ascii")
+def embedded(path, kind="image/png"):
+    """A file as a data URI: the page carries its figures and animation, so the report
+    folder works copied alone, archived or mailed."""
+    return f"data:{kind};base64," + base64.b64encode(Path(path).read_bytes()).decode("ascii")
 
 
-def render(scaling, shocks, chain, ordered, curved, convergence, figures, widths, config, output,
-           benchmark_dir, data_files, template_dir):
+def render(scaling, shocks, chain, ordered, curved, convergence, figures, animation, widths, config,
+           output, benchmark_dir, data_files, template_dir):
     """Write the report to `output` (index.html), the figures embedded; data paths are made
     relative."""
     output = Path(output)
@@ -181,6 +181,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, figures, widths
         convergence=convergence_summary(convergence, shocks),
         front_widths=widths,
         figures={k: embedded(v) for k, v in figures.items()},
+        animation=embedded(animation, "video/webm"),
         data_files=[dict(name=Path(p).name, path=rel(p)) for p in data_files],
         config_yaml=yaml.safe_dump(config, sort_keys=False),
         provenance=provenance(),

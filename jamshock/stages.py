@@ -18,6 +18,7 @@ Inputs and outputs go by the names the rule gives them (`shock`: --input packing
     report       inputs shocks, scaling, chain, ordered, curved, convergence, figures;
                  outputs html
     chain, curved  outputs chain, curved;  ordered  inputs packing; outputs ordered
+    trajectories inputs snapshot (the Fig. 1 run), curved; outputs fig1, fig2c (GSD)
 
 Progress goes to stderr, which the rules send to their log files.
 """
@@ -216,6 +217,7 @@ def figures_stage(params, inputs, outputs):
     shocks, scaling, chain = data["shocks"], data["scaling"], data["chain"]
     out = Path(outputs["figures"])
     figures.snapshot(data["snapshot"], out / "fig1")
+    figures.animation(data["snapshot"], out / "fig1_animation.webm")
     _, widths = figures.profiles(data["profile"], out / "fig2a")
     figures.speed_vs_piston(shocks, scaling, out / "fig3a")
     figures.collapse(scaling, out / "fig3b")
@@ -242,9 +244,20 @@ def report_stage(params, inputs, outputs):
     names = ("shocks", "scaling", "chain", "ordered", "curved", "convergence")
     data = {name: read_dataset(inputs[name]) for name in names}
     render(data["scaling"], data["shocks"], data["chain"], data["ordered"], data["curved"],
-           data["convergence"], figs, widths, params["config"], outputs["html"],
+           data["convergence"], figs, figure_dir / "fig1_animation.webm", widths, params["config"],
+           outputs["html"],
            params["benchmarks"], [inputs[name] for name in names], params["templates"])
     log.info("report written to %s", outputs["html"])
+
+
+def trajectories_stage(params, inputs, outputs):
+    """GSD files of the figure runs: the Fig. 1 run's full snapshots (inputs snapshot) and the
+    Fig. 2c case's grains with their arrival times (inputs curved); outputs fig1, fig2c."""
+    from .trajectory import curved_frames, piston_frames, write_gsd
+
+    write_gsd(piston_frames(read_dataset(inputs["snapshot"])), outputs["fig1"])
+    write_gsd(curved_frames(read_dataset(inputs["curved"])), outputs["fig2c"])
+    log.info("trajectories written: %s, %s", outputs["fig1"], outputs["fig2c"])
 
 
 def chain_stage(params, inputs, outputs):
@@ -320,7 +333,7 @@ STAGES = {
     "packing": packing_stage, "shock": shock_stage, "fronts": fronts_stage,
     "collect": collect_stage, "scaling": scaling_stage, "figures": figures_stage,
     "report": report_stage, "chain": chain_stage, "ordered": ordered_stage,
-    "curved": curved_stage, "convergence": convergence_stage,
+    "curved": curved_stage, "convergence": convergence_stage, "trajectories": trajectories_stage,
 }
 
 

@@ -57,7 +57,20 @@ def packing_params(wildcards):
 
 
 def shock_params(wildcards):
-    return to_json(dict(up_ratio=UP_RATIOS[wildcards.up_ratio], **config["shock"]))
+    params = dict(up_ratio=UP_RATIOS[wildcards.up_ratio], **config["shock"])
+    figure_case = (FIG_DELTA0, FIG_SEED, FIG_SNAPSHOT)
+    if (wildcards.delta0, wildcards.seed, wildcards.up_ratio) == figure_case:
+        params["snapshot_fronts"] = animation_fronts()
+    return to_json(params)
+
+
+def animation_fronts():
+    """Front positions (fractions of L) of the Fig. 1 run's full snapshots: mid-box, and
+    `figures.animation_frames` from 0.05 to the stop (the animation's frames)."""
+    frames = config["figures"]["animation_frames"]
+    stop = config["shock"]["stop_fraction"]
+    steps = [round(0.05 + (stop - 0.05) * k / (frames - 1), 4) for k in range(frames)]
+    return sorted(set(steps) | {0.5})
 
 
 def fronts_params(wildcards):

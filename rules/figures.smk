@@ -18,6 +18,7 @@ rule figures:
             for name in FIGURES
         },
         vector=expand("results/figures/{name}.svg", name=FIGURES),
+        animation="results/figures/fig1_animation.webm",
         widths="results/figures/fig2a_widths.json",
     log:
         "logs/figures.log",

@@ -8,6 +8,7 @@ rule report:
         convergence="results/convergence.nc",
         figures=expand("results/figures/{name}.png", name=FIGURES),
         widths="results/figures/fig2a_widths.json",
+        animation="results/figures/fig1_animation.webm",
         template="report/templates/index.html.j2",
     output:
         html="results/report/index.html",

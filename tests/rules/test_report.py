@@ -5,6 +5,7 @@ import html.parser
 import shutil
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from tests.rules.conftest import snakemake
@@ -81,9 +82,20 @@ def test_page_in_headless_chromium(smoke_run, tmp_path):
         driver.get(Path(folder / "index.html").as_uri())
         sizes = driver.execute_script(
             "return Array.from(document.images).map(i => [i.complete, i.naturalWidth, i.naturalHeight]);")
+        # the Fig. 1 animation decodes (a finite, non-zero duration) and plays (time advances)
+        video = driver.execute_async_script("""
+            const done = arguments[arguments.length - 1];
+            const v = document.querySelector('video');
+            const report = () => { const start = v.currentTime;
+                v.play().then(() => setTimeout(() => done([v.duration, v.currentTime - start,
+                    v.videoWidth]), 1500)).catch(e => done(['error', String(e), 0])); };
+            if (v.readyState >= 1) report(); else v.addEventListener('loadedmetadata', report);
+        """)
         errors = [entry for entry in driver.get_log("browser") if entry["level"] == "SEVERE"]
     finally:
         driver.quit()
+    duration, advanced, video_width = video
+    assert np.isfinite(duration) and duration > 0 and advanced > 0 and video_width > 0, video
     assert len(sizes) == 12
     assert all(done and w > 0 and h > 0 for done, w, h in sizes), sizes
     assert not errors, errors

@@ -1,0 +1,69 @@
+"""Snapshots of the figure runs as GSD files (HOOMD's format), which OVITO, freud and HOOMD
+read directly.
+
+A HOOMD box is centred on the origin: x runs over [-L/2, L/2) along the piston's motion and y
+over [-W/2, W/2), so a position is the run's (x, y) minus (L/2, W/2); 2D, Lz = 0.  Per frame:
+positions, diameters 2 R_i, masses pi R_i^2, velocities, and per-grain quantities as
+`log/particles/<name>` (OVITO reads them as particle properties): the grain pressure (units
+E*) of a piston run's snapshots, or the time each grain was reached (units diameter / v_g)
+for the curved-piston figure.  Reduced units as in the netCDF files.
+"""
+
+import gsd.hoomd
+import numpy as np
+
+from .io import write_atomically
+
+
+def gsd_frame(step, positions, radii, box, velocities=None, per_grain=None):
+    """A gsd.hoomd.Frame of grains at `positions` (N, 2) in a box (L, W) whose corner is at the
+    origin; per_grain: {name: (N,) values} written to log/particles/<name>."""
+    length, width = box
+    frame = gsd.hoomd.Frame()
+    frame.configuration.step = int(step)
+    frame.configuration.dimensions = 2
+    frame.configuration.box = [length, width, 0.0, 0.0, 0.0, 0.0]
+    n = len(radii)
+    frame.particles.N = n
+    frame.particles.types = ["grain"]
+    frame.particles.typeid = np.zeros(n, dtype=np.uint32)
+    centred = np.zeros((n, 3), dtype=np.float32)
+    centred[:, 0] = positions[:, 0] - 0.5 * length
+    centred[:, 1] = positions[:, 1] - 0.5 * width
+    frame.particles.position = centred
+    frame.particles.diameter = (2.0 * np.asarray(radii)).astype(np.float32)
+    frame.particles.mass = (np.pi * np.asarray(radii) ** 2).astype(np.float32)
+    if velocities is not None:
+        moving = np.zeros((n, 3), dtype=np.float32)
+        moving[:, :2] = velocities
+        frame.particles.velocity = moving
+    for name, values in (per_grain or {}).items():
+        frame.log[f"particles/{name}"] = np.asarray(values, dtype=np.float32)
+    return frame
+
+
+def piston_frames(run):
+    """One frame per full snapshot of a piston run (`piston.run_piston`), the step being the
+    snapshot's index."""
+    box = (float(run.attrs["box_length"]), float(run.attrs["box_width"]))
+    radii = run.radius.values
+    return [gsd_frame(k, run.snapshot_position.values[k], radii, box,
+                      run.snapshot_velocity.values[k], {"pressure": run.snapshot_pressure.values[k]})
+            for k in range(run.sizes["snapshot"])]
+
+
+def curved_frames(curved):
+    """The curved-piston figure's case (Fig. 2c): the grains at t = 0 with the time each was
+    reached (NaN: never)."""
+    box = (float(curved.attrs["figure_box_length"]), float(curved.attrs["figure_box_width"]))
+    return [gsd_frame(0, curved.figure_position.values, curved.figure_radius.values, box,
+                      per_grain={"arrival_time": curved.figure_arrival_time.values})]
+
+
+def write_gsd(frames, path):
+    """Write frames to a GSD file at `path` atomically.  Returns path."""
+    def write(tmp):
+        with gsd.hoomd.open(tmp, mode="w") as trajectory:
+            for frame in frames:
+                trajectory.append(frame)
+    return write_atomically(path, write)
