@@ -48,6 +48,7 @@ def convergence_study(cases, piston, window, margin, dt_divisor, tolerance, tole
            for name in MEASURED for suffix in ("", "_err", "_base", "_base_err")}
     packing_vars = {k: np.full(len(delta0s), np.nan) for k in (
         "delta0_tight", "z_tight", "c_modulus_tight", "residual_tight")}
+    strain = np.full(shape[1:], np.nan)
     for i, (delta0, packing, fronts) in enumerate(cases):
         tight, state, c_modulus = tighter(packing, tolerance / tolerance_divisor, delta0)
         packing_vars["delta0_tight"][i] = state.mean_overlap
@@ -57,6 +58,7 @@ def convergence_study(cases, piston, window, margin, dt_divisor, tolerance, tole
         for k, ratio in enumerate(ratios):
             base = fronts[ratio]
             u_p = float(base.u_p)
+            strain[i, k] = u_p / float(base.v_s)
             runs = {
                 "half_time_step": (packing, dataclasses.replace(
                     piston, u_p=u_p, dt_factor=piston.dt_factor / dt_divisor)),
@@ -90,6 +92,8 @@ def convergence_study(cases, piston, window, margin, dt_divisor, tolerance, tole
                   "z_tight": ("contact number of the tighter packing", "1"),
                   "c_modulus_tight": ("c_M of the tighter packing", "v_g"),
                   "residual_tight": ("residual of the tighter packing", "1")}
+    data["strain"] = (("delta0", "up_ratio"), strain, {
+        "long_name": "strain behind the front u_P / v_S of the workflow run", "units": "1"})
     for name, values in packing_vars.items():
         data[name] = ("delta0", values, dict(zip(("long_name", "units"), long_names[name])))
     ds = xr.Dataset(data, coords={

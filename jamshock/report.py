@@ -125,9 +125,10 @@ def validity_summary(scaling):
                 v_s_err=float(scaling.v_s_err_relative_median))
 
 
-def convergence_summary(convergence, shocks):
+def convergence_summary(convergence, shocks, strain_max):
     """Rows of the convergence table, and the tighter packings against the workflow's."""
     rows = [dict(variant=str(v), delta0=float(d), up_ratio=float(r),
+                 strain=float(convergence.strain.sel(delta0=d, up_ratio=r)),
                  **{name: float(convergence[name].sel(variant=v, delta0=d, up_ratio=r)) for name in (
                      "v_s_base", "v_s_change", "v_s_base_err", "v_s_change_over_err", "delta_s_base",
                      "delta_s_change", "delta_s_base_err", "delta_s_change_over_err")})
@@ -142,9 +143,13 @@ def convergence_summary(convergence, shocks):
                      d_base=float(shocks.delta0_measured.sel(delta0=d, seed=seed)),
                      d_tight=float(convergence.delta0_tight.sel(delta0=d)))
                 for d in convergence.delta0.values]
-    worst = {name: float(np.nanmax(np.abs(convergence[f"{name}_change_over_err"])))
+    inside = convergence.strain <= strain_max
+    worst = {name: float(np.nanmax(np.abs(convergence[f"{name}_change_over_err"].where(inside))))
              for name in ("v_s", "delta_s")}
-    return dict(rows=rows, packings=packings, worst=worst, dt_divisor=convergence.attrs["dt_divisor"],
+    worst_outside = {name: float(np.nanmax(np.abs(convergence[f"{name}_change_over_err"].where(~inside))))
+                     if (~inside).any() else np.nan for name in ("v_s", "delta_s")}
+    return dict(rows=rows, packings=packings, worst=worst, worst_outside=worst_outside,
+                strain_max=strain_max, dt_divisor=convergence.attrs["dt_divisor"],
                 tolerance=convergence.attrs["tolerance"],
                 tolerance_divisor=convergence.attrs["tolerance_divisor"], seed=seed)
 
@@ -178,7 +183,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, figures, animat
         momentum=scaling.momentum_ratio_median.values.tolist(),
         energy_error=float(np.nanmax(shocks.energy_error_max)),
         validity=validity_summary(scaling),
-        convergence=convergence_summary(convergence, shocks),
+        convergence=convergence_summary(convergence, shocks, scaling.attrs["strain_max"]),
         front_widths=widths,
         figures={k: embedded(v) for k, v in figures.items()},
         animation=embedded(animation, "video/webm"),
