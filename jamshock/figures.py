@@ -120,9 +120,12 @@ def animation(run, path, fps=6):
         _draw_snapshot(ax, run, k, norm)
 
     movie = FuncAnimation(fig, draw, frames=run.sizes["snapshot"])
-    writer = FFMpegWriter(fps=fps, codec="libvpx-vp9", extra_args=["-b:v", "0", "-crf", "36"])
-    write_atomically(path, lambda tmp: movie.save(tmp, writer=writer, dpi=100,
-                                                 savefig_kwargs={"format": "rgba"}) or None)
+    # yuv420p (even sides) is what browsers decode; the container is named outright, as the
+    # temporary file's suffix does not say it
+    writer = FFMpegWriter(fps=fps, codec="libvpx-vp9", extra_args=[
+        "-pix_fmt", "yuv420p", "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2",
+        "-b:v", "0", "-crf", "36", "-f", "webm"])
+    write_atomically(path, lambda tmp: movie.save(tmp, writer=writer, dpi=100))
     plt.close(fig)
     return path
 
