@@ -56,7 +56,7 @@ def curved_study(packings, up_ratio, control_up_ratio, amplitudes, modes, slab_w
             # The same face would touch only at its crests for the whole run (its trailing
             # parts lag by 2 A / u_P, far longer than L / c at weak u_P): no front forms.  The
             # like-for-like control imprints the shock's initial modulation A v_S / u_P.
-            v_weak = expected_front(delta0, u_p, packing.alpha, packing.prefactor_form)[0]
+            v_weak = expected_front(delta0, u_p, packing.alpha, packing.form)[0]
             face = amplitude * (u_p / scalars["u_p"][0, i, j, k]) * (scalars["v_s"][0, i, j, k] / v_weak)
         run = run_piston(packing, PistonParameters(
             u_p=u_p, amplitude=face, wavelength=wavelength, frames=frames,

@@ -20,7 +20,7 @@ import numba as nb
 import numpy as np
 import xarray as xr
 
-from .contact import check_alpha, contact_stiffness, mean_pair_prefactor, wall_prefactor
+from .contact import PAPER, check_alpha, contact_stiffness, mean_pair_prefactor, wall_prefactor
 from .forces import (
     compute_forces,
     contact_observables,
@@ -96,7 +96,7 @@ class PistonParameters:
                 raise ValueError(f"{name}={getattr(self, name)!r} is not allowed; it must be {allowed}")
 
 
-def expected_front(delta0, u_p, alpha=2.5, form="paper"):
+def expected_front(delta0, u_p, alpha=2.5, form=PAPER):
     """1D-chain estimates (speed, overlap behind) of the front a piston at u_p drives into a
     packing of mean overlap delta0 (Eqs. 2 and 5 with the chain's sound speed)."""
     # Zero precompression (the lattice of Fig. 2b) is the sonic vacuum: the strong limit, which
@@ -107,13 +107,13 @@ def expected_front(delta0, u_p, alpha=2.5, form="paper"):
     return c * float(front_speed_ratio(x, alpha)), x * delta0
 
 
-def expected_max_overlap(delta0, u_p, initial_max, alpha=2.5, form="paper"):
+def expected_max_overlap(delta0, u_p, initial_max, alpha=2.5, form=PAPER):
     """Largest overlap to size the time step for: three times the chain's delta_S (contact
     forces are broadly distributed), and never less than the packing's own largest overlap."""
     return max(3.0 * expected_front(delta0, u_p, alpha, form)[1], initial_max)
 
 
-def time_step(radii, overlap, dt_factor, alpha=2.5, form="paper"):
+def time_step(radii, overlap, dt_factor, alpha=2.5, form=PAPER):
     """dt = f sqrt(m_min / k_max) for grains of these radii: k_max is the wall stiffness of the
     largest grain at `overlap`, the stiffest contact there is (a wall's eps = 4/3 R_i exceeds
     any pair's)."""

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from .contact import mean_pair_prefactor
+from .contact import mean_pair_prefactor, prefactor_form_code
 from .packing import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
 from .piston import PistonParameters, expected_front, expected_max_overlap, time_step
 from .theory import chain_sound_speed, crossover_estimate, crossover_speed
@@ -52,10 +52,12 @@ def box_length(n, aspect):
 
 
 def piston_steps(length, delta0, u_p, radii, dt_factor=PistonParameters.dt_factor,
-                 stop_fraction=PistonParameters.stop_fraction, alpha=2.5, form="paper",
+                 stop_fraction=PistonParameters.stop_fraction, alpha=2.5, prefactor_form="paper",
                  speed_ratio=1.0):
     """Expected MD steps of a piston run: the front's travel stop_fraction * length at
-    speed_ratio times the chain's v_S (Eqs. 2, 5) over the time step the run will choose."""
+    speed_ratio times the chain's v_S (Eqs. 2, 5) over the time step the run will choose.
+    prefactor_form: the config's name ('paper' or 'textbook'), as everywhere in this module."""
+    form = prefactor_form_code(prefactor_form)
     v_front = speed_ratio * expected_front(delta0, u_p, alpha, form)[0]
     overlap = expected_max_overlap(delta0, u_p, 0.0, alpha, form)
     dt = time_step(radii, overlap, dt_factor, alpha, form)
@@ -63,20 +65,22 @@ def piston_steps(length, delta0, u_p, radii, dt_factor=PistonParameters.dt_facto
 
 
 def shock_steps(n, aspect, delta0, up_ratio, dt_factor=PistonParameters.dt_factor,
-                stop_fraction=PistonParameters.stop_fraction, alpha=2.5, form="paper"):
+                stop_fraction=PistonParameters.stop_fraction, alpha=2.5, prefactor_form="paper"):
     """Expected MD steps of a run of the `shock` rule; u_P is up_ratio times u_P*_est, with
     c_M estimated as SOUND_SPEED_RATIO times the chain's sound speed."""
-    c_m = SOUND_SPEED_RATIO * chain_sound_speed(delta0, mean_pair_prefactor(form), MEAN_GRAIN_MASS, alpha)
+    eps = mean_pair_prefactor(prefactor_form_code(prefactor_form))
+    c_m = SOUND_SPEED_RATIO * chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS, alpha)
     u_p = up_ratio * crossover_estimate(c_m, delta0, alpha)
     return piston_steps(box_length(n, aspect), delta0, u_p, EXTREME_RADII, dt_factor,
-                        stop_fraction, alpha, form, SOUND_SPEED_RATIO)
+                        stop_fraction, alpha, prefactor_form, SOUND_SPEED_RATIO)
 
 
-def chain_steps(n, delta0, up_ratio, alpha=2.5, form="paper"):
+def chain_steps(n, delta0, up_ratio, alpha=2.5, prefactor_form="paper"):
     """Expected MD steps of a chain run (`chainstudy.chain_run`: u_P = up_ratio u*)."""
-    c = chain_sound_speed(delta0, mean_pair_prefactor(form), MEAN_GRAIN_MASS, alpha)
+    eps = mean_pair_prefactor(prefactor_form_code(prefactor_form))
+    c = chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS, alpha)
     return piston_steps(n * (1.0 - delta0), delta0, up_ratio * crossover_speed(c, delta0),
-                        [MEAN_RADIUS], alpha=alpha, form=form)
+                        [MEAN_RADIUS], alpha=alpha, prefactor_form=prefactor_form)
 
 
 def fire_iterations(n, delta0):

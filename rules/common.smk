@@ -112,7 +112,9 @@ def collect_params(wildcards):
 
 THREADS = config["resources"]["threads"]
 N = config["packing"]["n"]
-MODEL = dict(alpha=config["model"]["alpha"], form=config["model"]["prefactor_form"])
+MODEL = dict(
+    alpha=config["model"]["alpha"], prefactor_form=config["model"]["prefactor_form"]
+)
 
 
 def shock_steps(wildcards):
