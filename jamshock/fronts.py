@@ -143,8 +143,9 @@ def steady_speed(t, position, blocks=BLOCKS):
     drift, drift_error, plateau = np.nan, np.nan, False
     if np.isfinite(slopes).all() and np.isfinite(speed) and slopes.size >= 3:
         centres = np.array([t[b].mean() for b in parts])
-        trend, _, _ = fit_speed(centres, slopes)
-        residual = slopes - np.polyval(np.polyfit(centres, slopes, 1), centres)
+        line = np.polyfit(centres, slopes, 1)
+        trend = line[0]
+        residual = slopes - np.polyval(line, centres)
         trend_error = np.sqrt(np.sum(residual**2) / (slopes.size - 2)
                               / np.sum((centres - centres.mean()) ** 2))
         span = centres[-1] - centres[0]
