@@ -23,6 +23,12 @@ convergence:
   up_ratios: [0.01, 1.0, 100.0]
   dt_divisor: 2
   tolerance_divisor: 10
+finite_size:
+  delta0: [0.00001, 0.0001, 0.001]
+  widths: [10.0, 20.0, 40.0, 80.0, 160.0]
+  length: 200.0
+  seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+  up_ratios: [0.01, 0.03, 0.3, 1.0, 3.0, 30.0]
 scaling:
   weak_max: 0.1
   strong_min: 10.0

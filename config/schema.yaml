@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the jamshock workflow (reduced units, see README).
 type: object
 additionalProperties: false
-required: [model, packing, shock, fronts, convergence, scaling, figures, chain, ordered, curved, resources]
+required: [model, packing, shock, fronts, convergence, finite_size, scaling, figures, chain, ordered, curved, resources]
 properties:
   model:
     description: The contact law, Eq. 1 of the paper.
@@ -132,6 +132,39 @@ properties:
         description: The repeated runs' packings are relaxed to the packing tolerance divided by this.
         type: number
         exclusiveMinimum: 1
+  finite_size:
+    description: Packings and runs in boxes of growing width at a fixed length (results/finite_size.nc).
+    type: object
+    additionalProperties: false
+    required: [delta0, widths, length, seeds, up_ratios]
+    properties:
+      delta0:
+        description: Target mean overlaps of the study's packings.
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.2}
+      widths:
+        description: Nominal box widths W (diameters), at least two; the largest is the reference the others are compared with.
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: number, minimum: 3}
+      length:
+        description: Box length L along the piston's motion (diameters), the same for every width.
+        type: number
+        minimum: 10
+      seeds:
+        description: Packing seeds of each (delta0, width); at least two, for standard errors.
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+      up_ratios:
+        description: u_P over u_P*_est of each case's runs; values at most scaling.weak_max give v_S(0), and the crossover fit uses those within scaling.strain_max.
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
   scaling:
     description: Scaling analysis of the collected front speeds.
     type: object

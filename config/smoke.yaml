@@ -23,6 +23,12 @@ convergence:
   up_ratios: [0.03, 1.0, 20.0]
   dt_divisor: 2
   tolerance_divisor: 10
+finite_size:
+  delta0: [0.004]
+  widths: [4.0, 8.0]
+  length: 30.0
+  seeds: [1, 2]
+  up_ratios: [0.03, 1.0]
 scaling:
   weak_max: 0.1
   strong_min: 10.0

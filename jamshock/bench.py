@@ -1,11 +1,13 @@
 """Benchmarks (not tests): `python -m jamshock.bench md --n N --threads T` and
-`python -m jamshock.bench packing --n N --delta0 D`; `python -m jamshock.bench lammps --n N`
+`python -m jamshock.bench packing --n N --delta0 D --seed S`,
+`python -m jamshock.bench series --n N --delta0 D1,D2 --seeds 1,2,...`; `python -m jamshock.bench lammps --n N`
 runs the same packing in LAMMPS (Debian's `lammps`) for comparison.  Each prints one JSON object.
 
 md: ns per particle-step of the piston integrator (median of repeats, compilation excluded),
 on a packing at delta0 (a 10 000-grain packing tiled along the periodic y for larger N);
 `--threads 1,2` times both counts in turns in one process and prints the speed-up.
-packing: wall time, FIRE iterations, final delta0 and residual of `make_packing`.
+packing: wall time, FIRE iterations, final delta0 and residual of `make_packing` (`--seed`).
+series: one decompression series per seed against independent packings (Z, phi, c_M).
 """
 
 import argparse
@@ -146,7 +148,44 @@ def bench_packing(n, delta0, aspect=1.0, seed=0, tolerance=1e-6):
             "fire_iterations_per_s": report.iterations / report.wall_time,
             "rescalings": report.rescalings, "delta0": report.state.mean_overlap,
             "residual": report.state.residual, "contact_number": report.state.contact_number,
-            "converged": report.converged}
+            "converged": report.converged, "seed": seed}
+
+
+def bench_series(n, delta0s, seeds, aspect=1.0, tolerance=1e-6):
+    """Whether one decompression series per seed gives the packings that independent ones do:
+    mean and standard deviation over seeds of Z, phi, delta0 and c_M at each delta0, for the
+    series and for independent packings (one series per target), and the wall times."""
+    import numpy as np
+
+    from .packing import decompression_series, make_packing, uniaxial_modulus
+
+    def measured(packing, report):
+        state = report.state
+        return {"contact_number": state.contact_number, "packing_fraction": state.packing_fraction,
+                "delta0": state.mean_overlap,
+                "c_m": uniaxial_modulus(packing, state.mean_overlap, tolerance=tolerance)[1]}
+
+    rows = {"series": [], "independent": []}
+    seconds = {"series": 0.0, "independent": 0.0}
+    for seed in seeds:
+        start = time.perf_counter()
+        series = decompression_series(n, delta0=delta0s, aspect=aspect, seed=seed,
+                                      tolerance=tolerance)
+        seconds["series"] += time.perf_counter() - start
+        start = time.perf_counter()
+        independent = [make_packing(n, delta0=d, aspect=aspect, seed=seed, tolerance=tolerance)
+                       for d in delta0s]
+        seconds["independent"] += time.perf_counter() - start
+        rows["series"].append([measured(*made) for made in series])
+        rows["independent"].append([measured(*made) for made in independent])
+    result = {"benchmark": "series", "n": n, "delta0_targets": list(delta0s), "seeds": list(seeds),
+              "tolerance": tolerance, "wall_time_s": seconds}
+    for protocol, per_seed in rows.items():
+        for name in per_seed[0][0]:
+            values = np.array([[row[k][name] for k in range(len(delta0s))] for row in per_seed])
+            result[f"{protocol}_{name}_mean"] = values.mean(axis=0).tolist()
+            result[f"{protocol}_{name}_std"] = values.std(axis=0, ddof=1).tolist()
+    return result
 
 
 def main(argv=None):
@@ -167,6 +206,12 @@ def main(argv=None):
     pk.add_argument("--n", type=int, default=4000)
     pk.add_argument("--delta0", type=float, default=1e-3)
     pk.add_argument("--tolerance", type=float, default=1e-6)
+    pk.add_argument("--seed", type=int, default=0)
+    sr = sub.add_parser("series", help="decompression series against independent packings")
+    sr.add_argument("--n", type=int, default=2000)
+    sr.add_argument("--delta0", default="1e-3,1e-4", help="comma-separated targets")
+    sr.add_argument("--seeds", default="1,2,3,4,5,6,7,8", help="comma-separated seeds")
+    sr.add_argument("--tolerance", type=float, default=1e-6)
     args = parser.parse_args(argv)
     if args.which == "md":
         threads = [int(t) for t in args.threads.split(",")]
@@ -174,8 +219,11 @@ def main(argv=None):
         result = bench_md(args.n, threads, args.delta0, steps=args.steps, repeats=args.repeats)
     elif args.which == "lammps":
         result = bench_lammps(args.n, args.delta0, steps=args.steps)
+    elif args.which == "series":
+        result = bench_series(args.n, [float(d) for d in args.delta0.split(",")],
+                              [int(s) for s in args.seeds.split(",")], tolerance=args.tolerance)
     else:
-        result = bench_packing(args.n, args.delta0, tolerance=args.tolerance)
+        result = bench_packing(args.n, args.delta0, seed=args.seed, tolerance=args.tolerance)
     json.dump(result, sys.stdout)
     print()
 

@@ -379,6 +379,34 @@ def steady_fronts(fronts, stem):
     return save(fig, stem)
 
 
+def finite_size(study, stem):
+    """The finite-size study: v_S(0)/c_M, v_S/c_M beyond the weak branch and u_P*/u* against
+    W / l*, seed means with their standard errors, one colour per delta0."""
+    fig, axes = plt.subplots(1, 3, figsize=(12, 3.8))
+    weak_max = study.attrs["weak_max"]
+    markers = "os^vD<>"
+    for d, colour in zip(study.delta0.values, _colors(study.delta0.size)):
+        case = study.sel(delta0=d)
+        x = case.width_over_rigidity_mean.values
+        axes[0].errorbar(x, case.v_s0_over_c_mean, case.v_s0_over_c_err, fmt="o-", color=colour,
+                         ms=4, capsize=2, label=f"$\\delta_0$={d:.0e}")
+        for ratio, marker in zip([r for r in study.up_ratio.values if r > weak_max], markers):
+            axes[1].errorbar(x, case.v_s_over_c_mean.sel(up_ratio=ratio),
+                             case.v_s_over_c_err.sel(up_ratio=ratio), fmt=marker + "-",
+                             color=colour, ms=4, capsize=2,
+                             label=f"$\\delta_0$={d:.0e}, $u_P/u^*_{{P,est}}$={ratio:g}")
+        axes[2].errorbar(x, case.crossover_ratio_mean, case.crossover_ratio_err, fmt="o-",
+                         color=colour, ms=4, capsize=2, label=f"$\\delta_0$={d:.0e}")
+    axes[2].axhline(2.25, color="k", lw=0.8, ls="--", label="model 2.25")
+    for ax, ylabel in zip(axes, ("$v_S(0) / c_M$", "$v_S / c_M$", "$u_P^* / u^*$")):
+        ax.set_xscale("log")
+        ax.set_xlabel("$W / \\ell^*$,  $\\ell^* = 1/\\Delta z$")
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=6)
+    fig.tight_layout()
+    return save(fig, stem)
+
+
 def curved_fronts(curved, stem):
     """Fig. 2c: the front of a sinusoidal piston as it flattens, drawn as isochrones (the grains
     reached by time t) over the grains coloured by the time they were reached, with the piston

@@ -28,15 +28,18 @@ class FireParameters:
     """Parameters of FIRE.
 
     The scheme is FIRE 2.0's (semi-implicit Euler, half step back when uphill); the mixing and
-    delay are the original FIRE values (alpha_start = 0.1, N_delay = 5), and dt_max is only 3
-    dt_start, because near jamming these converged in 2 to 10 times fewer iterations than FIRE
-    2.0's alpha_start = 0.25, N_delay = 20, dt_max = 10 dt (measured on 2000- and 4000-grain
-    packings at delta0 = 1e-3: a larger dt_max oversteps the stiff contacts and the uphill
-    resets then dominate).
+    delay are the original FIRE values (alpha_start = 0.1, N_delay = 5): near jamming these
+    converged in 2 to 10 times fewer iterations than FIRE 2.0's alpha_start = 0.25,
+    N_delay = 20 (2000- and 4000-grain packings at delta0 = 1e-3).  dt_max = 6 dt_start: on
+    the decompression protocol (`packing`), N = 4000 at delta0 = 1e-4, seed 1 took 129 000
+    iterations with dt_max = 3 dt_start, 34 000 with 6, 282 000 with 10 and 1.9 million with
+    15.  dt_start is set by the stiffest kind of contact (a wall), so 6 dt_start is about
+    half the stability limit 2 / omega_max of the bulk's grain-grain contacts; beyond it the
+    stiffest contacts are overstepped and the uphill resets dominate.
     """
 
     dt_start: float
-    dt_max_factor: float = 3.0
+    dt_max_factor: float = 6.0
     dt_min_factor: float = 0.02
     n_delay: int = 5
     f_inc: float = 1.1

@@ -3,11 +3,12 @@
 A packing lives in a W x L box: flat walls at x = 0 and x = L (the piston starts at x = 0),
 periodic in y.  Radii are uniform in [0.8, 1.2] R with mean diameter 2R = 1; masses pi R_i**2.
 
-Protocol: random positions at a packing fraction above jamming, FIRE 2.0 to mechanical
-equilibrium, then affine rescaling of box and positions with a secant search on the packing
-fraction phi until the mean contact overlap (or the pressure) meets its target, re-minimising
-after every step.  The final state is converged on max_i |F_i| (non-rattlers) relative to the
-mean contact force.
+Protocol (`decompression_series`): random positions at a packing fraction above jamming,
+FIRE 2.0 to mechanical equilibrium, then affine decompressions of box and positions, each
+re-minimised, that approach the target mean contact overlap (or pressure) from above in steps
+of at most a factor DECOMPRESSION_STEP, by a secant over the packing fraction phi.  One series
+gives all the targets of a seed.  The stored states are converged on max_i |F_i|
+(non-rattlers) relative to the mean contact force.
 """
 
 import time
@@ -34,7 +35,17 @@ RADIUS_SPREAD = (0.8, 1.2)
 MIN_GRAINS_ACROSS = 3.0
 DELTA0_MAX = 0.2
 PHI_START = 0.90
+# Intermediate states of a decompression are relaxed to this residual only.  At 1e-3, states
+# near jamming were still far from their minimum along the soft modes: the final relaxation
+# then lost up to half the overlap and the secant had to start again (N = 10 000 at delta0 =
+# 1e-6, seed 1: 0.37 to 1.1 million FIRE iterations, against 0.33 million at 1e-4).
+FIRE_TOLERANCE = 1e-4
+# Largest factor by which one rescaling aims to lower the mean overlap (same case: 2 and 10
+# took 0.94 and 1.15 million iterations, 4 took 0.37 million)
+DECOMPRESSION_STEP = 4.0
 MEAN_GRAIN_MASS = np.pi * MEAN_RADIUS**2
+#: mean grain area pi <R_i^2> of the uniform radius distribution
+MEAN_GRAIN_AREA = MEAN_GRAIN_MASS * (1 + (RADIUS_SPREAD[1] - 1) ** 2 / 3)
 
 
 def check_packing_parameters(n, delta0=None, pressure=None, aspect=1.0, alpha=2.5):
@@ -68,10 +79,15 @@ def random_radii(n, rng):
 def box_size(n, phi, aspect, grain_area=None):
     """(W, L) of a box with aspect ratio L/W holding n grains at packing fraction phi."""
     if grain_area is None:
-        grain_area = n * np.pi * MEAN_RADIUS**2 * (1 + (RADIUS_SPREAD[1] - 1) ** 2 / 3)
+        grain_area = n * MEAN_GRAIN_AREA
     area = grain_area / phi
     length = np.sqrt(area * aspect)
     return area / length, length
+
+
+def grains_in_box(width, length, phi):
+    """Number of grains that fill a width x length box at packing fraction phi (on average)."""
+    return int(round(width * length * phi / MEAN_GRAIN_AREA))
 
 
 @dataclass
@@ -217,15 +233,18 @@ def _estimated_contact_force(packing, overlap):
 
 def relax(packing, tolerance, overlap_scale, max_rounds=6):
     """Minimise until the residual (max |F_i| of non-rattlers over the mean contact force) is
-    below `tolerance`.  overlap_scale sets FIRE's time step; each round's force tolerance is
-    set by the mean contact force measured before it.
+    below `tolerance`.  overlap_scale, the overlap the packing is expected to have, sets FIRE's
+    time step and, until a first round has measured the mean contact force, its force scale.
+
+    The first round's stopping force is fixed in advance from overlap_scale, never from a
+    measured mean force: a state below jamming has a mean force that falls without end, and
+    chasing it took millions of iterations.
 
     Returns (PackingState, iterations, converged).
     """
     params = fire_parameters(packing, overlap_scale)
     nl = packing.neighbor_list()
-    state = mechanical_state(packing, nl)
-    reference_force = state.mean_contact_force or _estimated_contact_force(packing, overlap_scale)
+    reference_force = _estimated_contact_force(packing, overlap_scale)
     iterations = 0
     for _ in range(max_rounds):
         result = minimise(packing.positions, packing.radii, packing.width, packing.length,
@@ -233,12 +252,18 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6):
                           neighbor_list=nl)
         iterations += result.iterations
         state = mechanical_state(packing, nl)
-        if state.residual <= tolerance or state.mean_contact_force == 0.0:
+        if state.residual <= tolerance or not is_jammed(state, overlap_scale):
             return state, iterations, result.converged
         # Rattlers are excluded from the residual but not from FIRE's max |F_i|: aim a little
         # below the measured mean force so the next round ends inside the tolerance.
         reference_force = 0.5 * state.mean_contact_force
     return state, iterations, False
+
+
+def is_jammed(state, overlap_scale):
+    """Whether a relaxed state carries load: an isostatic-or-better network (Z >= 3 counts the
+    walls' contacts) with overlaps above 1 % of the scale it was expected to have."""
+    return state.contact_number >= 3.0 and state.mean_overlap > 1e-2 * overlap_scale
 
 
 def _target_value(state, target_kind):
@@ -250,7 +275,8 @@ def _target_value(state, target_kind):
 
 @dataclass
 class PackingReport:
-    """How a packing was made: its final PackingState, FIRE iterations, rescalings, wall time."""
+    """How a packing was made: its final PackingState, FIRE iterations, rescalings,
+   , wall time (both counted from the start of its series)."""
 
     state: PackingState
     iterations: int
@@ -261,16 +287,43 @@ class PackingReport:
 
 def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
                  prefactor_form="paper", tolerance=1e-6, target_accuracy=5e-3,
-                 max_rescalings=40, log=None):
+                 max_rescalings=60, log=None):
     """A mechanically stable packing of n disks at a target mean overlap delta0 or pressure.
 
-    aspect is L/W (L along the piston's motion).  Returns (Packing, PackingReport).
+    aspect is L/W (L along the piston's motion).  Returns (Packing, PackingReport).  The
+    packing is the last of a one-target `decompression_series`.
     """
-    check_packing_parameters(n, delta0, pressure, aspect, alpha)
+    targets = None if delta0 is None else [delta0]
+    pressures = None if pressure is None else [pressure]
+    return decompression_series(n, targets, pressures, aspect, seed, alpha, prefactor_form,
+                                tolerance, target_accuracy, max_rescalings, log)[-1]
+
+
+def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
+                         prefactor_form="paper", tolerance=1e-6, target_accuracy=5e-3,
+                         max_rescalings=60, log=None):
+    """Packings of one seed at several targets (a list of delta0 or of pressures), made by one
+    decompression from a dense random state.  Returns [(Packing, PackingReport)] in the order
+    of the targets given.
+
+    Protocol: random positions at phi = PHI_START, relaxed, then affine rescalings of box and
+    positions, each followed by a relaxation.  Each rescaling aims at most a factor
+    DECOMPRESSION_STEP below the current value, by a secant over phi through the last two
+    jammed states, so that the series approaches jamming from above and never has to relax a
+    state below it.  Intermediate states are relaxed to FIRE_TOLERANCE only; a state within
+    5 target_accuracy of a target is relaxed to `tolerance`, and stored when within
+    target_accuracy.  The next target starts from the stored packing.
+    """
+    kinds = [(name, values) for name, values in (("delta0", delta0), ("pressure", pressure))
+             if values is not None]
+    if len(kinds) != 1 or not len(kinds[0][1]):
+        raise ValueError("give exactly one of delta0 (target mean overlaps) or pressure")
+    target_kind, values = kinds[0]
+    for value in values:
+        check_packing_parameters(n, **{target_kind: value}, aspect=aspect, alpha=alpha)
     prefactor_form_code(prefactor_form)
-    target_kind = "delta0" if delta0 is not None else "pressure"
-    target = delta0 if delta0 is not None else pressure ** (2.0 / 3.0)
-    overlap_scale = delta0 if delta0 is not None else target  # P ~ delta**(3/2) near jamming
+    # P ~ delta**(3/2) near jamming: the secant works on P**(2/3), an overlap scale
+    targets = [v if target_kind == "delta0" else v ** (2.0 / 3.0) for v in values]
     rng = np.random.default_rng(seed)
     radii = random_radii(n, rng)
     grain_area = float(np.sum(np.pi * radii**2))
@@ -281,45 +334,53 @@ def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
     packing = Packing(positions, radii, width, length, float(alpha), prefactor_form)
     start = time.perf_counter()
     iterations = 0
-    history = []  # (phi, value) of jammed states
     phi = PHI_START
+    # Before the first jammed state, the overlap at phi ~ 0.9 is a few percent.
+    aim = 0.55 * (phi - 0.842)
+    history = []  # (phi, value) of jammed states, newest last
     unjammed_phi = None
-    value = None
+    results = {}
+    pending = sorted(range(len(targets)), key=lambda k: -targets[k])
     for rescaling in range(max_rescalings):
-        # Loose minimisations while the secant searches; the full tolerance near the target.
+        target = targets[pending[0]]
         close = history and abs(history[-1][1] - target) < 5 * target_accuracy * target
-        tol = tolerance if close else max(tolerance, 1e-3)
-        # Before the first jammed state, the overlap at phi ~ 0.9 is a few percent.
-        state, its, converged = relax(packing, tol, overlap_scale if history else 0.55 * (phi - 0.842))
+        tol = tolerance if close else max(tolerance, FIRE_TOLERANCE)
+        state, its, converged = relax(packing, tol, aim)
         iterations += its
         value = _target_value(state, target_kind)
         if log:
-            log(f"packing: phi={phi:.6f} {target_kind}={value:.4e} (target {target:.4e}) "
-                f"residual={state.residual:.1e} iterations={its}")
-        if state.contact_number < 3.0 or value <= 0.0:
+            log(f"packing: phi={phi:.6f} {target_kind}={value:.4e} (aim {aim:.4e}, target "
+                f"{target:.4e}) residual={state.residual:.1e} iterations={its}")
+        if not is_jammed(state, aim):
             unjammed_phi = phi
             phi_next = phi + 0.01 if not history else 0.5 * (phi + history[-1][0])
         else:
             history.append((phi, value))
             if abs(value - target) <= target_accuracy * target and tol == tolerance:
-                packing = spatially_sorted(packing)
-                return packing, PackingReport(state, iterations, rescaling,
-                                              time.perf_counter() - start, converged)
+                done = spatially_sorted(packing)
+                results[pending.pop(0)] = (done, PackingReport(
+                    state, iterations, rescaling, time.perf_counter() - start, converged))
+                if not pending:
+                    return [results[k] for k in range(len(targets))]
+                packing = done
+                target = targets[pending[0]]
+            # descending targets; above the current value only when the last one was overshot
+            aim = max(target, value / DECOMPRESSION_STEP) if target < value else target
             if len(history) == 1:
                 # delta0 ~ 0.55 (phi - phi_J) for these polydisperse disks: a first guess only.
-                phi_next = phi + (target - value) / 0.55
+                phi_next = phi + (aim - value) / 0.55
             else:
                 (p0, v0), (p1, v1) = history[-2], history[-1]
                 slope = (v1 - v0) / (p1 - p0) if p1 != p0 and v1 != v0 else 0.55
-                phi_next = p1 + (target - v1) / slope
+                phi_next = p1 + (aim - v1) / slope
             if unjammed_phi is not None and phi_next <= unjammed_phi:
                 phi_next = 0.5 * (unjammed_phi + phi)
         scale = np.sqrt(phi / phi_next)
         packing = packing.rescaled(scale, scale)
         phi = phi_next
     raise RuntimeError(
-        f"packing did not reach {target_kind}={target:.3e} within {max_rescalings} rescalings "
-        f"(last {value:.3e}); raise max_rescalings or loosen target_accuracy"
+        f"packing did not reach {target_kind}={values[pending[0]]:.3e} within {max_rescalings} "
+        f"rescalings (last {value:.3e}); raise max_rescalings or loosen target_accuracy"
     )
 
 

@@ -160,7 +160,24 @@ def embedded(path, kind="image/png"):
     return f"data:{kind};base64," + base64.b64encode(Path(path).read_bytes()).decode("ascii")
 
 
-def render(scaling, shocks, chain, ordered, curved, convergence, figures, animation, widths, config,
+def finite_size_summary(study):
+    """Rows of the finite-size table (delta0, width) and each delta0's free width."""
+    rows = []
+    for d in study.delta0.values:
+        for w in study.width.values:
+            case = study.sel(delta0=d, width=w)
+            rows.append(dict(delta0=float(d), width=float(w), **{
+                name: (float(case[name + "_mean"]), float(case[name + "_err"]))
+                for name in ("width_over_rigidity", "v_s0_over_c", "crossover_ratio", "delta_z",
+                             "c_modulus")}))
+    free = [dict(delta0=float(d), width=float(study.free_width.sel(delta0=d)),
+                 largest=float(study.width.max())) for d in study.delta0.values]
+    return dict(rows=rows, free=free, family_level=study.attrs["family_level"],
+                length=study.attrs["box_length"], seeds=int(study.seed.size),
+                up_ratios=[float(r) for r in study.up_ratio.values])
+
+
+def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, figures, animation, widths, config,
            output, benchmark_dir, data_files, template_dir):
     """Write the report to `output` (index.html), the figures embedded; data paths are made
     relative."""
@@ -184,6 +201,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, figures, animat
         energy_error=float(np.nanmax(shocks.energy_error_max)),
         validity=validity_summary(scaling),
         convergence=convergence_summary(convergence, shocks, scaling.attrs["strain_max"]),
+        finite_size=finite_size_summary(finite_size),
         front_widths=widths,
         figures={k: embedded(v) for k, v in figures.items()},
         animation=embedded(animation, "video/webm"),

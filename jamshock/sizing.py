@@ -84,9 +84,12 @@ def chain_steps(n, delta0, up_ratio, alpha=2.5, prefactor_form="paper"):
 
 
 def fire_iterations(n, delta0):
-    """FIRE iterations to make and relax a packing: 5.1e4 (N / 4000)^0.64 (delta0 / 1e-3)^-0.43,
-    a fit to seven measured packings (N = 150 .. 4000, delta0 = 1e-4 .. 4e-3; within 30 %)."""
-    return int(5.1e4 * (n / 4000.0) ** 0.64 * (delta0 / 1e-3) ** -0.43)
+    """FIRE iterations to make and relax a packing (`packing.decompression_series`):
+    7.5e4 (N / 4000)^0.64 (delta0 / 1e-4)^-0.3.  The delta0 exponent and the prefactor bound
+    the slowest of 5 seeds measured at N = 4000 (delta0 = 1e-3, 1e-4, 1e-5: at most 18 000,
+    75 000, 125 000); the N exponent is the earlier protocol's (N = 150 .. 4000), which
+    overestimates N = 10 000 at 1e-6 (at most 401 000 measured, 0.54 million estimated)."""
+    return int(7.5e4 * (n / 4000.0) ** 0.64 * (delta0 / 1e-4) ** -0.3)
 
 
 def minutes(seconds):

@@ -55,6 +55,11 @@ def jammed_packing(params):
 
 
 def packing_stage(params, inputs, outputs):
+    write_dataset(jammed_packing_dataset(params), outputs["packing"], params)
+
+
+def jammed_packing_dataset(params):
+    """`jammed_packing` as the Dataset of a packing file: positions, radii, state, M, c_M."""
     from .packing import packing_dataset
 
     packing, report, modulus, c_modulus = jammed_packing(params)
@@ -65,7 +70,7 @@ def packing_stage(params, inputs, outputs):
         "iterations": (report.iterations, "FIRE iterations", "1"),
         "wall_time": (report.wall_time, "wall time of the minimisation", "s"),
     }
-    write_dataset(packing_dataset(packing, report.state, extra), outputs["packing"], params)
+    return packing_dataset(packing, report.state, extra)
 
 
 def piston_parameters(params, u_p):
@@ -81,18 +86,23 @@ def piston_parameters(params, u_p):
 
 
 def shock_stage(params, inputs, outputs):
+    write_dataset(shock_run(read_dataset(inputs["packing"]), params), outputs["run"], params)
+
+
+def shock_run(pk, params):
+    """The piston run on the packing Dataset `pk` at u_P = params["up_ratio"] u_P*_est, with
+    the rest of params the config's `shock` section."""
     from .packing import packing_from_dataset
     from .piston import run_piston
     from .theory import crossover_estimate
 
-    pk = read_dataset(inputs["packing"])
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
     u_p = params["up_ratio"] * crossover_estimate(float(pk.c_modulus), delta0, packing.alpha)
     log.info("shock: delta0=%.4e u_P/u_P*_est=%g u_P=%.4e", delta0, params["up_ratio"], u_p)
     ds = run_piston(packing, piston_parameters(params, u_p), delta0=delta0, log=log.info)
     ds.attrs["up_ratio"] = params["up_ratio"]
-    write_dataset(ds, outputs["run"], params)
+    return ds
 
 
 def fronts_stage(params, inputs, outputs):
@@ -128,34 +138,26 @@ PACKING_VARIABLES = {
 }
 
 
-def collect_stage(params, inputs, outputs):
-    """One dataset over (delta0, seed, up_ratio) from the per-run front and packing files.
-
-    params["fronts"] and params["packings"] list (delta0, seed, up_ratio, path) and
-    (delta0, seed, path); the other keys are kept as provenance.
-    """
-    params = dict(params)
-    fronts = [tuple(item) for item in params.pop("fronts")]
-    packings = [tuple(item) for item in params.pop("packings")]
-    delta0s = sorted({d for d, _, _ in packings})
-    seeds = sorted({s for _, s, _ in packings})
-    ratios = sorted({r for _, _, r, _ in fronts})
+def shocks_dataset(fronts, packings):
+    """One dataset over (delta0, seed, up_ratio), the layout of results/shocks.nc, from front
+    datasets {(delta0, seed, up_ratio): Dataset} and packing datasets {(delta0, seed): Dataset}."""
+    delta0s = sorted({d for d, _ in packings})
+    seeds = sorted({s for _, s in packings})
+    ratios = sorted({r for _, _, r in fronts})
     shape = (len(delta0s), len(seeds), len(ratios))
     data = {name: np.full(shape, np.nan) for name in SHOCK_VARIABLES}
     attrs = {}
-    for d, s, r, path in fronts:
-        ds = read_dataset(path)
+    for (d, s, r), ds in fronts.items():
         index = (delta0s.index(d), seeds.index(s), ratios.index(r))
         for name in SHOCK_VARIABLES:
             data[name][index] = float(ds[name])
             attrs[name] = dict(ds[name].attrs)
     pdata = {name: np.full(shape[:2], np.nan) for name in PACKING_VARIABLES}
-    for d, s, path in packings:
-        ds = read_dataset(path)
+    for (d, s), ds in packings.items():
         for name, (source, _, _) in PACKING_VARIABLES.items():
             pdata[name][delta0s.index(d), seeds.index(s)] = float(source(ds))
     dims = ("delta0", "seed", "up_ratio")
-    out = xr.Dataset(
+    return xr.Dataset(
         {name: (dims, value, attrs.get(name, {})) for name, value in data.items()}
         | {name: (dims[:2], pdata[name], {"long_name": ln, "units": units})
            for name, (_, ln, units) in PACKING_VARIABLES.items()},
@@ -166,7 +168,61 @@ def collect_stage(params, inputs, outputs):
                          {"long_name": "u_P over u_P*_est = 2.25 c_M delta0 / (2R - delta0)", "units": "1"}),
         },
     )
-    write_dataset(out, outputs["shocks"], params)
+
+
+def collect_stage(params, inputs, outputs):
+    """One dataset over (delta0, seed, up_ratio) from the per-run front and packing files.
+
+    params["fronts"] and params["packings"] list (delta0, seed, up_ratio, path) and
+    (delta0, seed, path); the other keys are kept as provenance.
+    """
+    params = dict(params)
+    fronts = {(d, s, r): read_dataset(path) for d, s, r, path in params.pop("fronts")}
+    packings = {(d, s): read_dataset(path) for d, s, path in params.pop("packings")}
+    write_dataset(shocks_dataset(fronts, packings), outputs["shocks"], params)
+
+
+def finite_size_case_stage(params, inputs, outputs):
+    """One case of the finite-size study: params hold the packing's ("n", "aspect", "delta0",
+    "seed", "tolerance", the model), "width" (nominal), "up_ratios", and the config's "shock"
+    and "fronts" sections.  outputs: case, a Dataset laid out as results/shocks.nc (one
+    delta0, one seed) with the box's size."""
+    from .profiles import measure_front
+
+    pk = jammed_packing_dataset(params)
+    key = (params["delta0"], params["seed"])
+    fronts = {}
+    for k, ratio in enumerate(params["up_ratios"]):
+        run = shock_run(pk, dict(params["shock"], up_ratio=ratio))
+        front = measure_front(run, tuple(params["fronts"]["window"]), params["fronts"]["margin"])
+        fronts[key + (ratio,)] = front
+        log.info("finite size: W=%g run %d of %d (u_P ratio %g): v_S=%.5f +- %.5f",
+                 params["width"], k + 1, len(params["up_ratios"]), ratio, float(front.v_s),
+                 float(front.v_s_err))
+    ds = shocks_dataset(fronts, {key: pk})
+    ds["box_width"] = (("delta0", "seed"), [[pk.attrs["box_width"]]],
+                       {"long_name": "box width W", "units": "diameter"})
+    ds.attrs.update(width=params["width"], box_length=pk.attrs["box_length"], n=params["n"])
+    write_dataset(ds, outputs["case"], params)
+
+
+def finite_size_stage(params, inputs, outputs):
+    """params: "cases" lists (nominal width, case path); "weak_max", "strain_max", "alpha".
+    outputs: finite_size."""
+    from .finite_size import finite_size_dataset
+
+    by_width = {}
+    for width, path in params["cases"]:
+        by_width.setdefault(width, []).append(read_dataset(path))
+    cases = {width: xr.combine_by_coords(parts, combine_attrs="drop_conflicts")
+             for width, parts in by_width.items()}
+    ds = finite_size_dataset(cases, params["weak_max"], params["strain_max"], params["alpha"])
+    for d in ds.delta0.values:
+        log.info("finite size: delta0=%g free from width %g (W/l* from %.2f to %.2f)", d,
+                 float(ds.free_width.sel(delta0=d)),
+                 float(ds.width_over_rigidity_mean.sel(delta0=d).min()),
+                 float(ds.width_over_rigidity_mean.sel(delta0=d).max()))
+    write_dataset(ds, outputs["finite_size"], params)
 
 
 def scaling_stage(params, inputs, outputs):
@@ -208,12 +264,12 @@ def convergence_stage(params, inputs, outputs):
 
 
 def figures_stage(params, inputs, outputs):
-    """inputs: shocks, scaling, snapshot and profile (piston runs), chain, ordered, curved, and
-    steady (front files, one or more); outputs: figures (the folder)."""
+    """inputs: shocks, scaling, snapshot and profile (piston runs), chain, ordered, curved,
+    finite_size, and steady (front files, one or more); outputs: figures (the folder)."""
     from . import figures
 
     data = {name: read_dataset(inputs[name]) for name in (
-        "shocks", "scaling", "snapshot", "profile", "chain", "ordered", "curved")}
+        "shocks", "scaling", "snapshot", "profile", "chain", "ordered", "curved", "finite_size")}
     shocks, scaling, chain = data["shocks"], data["scaling"], data["chain"]
     out = Path(outputs["figures"])
     figures.snapshot(data["snapshot"], out / "fig1")
@@ -227,6 +283,7 @@ def figures_stage(params, inputs, outputs):
     figures.steady_fronts([read_dataset(path) for path in as_list(inputs["steady"])], out / "steady")
     figures.ordered_profile(data["ordered"], out / "fig2b")
     figures.curved_fronts(data["curved"], out / "fig2c")
+    figures.finite_size(data["finite_size"], out / "finite_size")
     figures.chain_profiles(chain, out / "fig4a")
     figures.effective_particle(chain, out / "fig4b")
     (out / "fig2a_widths.json").write_text(json.dumps([float(w) for w in widths]))
@@ -234,17 +291,17 @@ def figures_stage(params, inputs, outputs):
 
 
 def report_stage(params, inputs, outputs):
-    """inputs: shocks, scaling, chain, ordered, curved, convergence, figures (the folder);
-    outputs: html."""
+    """inputs: shocks, scaling, chain, ordered, curved, convergence, finite_size, figures (the
+    folder); outputs: html."""
     from .report import render
 
     figure_dir = Path(inputs["figures"])
     figs = {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}
     widths = json.loads((figure_dir / "fig2a_widths.json").read_text())
-    names = ("shocks", "scaling", "chain", "ordered", "curved", "convergence")
+    names = ("shocks", "scaling", "chain", "ordered", "curved", "convergence", "finite_size")
     data = {name: read_dataset(inputs[name]) for name in names}
     render(data["scaling"], data["shocks"], data["chain"], data["ordered"], data["curved"],
-           data["convergence"], figs, figure_dir / "fig1_animation.webm", widths, params["config"],
+           data["convergence"], data["finite_size"], figs, figure_dir / "fig1_animation.webm", widths, params["config"],
            outputs["html"],
            params["benchmarks"], [inputs[name] for name in names], params["templates"])
     log.info("report written to %s", outputs["html"])
@@ -334,6 +391,7 @@ STAGES = {
     "collect": collect_stage, "scaling": scaling_stage, "figures": figures_stage,
     "report": report_stage, "chain": chain_stage, "ordered": ordered_stage,
     "curved": curved_stage, "convergence": convergence_stage, "trajectories": trajectories_stage,
+    "finite_size_case": finite_size_case_stage, "finite_size": finite_size_stage,
 }
 
 

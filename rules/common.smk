@@ -9,7 +9,7 @@ from snakemake.utils import validate
 from jamshock import sizing
 from jamshock.code_version import stage_code_version
 from jamshock.lattice import PLANE_SPACING
-from jamshock.packing import MEAN_RADIUS
+from jamshock.packing import MEAN_RADIUS, grains_in_box
 
 validate(config, schema="../config/schema.yaml")
 
@@ -245,6 +245,7 @@ FIGURES = [
     "fig4b",
     "exponents",
     "steady",
+    "finite_size",
 ]
 
 
@@ -363,3 +364,91 @@ def report_params(wildcards):
             templates=os.path.relpath(Path(workflow.basedir) / "report" / "templates"),
         )
     )
+
+
+# --- finite-size study: boxes of growing width at a fixed length -----------------------------
+FINITE_SIZE = config["finite_size"]
+FS_DELTA0 = {label(d): d for d in FINITE_SIZE["delta0"]}
+FS_WIDTHS = {label(w): w for w in FINITE_SIZE["widths"]}
+FS_SEEDS = {str(s): s for s in FINITE_SIZE["seeds"]}
+
+
+wildcard_constraints:
+    fs_delta0="|".join(FS_DELTA0),
+    width="|".join(FS_WIDTHS),
+    fs_seed="|".join(FS_SEEDS),
+
+
+def finite_size_box(wildcards):
+    """(N, L/W) of the case's box, W x L near jamming."""
+    width, length = FS_WIDTHS[wildcards.width], FINITE_SIZE["length"]
+    return grains_in_box(width, length, sizing.PHI_JAMMED), length / width
+
+
+def finite_size_files(wildcards=None):
+    return [
+        f"results/finite_size/delta0_{d}/width_{w}/seed_{s}.nc"
+        for d in FS_DELTA0
+        for w in FS_WIDTHS
+        for s in FS_SEEDS
+    ]
+
+
+def finite_size_case_params(wildcards):
+    n, aspect = finite_size_box(wildcards)
+    return to_json(
+        dict(
+            n=n,
+            aspect=aspect,
+            width=FS_WIDTHS[wildcards.width],
+            delta0=FS_DELTA0[wildcards.fs_delta0],
+            seed=FS_SEEDS[wildcards.fs_seed],
+            tolerance=config["packing"]["tolerance"],
+            up_ratios=FINITE_SIZE["up_ratios"],
+            shock=config["shock"],
+            fronts=config["fronts"],
+            **config["model"],
+        )
+    )
+
+
+def finite_size_params(wildcards):
+    return to_json(
+        dict(
+            cases=[
+                (FS_WIDTHS[w], f"results/finite_size/delta0_{d}/width_{w}/seed_{s}.nc")
+                for d in FS_DELTA0
+                for w in FS_WIDTHS
+                for s in FS_SEEDS
+            ],
+            weak_max=config["scaling"]["weak_max"],
+            strain_max=config["scaling"]["strain_max"],
+            alpha=config["model"]["alpha"],
+        )
+    )
+
+
+def finite_size_runtime(wildcards):
+    """Minutes for the packing (FIRE, plus the modulus) and the case's piston runs."""
+    n, aspect = finite_size_box(wildcards)
+    delta0 = FS_DELTA0[wildcards.fs_delta0]
+    seconds = 1.5 * sizing.packing_seconds(n, delta0, THREADS)
+    for ratio in FINITE_SIZE["up_ratios"]:
+        steps = sizing.shock_steps(
+            n,
+            aspect,
+            delta0,
+            ratio,
+            config["shock"]["dt_factor"],
+            config["shock"]["stop_fraction"],
+            **MODEL,
+        )
+        seconds += sizing.md_seconds(steps, n, THREADS)
+    return sizing.minutes(seconds)
+
+
+def finite_size_memory_mb(wildcards):
+    """MB for the case's grains and one run's recorded fields."""
+    n, _ = finite_size_box(wildcards)
+    bins = FINITE_SIZE["length"] / config["shock"]["bin_width"]
+    return sizing.memory_mb(n, config["shock"]["frames"], int(bins) + 1)

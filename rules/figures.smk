@@ -7,6 +7,7 @@ rule figures:
         chain="results/chain.nc",
         ordered="results/ordered.nc",
         curved="results/curved.nc",
+        finite_size="results/finite_size.nc",
         steady=steady_front_files,
     output:
         **{
@@ -44,6 +45,7 @@ rule figures:
                 "chain",
                 "ordered",
                 "curved",
+                "finite_size",
                 "steady",
             ],
             ["figures=results/figures"],

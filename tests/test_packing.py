@@ -3,7 +3,12 @@
 import numpy as np
 import pytest
 
-from jamshock.packing import make_packing, mechanical_state, uniaxial_modulus
+from jamshock.packing import (
+    decompression_series,
+    make_packing,
+    mechanical_state,
+    uniaxial_modulus,
+)
 
 
 def test_meets_target_and_is_mechanically_stable(small_packing):
@@ -37,6 +42,23 @@ def test_same_seed_same_packing():
     np.testing.assert_array_equal(a.positions, b.positions)
     np.testing.assert_array_equal(a.radii, b.radii)
     assert not np.array_equal(a.radii, c.radii)
+
+
+def test_decompression_series_meets_every_target_in_the_order_given():
+    targets = [1e-3, 1e-2, 3e-3]
+    series = decompression_series(200, delta0=targets, aspect=1.0, seed=5)
+    assert len(series) == 3
+    for target, (packing, report) in zip(targets, series):
+        assert report.state.mean_overlap == pytest.approx(target, rel=5e-3)
+        assert report.state.residual <= 1e-6
+        assert mechanical_state(packing).mean_overlap == pytest.approx(report.state.mean_overlap)
+    # decompression only: denser at larger delta0, wall times counted along the series
+    phi = [report.state.packing_fraction for _, report in series]
+    assert phi[1] > phi[2] > phi[0]
+    assert series[1][1].wall_time < series[2][1].wall_time < series[0][1].wall_time
+    # the largest target is reached before the series goes on, exactly as alone
+    alone, _ = make_packing(200, delta0=1e-2, aspect=1.0, seed=5)
+    np.testing.assert_array_equal(series[1][0].positions, alone.positions)
 
 
 def test_target_pressure():

@@ -1,0 +1,40 @@
+rule finite_size_case:
+    output:
+        case="results/finite_size/delta0_{fs_delta0}/width_{width}/seed_{fs_seed}.nc",
+    log:
+        "logs/finite_size/delta0_{fs_delta0}/width_{width}/seed_{fs_seed}.log",
+    benchmark:
+        "results/benchmarks/finite_size/delta0_{fs_delta0}/width_{width}/seed_{fs_seed}.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: THREADS
+    resources:
+        mem_mb=finite_size_memory_mb,
+        runtime=finite_size_runtime,
+    params:
+        args=finite_size_case_params,
+        code=code_version("finite_size_case"),
+    shell:
+        stage_command("finite_size_case", outputs=["case"])
+
+
+rule finite_size:
+    input:
+        cases=finite_size_files,
+    output:
+        finite_size="results/finite_size.nc",
+    log:
+        "logs/finite_size.log",
+    benchmark:
+        "results/benchmarks/finite_size/finite_size.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: 1
+    resources:
+        mem_mb=memory_mb,
+        runtime=10,
+    params:
+        args=finite_size_params,
+        code=code_version("finite_size"),
+    shell:
+        stage_command("finite_size", outputs=["finite_size"])
