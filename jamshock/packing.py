@@ -384,21 +384,40 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
     )
 
 
-def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6):
+def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linearity=0.02,
+                     max_halvings=3):
     """P-wave modulus M = d sigma_xx / d epsilon_xx of a packing in the piston geometry.
 
-    Compresses and stretches along x by +-strain (default delta0 / 20, well inside the linear
-    range), re-minimises each and takes the central difference.  Returns (M, c_M) with
-    c_M = sqrt(M / rho0), rho0 = phi (grain density 1): the linear sound speed along x.
+    Compresses and stretches along x by +-strain (default delta0 / 20), re-minimises each and
+    takes the central difference; then again at a quarter of that strain.  Near jamming a
+    strain of delta0 / 20 can already rearrange the contacts (N = 2000 at delta0 = 1e-4: one
+    packing in 8 gave c_M 30 % high), so the strain is quartered, up to max_halvings times,
+    until the two differences agree within `linearity`; the larger strain's, the less noisy,
+    is returned (max_halvings = 0: one difference, unchecked).  Returns (M, c_M) with c_M = sqrt(M / rho0), rho0 = phi (grain density 1):
+    the linear sound speed along x.  Raises RuntimeError if no strain gives a linear response.
     """
     strain = overlap_scale / 20.0 if strain is None else strain
-    sigma = []
-    for sign in (1.0, -1.0):
-        strained = packing.rescaled(1.0 - sign * strain, 1.0)
-        state, _, _ = relax(strained, tolerance, overlap_scale)
-        sigma.append(state.stress[0])
-    modulus = (sigma[0] - sigma[1]) / (2.0 * strain)
-    return float(modulus), float(np.sqrt(max(modulus, 0.0) / packing.packing_fraction))
+
+    def central_difference(step):
+        sigma = []
+        for sign in (1.0, -1.0):
+            strained = packing.rescaled(1.0 - sign * step, 1.0)
+            state, _, _ = relax(strained, tolerance, overlap_scale)
+            sigma.append(state.stress[0])
+        return (sigma[0] - sigma[1]) / (2.0 * step)
+
+    modulus = central_difference(strain)
+    if max_halvings == 0:
+        return float(modulus), float(np.sqrt(max(modulus, 0.0) / packing.packing_fraction))
+    for _ in range(max_halvings):
+        smaller = central_difference(strain / 4.0)
+        if abs(modulus - smaller) <= linearity * abs(smaller):
+            return float(modulus), float(np.sqrt(max(modulus, 0.0) / packing.packing_fraction))
+        strain, modulus = strain / 4.0, smaller
+    raise RuntimeError(
+        f"the packing at delta0={overlap_scale:.3g} responds non-linearly down to a strain of "
+        f"{strain:.2g}: its modulus is not defined there; relax it to a tighter tolerance"
+    )
 
 
 def packing_dataset(packing, state=None, extra=None):

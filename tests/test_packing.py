@@ -1,5 +1,6 @@
 """Packings: target overlap, residual, isostaticity, stress against wall forces, reproducibility."""
 
+import numba
 import numpy as np
 import pytest
 
@@ -73,6 +74,23 @@ def test_uniaxial_modulus_matches_sound_speed_scale(small_packing):
     # (bulk ~ Z <k> / (2 pi) for 2D disks, here an order-of-magnitude bracket).
     assert report.state.pressure < modulus < 10.0
     assert c == pytest.approx(np.sqrt(modulus / packing.packing_fraction))
+
+
+@pytest.mark.slow
+def test_modulus_stays_in_the_linear_range_near_jamming():
+    # On one thread (the force sums' order, and so the packing, depend on the thread count) this
+    # packing rearranged under +-delta0/20 along x on the development machine: one difference
+    # gave c_M 30 % high (0.0668 against 0.0512 at delta0/100).  Whatever the packing, the
+    # modulus returned is the linear one.
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        _, (packing, report) = decompression_series(2000, delta0=[1e-3, 1e-4], seed=1)
+        delta0 = report.state.mean_overlap
+        c_small = uniaxial_modulus(packing, delta0, strain=delta0 / 320, max_halvings=0)[1]
+        assert uniaxial_modulus(packing, delta0)[1] == pytest.approx(c_small, rel=0.02)
+    finally:
+        numba.set_num_threads(threads)
 
 
 @pytest.mark.parametrize(

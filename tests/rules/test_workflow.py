@@ -118,7 +118,8 @@ def test_reruns_follow_the_code_each_rule_runs(smoke_run, tmp_path):
     for module, rules in (
         ("figures.py", {"figures", "report", "all"}),
         ("report.py", {"report", "all"}),
-        ("scaling.py", {"scaling", "figures", "report", "all"}),
+        ("scaling.py", {"scaling", "finite_size", "figures", "report", "all"}),
+        ("finite_size.py", {"finite_size", "figures", "report", "all"}),
         ("forces.py", everything),
     ):
         path = package / module
