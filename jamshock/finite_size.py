@@ -84,9 +84,9 @@ def free_width(widths, samples, level=FAMILY_LEVEL):
     return float(free)
 
 
-def finite_size_dataset(cases, weak_max, strain_max, alpha=2.5):
+def finite_size_dataset(cases, box_length, weak_max, strain_max, alpha=2.5):
     """cases: {nominal width: Dataset over (delta0, seed, up_ratio) as results/shocks.nc,
-    with box_width (delta0, seed)}.  Returns the study's Dataset over (delta0, width, seed
+    with box_width (delta0, seed)}; box_length: the nominal L of every case (diameters).  Returns the study's Dataset over (delta0, width, seed
     [, up_ratio]): the measures, their seed means and errors, W / l* and the free width."""
     widths = sorted(cases)
     first = cases[widths[0]]
@@ -134,5 +134,5 @@ def finite_size_dataset(cases, weak_max, strain_max, alpha=2.5):
         "up_ratio": ("up_ratio", ratios, {"long_name": "u_P over u_P*_est", "units": "1"}),
     })
     ds.attrs.update({"family_level": FAMILY_LEVEL, "weak_max": weak_max, "strain_max": strain_max,
-                     "box_length": float(first.attrs.get("box_length", np.nan))})
+                     "box_length": float(box_length)})
     return ds

@@ -207,7 +207,8 @@ def finite_size_case_stage(params, inputs, outputs):
 
 
 def finite_size_stage(params, inputs, outputs):
-    """params: "cases" lists (nominal width, case path); "weak_max", "strain_max", "alpha".
+    """params: "cases" lists (nominal width, case path); "length" (nominal L), "weak_max",
+    "strain_max", "alpha".
     outputs: finite_size."""
     from .finite_size import finite_size_dataset
 
@@ -216,7 +217,8 @@ def finite_size_stage(params, inputs, outputs):
         by_width.setdefault(width, []).append(read_dataset(path))
     cases = {width: xr.combine_by_coords(parts, combine_attrs="drop_conflicts")
              for width, parts in by_width.items()}
-    ds = finite_size_dataset(cases, params["weak_max"], params["strain_max"], params["alpha"])
+    ds = finite_size_dataset(cases, params["length"], params["weak_max"], params["strain_max"],
+                             params["alpha"])
     for d in ds.delta0.values:
         log.info("finite size: delta0=%g free from width %g (W/l* from %.2f to %.2f)", d,
                  float(ds.free_width.sel(delta0=d)),

@@ -421,6 +421,7 @@ def finite_size_params(wildcards):
                 for w in FS_WIDTHS
                 for s in FS_SEEDS
             ],
+            length=FINITE_SIZE["length"],
             weak_max=config["scaling"]["weak_max"],
             strain_max=config["scaling"]["strain_max"],
             alpha=config["model"]["alpha"],

@@ -45,7 +45,8 @@ def test_study_of_model_shocks_measures_the_model():
         shocks = model_shocks(pure_law, n_seeds=4, delta0=delta0, ratios=ratios, rng_seed=k)
         shocks["box_width"] = (("delta0", "seed"), np.full((2, 4), width))
         cases[width] = shocks
-    study = finite_size_dataset(cases, weak_max=0.1, strain_max=0.05)
+    study = finite_size_dataset(cases, 100.0, weak_max=0.1, strain_max=0.05)
+    assert study.attrs["box_length"] == 100.0
     assert study.v_s0_over_c.shape == (2, 4, 4)
     assert study.v_s_over_c.shape == (2, 4, 4, 5)
     # v_S(0) from the weak run is c F(0.03 ratio), within a few per mille of c
