@@ -48,7 +48,7 @@ def test_html_is_valid_and_complete(smoke_run):
     prefix = "data:image/png;base64,"
     assert all(src.startswith(prefix) for src in checker.images)
     assert sorted(base64.b64decode(src[len(prefix):]) for src in checker.images) == figures
-    assert len(figures) == 12
+    assert len(figures) == 13
     for src in checker.links:
         assert (page.parent / src).exists(), src
     assert "http://" not in text and "https://" not in text  # works offline
@@ -96,6 +96,6 @@ def test_page_in_headless_chromium(smoke_run, tmp_path):
         driver.quit()
     duration, advanced, video_width = video
     assert np.isfinite(duration) and duration > 0 and advanced > 0 and video_width > 0, video
-    assert len(sizes) == 12
+    assert len(sizes) == 13
     assert all(done and w > 0 and h > 0 for done, w, h in sizes), sizes
     assert not errors, errors
