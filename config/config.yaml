@@ -1,13 +1,12 @@
-# The default reproduction: 5 delta0 over 2 decades down to 1e-5, 8 seeds (enough for t
-# intervals whose coverage was measured, tests/test_scaling.py), 9 u_P ratios over 4 decades,
-# boxes 20 diameters wide (the finite-size study found 10 too narrow at 1e-4 and 1e-3, 20 not).
+# The default reproduction: 4 delta0 over 1.5 decades, 8 seeds (enough for t intervals whose
+# coverage was measured, tests/test_scaling.py), 9 u_P ratios over 4 decades.
 model:
   alpha: 2.5
   prefactor_form: paper
 packing:
-  n: 2200
-  aspect: 5.0
-  delta0: [0.00001, 0.00003, 0.0001, 0.0003, 0.001]
+  n: 2000
+  aspect: 20.0
+  delta0: [0.0001, 0.0003, 0.001, 0.003]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   tolerance: 1.0e-6
 shock:
@@ -26,7 +25,7 @@ convergence:
   dt_divisor: 2
   tolerance_divisor: 10
 finite_size:
-  delta0: [0.00001, 0.0001]
+  delta0: [0.0001, 0.001]
   widths: [10.0, 20.0, 40.0, 80.0]
   length: 100.0
   seeds: [1, 2, 3, 4]
