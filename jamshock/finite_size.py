@@ -18,7 +18,7 @@ import numpy as np
 import xarray as xr
 from scipy.stats import t as student_t
 
-from .scaling import ISOSTATIC_CONTACT_NUMBER, per_packing
+from .scaling import ISOSTATIC_CONTACT_NUMBER, mean_and_error, per_packing
 
 #: family-wise probability that a study with no finite-size effect reports one
 FAMILY_LEVEL = 0.05
@@ -46,15 +46,6 @@ def case_measures(shocks, weak_max, strain_max, alpha=2.5):
     }
 
 
-def seed_mean(values, axis):
-    """(mean, standard error) over `axis` of the finite values."""
-    finite = np.isfinite(values)
-    count = finite.sum(axis=axis)
-    mean = np.nanmean(np.where(finite, values, np.nan), axis=axis)
-    spread = np.nanstd(np.where(finite, values, np.nan), axis=axis, ddof=1)
-    return mean, spread / np.sqrt(np.maximum(count, 1))
-
-
 def free_width(widths, samples, level=FAMILY_LEVEL):
     """Smallest width from which on every measure agrees with the largest width's.
 
@@ -66,19 +57,21 @@ def free_width(widths, samples, level=FAMILY_LEVEL):
     probability at most `level`.
     """
     comparisons = len(samples) * (len(widths) - 1)
-    threshold = {}
+    tests = []  # per measure: finite values per width, pooled deviation, t threshold
+    for values in samples:
+        finite = [v[np.isfinite(v)] for v in values]
+        dof = sum(max(v.size - 1, 0) for v in finite)
+        if dof == 0:
+            continue
+        pooled = np.sqrt(sum(((v - v.mean()) ** 2).sum() for v in finite if v.size) / dof)
+        tests.append((finite, pooled, student_t.ppf(1.0 - level / (2.0 * comparisons), dof)))
     free = widths[-1]
     for k in range(len(widths) - 2, -1, -1):
-        for m, values in enumerate(samples):
-            finite = [v[np.isfinite(v)] for v in values]
-            dof = sum(max(v.size - 1, 0) for v in finite)
-            if finite[k].size == 0 or finite[-1].size == 0 or dof == 0:
+        for finite, pooled, threshold in tests:
+            if finite[k].size == 0 or finite[-1].size == 0:
                 continue
-            pooled = np.sqrt(sum(((v - v.mean()) ** 2).sum() for v in finite if v.size) / dof)
-            if m not in threshold:
-                threshold[m] = student_t.ppf(1.0 - level / (2.0 * comparisons), dof)
             error = pooled * np.sqrt(1.0 / finite[k].size + 1.0 / finite[-1].size)
-            if abs(finite[k].mean() - finite[-1].mean()) > threshold[m] * error:
+            if abs(finite[k].mean() - finite[-1].mean()) > threshold * error:
                 return float(free)
         free = widths[k]
     return float(free)
@@ -109,11 +102,11 @@ def finite_size_dataset(cases, box_length, weak_max, strain_max, alpha=2.5):
     data["box_width"] = (dims, box_width, {"long_name": "measured box width W", "units": "diameter"})
     data["rigidity_length"] = (dims, rigidity, {"long_name": "rigidity length l* = 1 / Delta z",
                                                 "units": "diameter"})
-    data["width_over_rigidity"] = (dims, box_width / rigidity,
-                                   {"long_name": "box width over rigidity length W / l*", "units": "1"})
     values["width_over_rigidity"] = box_width / rigidity
+    data["width_over_rigidity"] = (dims, values["width_over_rigidity"],
+                                   {"long_name": "box width over rigidity length W / l*", "units": "1"})
     for name in list(MEASURES) + ["width_over_rigidity", "v_s_over_c"]:
-        mean, err = seed_mean(values[name], axis=2)
+        mean, err = mean_and_error(values[name], axis=2)
         kept = ("delta0", "width") + (("up_ratio",) if name == "v_s_over_c" else ())
         units = data[name][2]["units"]
         data[name + "_mean"] = (kept, mean, {"long_name": f"seed mean of {name}", "units": units})
