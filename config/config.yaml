@@ -1,16 +1,20 @@
-# The default reproduction: 4 delta0 over 1.5 decades, 8 seeds (enough for t intervals whose
-# coverage was measured, tests/test_scaling.py), 9 u_P ratios over 4 decades.
+# The default reproduction: 5 delta0 over 2 decades down to 1e-5, 8 seeds (enough for t
+# intervals whose coverage was measured, tests/test_scaling.py), u_P ratios over up to 6 decades
+# (each delta0 runs those inside Hertz's range, shock.strain_max), boxes 20 diameters wide (the
+# finite-size study found 10 too narrow at 1e-4 and 1e-3, 20 not).
 model:
   alpha: 2.5
   prefactor_form: paper
 packing:
-  n: 2000
-  aspect: 20.0
-  delta0: [0.0001, 0.0003, 0.001, 0.003]
+  n: 2200
+  aspect: 5.0
+  delta0: [0.00001, 0.00003, 0.0001, 0.0003, 0.001]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   tolerance: 1.0e-6
 shock:
-  up_ratios: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0]
+  # 13 ratios at 1e-5, 12 at 3e-5, 10 at 1e-4, 9 at 3e-4, 8 at 1e-3 (model strain <= 0.05)
+  up_ratios: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0, 10000.0]
+  strain_max: 0.05
   dt_factor: 0.05
   frames: 200
   bin_width: 1.0
@@ -21,11 +25,11 @@ fronts:
   margin: 2.0
 convergence:
   seed: 1
-  up_ratios: [0.01, 1.0, 100.0]
+  up_ratios: [0.01, 1.0, 30.0]
   dt_divisor: 2
   tolerance_divisor: 10
 finite_size:
-  delta0: [0.0001, 0.001]
+  delta0: [0.00001, 0.0001]
   widths: [10.0, 20.0, 40.0, 80.0]
   length: 100.0
   seeds: [1, 2, 3, 4]
@@ -38,7 +42,7 @@ scaling:
 figures:
   delta0: 0.001
   seed: 1
-  snapshot_up_ratio: 100.0
+  snapshot_up_ratio: 30.0
   animation_frames: 16
   profile_up_ratio: 1.0
 chain:

@@ -1,15 +1,22 @@
-# Paper scale, meant for a cluster: N ~ 10 000, more delta0 values and seeds.
+# Paper scale and closer to jamming, meant for a cluster: 7 delta0 over 3 decades down to 1e-6,
+# 8 seeds, 54 000 grains in boxes 160 x 320 diameters.  The finite-size study of the default
+# found boxes free of finite-size effects from W = 20 at 1e-4 (W / l* = 0.45, l* = 1 / Delta z);
+# at 1e-6 l* is about 320 diameters, so W = 160 keeps W / l* near 0.5.  The study here goes to
+# W = 320 at 1e-6 to check that.
 model:
   alpha: 2.5
   prefactor_form: paper
 packing:
-  n: 10000
-  aspect: 16.0
-  delta0: [0.0001, 0.0002, 0.0005, 0.001, 0.002, 0.005]
-  seeds: [1, 2, 3, 4, 5]
+  n: 54000
+  aspect: 2.0
+  delta0: [0.000001, 0.000003, 0.00001, 0.00003, 0.0001, 0.0003, 0.001]
+  seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   tolerance: 1.0e-6
 shock:
-  up_ratios: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0]
+  # 15 ratios at 1e-6 down to 8 at 1e-3 (model strain <= 0.05)
+  up_ratios: [0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0, 10000.0,
+              30000.0, 100000.0]
+  strain_max: 0.05
   dt_factor: 0.05
   frames: 300
   bin_width: 1.0
@@ -20,13 +27,13 @@ fronts:
   margin: 2.0
 convergence:
   seed: 1
-  up_ratios: [0.01, 1.0, 100.0]
+  up_ratios: [0.01, 1.0, 30.0]
   dt_divisor: 2
   tolerance_divisor: 10
 finite_size:
-  delta0: [0.00001, 0.0001, 0.001]
-  widths: [10.0, 20.0, 40.0, 80.0, 160.0]
-  length: 200.0
+  delta0: [0.000001, 0.00001, 0.0001]
+  widths: [20.0, 40.0, 80.0, 160.0, 320.0]
+  length: 400.0
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   up_ratios: [0.01, 0.03, 0.3, 1.0, 3.0, 30.0]
 scaling:
@@ -35,7 +42,7 @@ scaling:
   strain_max: 0.05
   coverage_replicas: 400
 figures:
-  delta0: 0.001
+  delta0: 0.0001
   seed: 1
   snapshot_up_ratio: 100.0
   animation_frames: 16

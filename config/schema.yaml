@@ -56,10 +56,10 @@ properties:
         exclusiveMinimum: 0
         maximum: 0.01
   shock:
-    description: Piston runs, one per (delta0, seed, u_P ratio).
+    description: Piston runs, one job per (delta0, seed) running that delta0's u_P ratios.
     type: object
     additionalProperties: false
-    required: [up_ratios, dt_factor, frames, bin_width, stop_fraction, energy_tolerance]
+    required: [up_ratios, strain_max, dt_factor, frames, bin_width, stop_fraction, energy_tolerance]
     properties:
       up_ratios:
         description: Piston speeds as ratios to u_P*_est = 2.25 c_M delta0 / (2R - delta0), each > 0.
@@ -69,6 +69,12 @@ properties:
         items:
           type: number
           exclusiveMinimum: 0
+      strain_max:
+        description: >-
+          A delta0 runs the ratios of up_ratios whose model strain u_P / v_S = (x - 1) delta0 / (2R - delta0) (Eqs. 2
+          and 5) is at most this; scaling.strain_max, on the measured strain, is what the fits keep.
+        type: number
+        exclusiveMinimum: 0
       dt_factor:
         description: Time step f in dt = f sqrt(m_min / k_max).
         type: number

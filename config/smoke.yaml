@@ -9,7 +9,9 @@ packing:
   seeds: [1, 2]
   tolerance: 1.0e-5
 shock:
+  # 0.2: every ratio at both delta0 (20 has model strain 0.09 at 0.004), as the tests expect
   up_ratios: [0.03, 1.0, 20.0]
+  strain_max: 0.2
   dt_factor: 0.05
   frames: 60
   bin_width: 1.0

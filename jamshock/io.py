@@ -106,28 +106,76 @@ def write_atomically(path, write):
 
 def write_dataset(ds, path, parameters=None):
     """Write `ds` to netCDF at `path` atomically, with provenance added to its attributes."""
+    ds = _with_provenance(ds, parameters)
+    return write_atomically(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"))
+
+
+def run_group(up_ratio):
+    """The netCDF group of the run at u_P ratio `up_ratio` in a file of runs: 'up_0.01', 'up_100'."""
+    return f"up_{up_ratio:.4g}"
+
+
+def write_runs(runs, path, parameters=None):
+    """Write the runs {up_ratio: Dataset} of one packing to one netCDF file at `path`
+    atomically, one group per run (`run_group`), each with its provenance.  xarray opens one
+    run with `xr.open_dataset(path, group="up_1")`, all of them with `xr.open_datatree(path)`."""
+    groups = {run_group(ratio): _with_provenance(ds, parameters) for ratio, ds in runs.items()}
+
+    def write(tmp):
+        for k, (name, ds) in enumerate(groups.items()):
+            ds.to_netcdf(tmp, mode="a" if k else "w", group=name, engine="netcdf4")
+
+    return write_atomically(path, write)
+
+
+def _with_provenance(ds, parameters):
     check_cf(ds)
     ds = ds.copy()
     ds.attrs.update(provenance(parameters))
     ds.attrs = {k: (json.dumps(v) if isinstance(v, dict) else v) for k, v in ds.attrs.items()}
-    return write_atomically(path, lambda tmp: ds.to_netcdf(tmp, engine="netcdf4"))
+    return ds
 
 
-def read_dataset(path):
-    """Open a jamshock netCDF file fully into memory (the file is closed on return).
+def read_dataset(path, group=None):
+    """Open a jamshock netCDF file (or one `group` of it) fully into memory; the file is
+    closed on return.
 
-    A missing file raises FileNotFoundError; one that exists but cannot be read raises
-    DamagedInputError with the path, the library's message and the remedy.
+    A missing file raises FileNotFoundError; one that exists but cannot be read, or lacks the
+    group, raises DamagedInputError with the path, the library's message and the remedy.
     """
+    path = _existing(path)
+    try:
+        with xr.open_dataset(path, group=group, engine="netcdf4") as ds:
+            return ds.load()
+    except (OSError, ValueError, RuntimeError, KeyError) as error:
+        raise _damaged(path, error, f"group {group} of " if group else "") from error
+
+
+def read_runs(path, up_ratios=None):
+    """The runs {up_ratio: Dataset} of a file that `write_runs` wrote: all of them, or those
+    at `up_ratios`."""
+    if up_ratios is None:
+        import netCDF4
+
+        path = _existing(path)
+        try:
+            with netCDF4.Dataset(path) as nc:
+                up_ratios = [float(nc[name].up_ratio) for name in nc.groups]
+        except (OSError, AttributeError, IndexError) as error:
+            raise _damaged(path, error, "the runs of ") from error
+    return {float(r): read_dataset(path, run_group(r)) for r in up_ratios}
+
+
+def _existing(path):
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"input {path} does not exist")
-    try:
-        with xr.open_dataset(path, engine="netcdf4") as ds:
-            return ds.load()
-    except (OSError, ValueError, RuntimeError, KeyError) as error:
-        raise DamagedInputError(
-            f"input {path} ({path.stat().st_size} bytes) cannot be read as netCDF: it looks "
-            f"truncated or damaged ({type(error).__name__}: {error}). Delete it and rerun the "
-            "workflow: Snakemake remakes a missing input from the rule that writes it."
-        ) from error
+    return path
+
+
+def _damaged(path, error, what=""):
+    return DamagedInputError(
+        f"{what}input {path} ({path.stat().st_size} bytes) cannot be read as netCDF: it looks "
+        f"truncated or damaged ({type(error).__name__}: {error}). Delete it and rerun the "
+        "workflow: Snakemake remakes a missing input from the rule that writes it."
+    )

@@ -25,6 +25,7 @@ n_seeds - 1 degrees of freedom; its coverage is measured in tests/test_scaling.p
 Each exponent carries the attributes `verdict` and `verdict_reason` (see `verdict`).
 """
 
+import warnings
 from functools import lru_cache, partial
 
 import numpy as np
@@ -364,10 +365,13 @@ def statistics(p, seeds):
 
 
 def mean_and_error(values, axis=1):
-    """Mean over seeds (axis) and its standard error (0 with a single seed), NaNs ignored."""
+    """Mean over seeds (axis) and its standard error (0 with a single seed), NaNs ignored; NaN
+    where no seed has a value (a ratio that a delta0 did not run)."""
     n = np.isfinite(values).sum(axis=axis)
-    mean = np.nanmean(values, axis=axis)
-    err = np.nanstd(values, axis=axis, ddof=1) / np.sqrt(np.maximum(n, 1)) if values.shape[axis] > 1 else np.zeros_like(mean)
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", "Mean of empty slice|Degrees of freedom", RuntimeWarning)
+        mean = np.nanmean(values, axis=axis)
+        err = np.nanstd(values, axis=axis, ddof=1) / np.sqrt(np.maximum(n, 1)) if values.shape[axis] > 1 else np.zeros_like(mean)
     return mean, err
 
 
@@ -450,19 +454,24 @@ COVERED = {"v_s0": "exponent_v_s0", "v_s0_asymptotic": "exponent_v_s0_asymptotic
 
 
 def coverage(law, n_seeds, delta0, ratios, noise, replicas, weak_max=0.1, strong_min=10.0, strain_max=0.05,
-             alpha=2.5, rng_seed=0):
+             alpha=2.5, rng_seed=0, runs=None):
     """Fraction of `replicas` sets of model data (jamshock.synthetic.model_shocks with the given
     law c(delta0), design and noise = (seed_scatter, shared_scatter, run_noise)) whose 95 %
     intervals contain the truth, the same estimate on the noise-free data; {name: fraction}
-    over COVERED (local exponents: the mean over the pairs)."""
+    over COVERED (local exponents: the mean over the pairs).  runs: bool (delta0, up_ratio), the
+    ratios each delta0 ran (default all), so that the replicas have the data's design."""
     from .synthetic import model_shocks
 
     design = dict(n_seeds=n_seeds, delta0=np.asarray(delta0, dtype=float), ratios=np.asarray(ratios, dtype=float),
                   alpha=alpha)
     seed_scatter, shared, run_noise = noise
+    made = None if runs is None else xr.DataArray(np.asarray(runs, dtype=bool), dims=("delta0", "up_ratio"))
 
     def fits(**kwargs):
         shocks = model_shocks(law, **design, **kwargs)
+        if made is not None:
+            shocks = shocks.assign({name: var.where(made) for name, var in shocks.data_vars.items()
+                                    if var.dims == ("delta0", "seed", "up_ratio")})
         return exponent_fits(per_packing(shocks, weak_max, strong_min, strain_max, alpha), n_seeds)
 
     truth = fits(seed_scatter=0.0, run_noise=0.0, shared_scatter=0.0, z_scatter=0.0)
@@ -551,7 +560,8 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         noise = noise_levels(p)
         b = float(fits["correction_v_s0"][0]) if np.isfinite(fits["correction_v_s0"][0]) else 0.0
         measured = coverage(partial(corrected_law, b=b), n_seeds, shocks.delta0.values, shocks.up_ratio.values,
-                            noise, coverage_replicas, weak_max, strong_min, strain_max, alpha)
+                            noise, coverage_replicas, weak_max, strong_min, strain_max, alpha,
+                            runs=np.isfinite(shocks.u_p.values).any(axis=1))
     delta0 = p["delta0"]
     c_modulus = np.nanmean(shocks.c_modulus.values, axis=1)
     # data against the model with each packing's own V0 and u_P* (the collapse), and with no

@@ -4,12 +4,12 @@
                               --output NAME=PATH [NAME=PATH ...]
 
 Inputs and outputs go by the names the rule gives them (`shock`: --input packing=P.nc
---output run=R.nc); a name followed by several paths stands for a list.  Each stage is
+--output runs=R.nc); a name followed by several paths stands for a list.  Each stage is
 `<stage>_stage(params, inputs, outputs)` with inputs and outputs as {name: path or [paths]}:
 
     packing      outputs packing
-    shock        inputs packing; outputs run
-    fronts       inputs run; outputs front
+    shock        inputs packing; outputs runs (every run on the packing, one group each)
+    fronts       inputs runs; outputs fronts (one group each)
     collect      outputs shocks (the runs' paths come with their parameters in params)
     scaling      inputs shocks; outputs scaling
     convergence  outputs convergence (paths in params, as for collect)
@@ -28,12 +28,13 @@ import json
 import logging
 import signal
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
 import xarray as xr
 
-from .io import DamagedInputError, read_dataset, write_dataset
+from .io import DamagedInputError, read_dataset, read_runs, run_group, write_dataset, write_runs
 
 log = logging.getLogger("jamshock")
 
@@ -86,7 +87,20 @@ def piston_parameters(params, u_p):
 
 
 def shock_stage(params, inputs, outputs):
-    write_dataset(shock_run(read_dataset(inputs["packing"]), params), outputs["run"], params)
+    """Every piston run on one packing, in one file of runs (`io.write_runs`): params hold the
+    config's `shock` section, "up_ratios" (the packing's delta0's runs) and, for the Fig. 1
+    packing, "snapshot": {"up_ratio", "fronts"} (that run's full snapshots)."""
+    pk = read_dataset(inputs["packing"])
+    snapshot = params.get("snapshot") or {}
+    runs, start = {}, time.perf_counter()
+    for k, ratio in enumerate(params["up_ratios"]):
+        run_params = dict(params, up_ratio=ratio)
+        if ratio == snapshot.get("up_ratio"):
+            run_params["snapshot_fronts"] = snapshot["fronts"]
+        runs[ratio] = shock_run(pk, run_params)
+        log.info("run %d of %d done, %.0f s so far", k + 1, len(params["up_ratios"]),
+                 time.perf_counter() - start)
+    write_runs(runs, outputs["runs"], params)
 
 
 def shock_run(pk, params):
@@ -106,14 +120,16 @@ def shock_run(pk, params):
 
 
 def fronts_stage(params, inputs, outputs):
+    """The fronts of one packing's runs (inputs runs), one group each (outputs fronts)."""
     from .profiles import measure_front
 
-    run = read_dataset(inputs["run"])
-    ds = measure_front(run, window=tuple(params["window"]), margin=params["margin"])
-    log.info("fronts: u_P=%.4e v_S=%.5f +- %.5f delta_S=%.4e", float(ds.u_p), float(ds.v_s),
-             float(ds.v_s_err), float(ds.delta_s))
-    ds.attrs["up_ratio"] = run.attrs["up_ratio"]
-    write_dataset(ds, outputs["front"], params)
+    fronts = {}
+    for ratio, run in read_runs(inputs["runs"]).items():
+        ds = measure_front(run, window=tuple(params["window"]), margin=params["margin"])
+        log.info("fronts: u_P=%.4e v_S=%.5f +- %.5f delta_S=%.4e", float(ds.u_p), float(ds.v_s),
+                 float(ds.v_s_err), float(ds.delta_s))
+        fronts[ratio] = ds.assign_attrs(up_ratio=ratio)
+    write_runs(fronts, outputs["fronts"], params)
 
 
 SHOCK_VARIABLES = ("u_p", "v_s", "v_s_err", "v_s_drift", "v_s_drift_err", "plateau",
@@ -173,11 +189,12 @@ def shocks_dataset(fronts, packings):
 def collect_stage(params, inputs, outputs):
     """One dataset over (delta0, seed, up_ratio) from the per-run front and packing files.
 
-    params["fronts"] and params["packings"] list (delta0, seed, up_ratio, path) and
+    params["fronts"] and params["packings"] list (delta0, seed, path of fronts) and
     (delta0, seed, path); the other keys are kept as provenance.
     """
     params = dict(params)
-    fronts = {(d, s, r): read_dataset(path) for d, s, r, path in params.pop("fronts")}
+    fronts = {(d, s, r): ds for d, s, path in params.pop("fronts")
+              for r, ds in read_runs(path).items()}
     packings = {(d, s): read_dataset(path) for d, s, path in params.pop("packings")}
     write_dataset(shocks_dataset(fronts, packings), outputs["shocks"], params)
 
@@ -246,14 +263,13 @@ def scaling_stage(params, inputs, outputs):
 
 
 def convergence_stage(params, inputs, outputs):
-    """params: "cases" lists (delta0, packing path, [(up_ratio, front path), ...]); "shock",
+    """params: "cases" lists (delta0, packing path, fronts path, [up_ratio, ...]); "shock",
     "fronts" the workflow's sections; "packing_tolerance", "dt_divisor", "tolerance_divisor"."""
     from .convergence import convergence_study
     from .packing import packing_from_dataset
 
-    cases = [(delta0, packing_from_dataset(read_dataset(path)),
-              {ratio: read_dataset(front) for ratio, front in fronts})
-             for delta0, path, fronts in params["cases"]]
+    cases = [(delta0, packing_from_dataset(read_dataset(path)), read_runs(fronts, ratios))
+             for delta0, path, fronts, ratios in params["cases"]]
     ds = convergence_study(
         cases, piston_parameters(params["shock"], 1.0), tuple(params["fronts"]["window"]),
         params["fronts"]["margin"], params["dt_divisor"], params["packing_tolerance"],
@@ -266,12 +282,16 @@ def convergence_stage(params, inputs, outputs):
 
 
 def figures_stage(params, inputs, outputs):
-    """inputs: shocks, scaling, snapshot and profile (piston runs), chain, ordered, curved,
-    finite_size, and steady (front files, one or more); outputs: figures (the folder)."""
+    """inputs: shocks, scaling, snapshot and profile (files of runs), chain, ordered, curved,
+    finite_size, and steady (files of fronts, one or more); params: "snapshot_up_ratio" and
+    "profile_up_ratio" (the runs of Fig. 1 and Fig. 2a), "steady": [(fronts path, up_ratio), ...];
+    outputs: figures (the folder)."""
     from . import figures
 
     data = {name: read_dataset(inputs[name]) for name in (
-        "shocks", "scaling", "snapshot", "profile", "chain", "ordered", "curved", "finite_size")}
+        "shocks", "scaling", "chain", "ordered", "curved", "finite_size")}
+    for name in ("snapshot", "profile"):
+        data[name] = read_dataset(inputs[name], run_group(params[f"{name}_up_ratio"]))
     shocks, scaling, chain = data["shocks"], data["scaling"], data["chain"]
     out = Path(outputs["figures"])
     figures.snapshot(data["snapshot"], out / "fig1")
@@ -282,7 +302,7 @@ def figures_stage(params, inputs, outputs):
     figures.pressure_scaling(scaling, out / "fig3c")
     figures.energies(shocks, scaling, out / "fig3d")
     figures.local_exponents(scaling, out / "exponents")
-    figures.steady_fronts([read_dataset(path) for path in as_list(inputs["steady"])], out / "steady")
+    figures.steady_fronts([read_dataset(path, run_group(r)) for path, r in params["steady"]], out / "steady")
     figures.ordered_profile(data["ordered"], out / "fig2b")
     figures.curved_fronts(data["curved"], out / "fig2c")
     figures.finite_size(data["finite_size"], out / "finite_size")
@@ -310,11 +330,13 @@ def report_stage(params, inputs, outputs):
 
 
 def trajectories_stage(params, inputs, outputs):
-    """GSD files of the figure runs: the Fig. 1 run's full snapshots (inputs snapshot) and the
-    Fig. 2c case's grains with their arrival times (inputs curved); outputs fig1, fig2c."""
+    """GSD files of the figure runs: the Fig. 1 run's full snapshots (inputs snapshot, the file
+    of runs, and params "snapshot_up_ratio") and the Fig. 2c case's grains with their arrival
+    times (inputs curved); outputs fig1, fig2c."""
     from .trajectory import curved_frames, piston_frames, write_gsd
 
-    write_gsd(piston_frames(read_dataset(inputs["snapshot"])), outputs["fig1"])
+    snapshot = read_dataset(inputs["snapshot"], run_group(params["snapshot_up_ratio"]))
+    write_gsd(piston_frames(snapshot), outputs["fig1"])
     write_gsd(curved_frames(read_dataset(inputs["curved"])), outputs["fig2c"])
     log.info("trajectories written: %s, %s", outputs["fig1"], outputs["fig2c"])
 
@@ -402,11 +424,6 @@ def _stop_on_signal(signum, frame):
     # by scancel or its time limit (SIGTERM before SIGKILL) leaves no output behind.
     raise SystemExit(f"stopped by {signal.Signals(signum).name} (scancel, or the job's time "
                      "limit): no output written; rerun the workflow to finish the work")
-
-
-def as_list(paths):
-    """A named input as a list of paths, one path or several."""
-    return [paths] if isinstance(paths, str) else list(paths)
 
 
 def named_paths(tokens):

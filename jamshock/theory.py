@@ -60,6 +60,21 @@ def crossover_estimate(c_modulus, delta0, alpha=2.5):
     return crossover_factor(alpha) * crossover_speed(c_modulus, delta0)
 
 
+def model_strain(up_ratio, delta0, alpha=2.5, diameter=1.0):
+    """Strain u_P / v_S behind the model's front at u_P = up_ratio u_P*_est (the workflow's
+    ratios): mass conservation with Eqs. 2 + 5 gives u_P / v_S = (x - 1) u* / c, that is
+    (x - 1) delta0 / (2R - delta0).  It depends on delta0 and the ratio only, not on c, so the
+    workflow can choose each delta0's runs before any packing exists."""
+    x = compression_ratio(crossover_factor(alpha) * up_ratio, alpha)
+    return (x - 1.0) * delta0 / (diameter - delta0)
+
+
+def ratios_within_strain(up_ratios, delta0, strain_max, alpha=2.5):
+    """The u_P ratios of `up_ratios` whose `model_strain` at delta0 is at most strain_max, in
+    their order: the runs that stay inside Hertz's small-strain range."""
+    return [r for r in up_ratios if model_strain(r, delta0, alpha) <= strain_max]
+
+
 def crossover_speed(c, delta0, diameter=1.0):
     """u* = c delta0 / (2R - delta0), the piston speed scale of Eqs. 2 and 5."""
     return c * delta0 / (diameter - delta0)

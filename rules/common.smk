@@ -10,6 +10,7 @@ from jamshock import sizing
 from jamshock.code_version import stage_code_version
 from jamshock.lattice import PLANE_SPACING
 from jamshock.packing import MEAN_RADIUS, grains_in_box
+from jamshock.theory import model_strain, ratios_within_strain
 
 validate(config, schema="../config/schema.yaml")
 
@@ -32,10 +33,28 @@ SEEDS = {str(s): s for s in config["packing"]["seeds"]}
 UP_RATIOS = {label(r): r for r in config["shock"]["up_ratios"]}
 
 
+def hertz_ratios(delta0):
+    """Labels of the u_P ratios run at delta0: those whose model strain u_P / v_S
+    (jamshock.theory.model_strain) is at most shock.strain_max, so every run stays inside
+    Hertz's small-strain range and packings nearer jamming reach stronger shocks."""
+    limit = config["shock"]["strain_max"]
+    alpha = config["model"]["alpha"]
+    kept = ratios_within_strain(UP_RATIOS.values(), delta0, limit, alpha)
+    if not kept:
+        raise ValueError(
+            f"config shock.strain_max={limit!r} leaves no u_P ratio at delta0={delta0!r}: the "
+            f"smallest of shock.up_ratios has model strain "
+            f"{model_strain(min(UP_RATIOS.values()), delta0, alpha):.3g}; raise it or add smaller ratios"
+        )
+    return sorted((label(r) for r in kept), key=float)
+
+
+RUN_RATIOS = {d: hertz_ratios(value) for d, value in DELTA0.items()}
+
+
 wildcard_constraints:
     delta0="|".join(DELTA0),
     seed="|".join(SEEDS),
-    up_ratio="|".join(UP_RATIOS),
 
 
 def to_json(params):
@@ -57,11 +76,17 @@ def packing_params(wildcards):
 
 
 def shock_params(wildcards):
-    params = dict(up_ratio=UP_RATIOS[wildcards.up_ratio], **config["shock"])
-    figure_case = (FIG_DELTA0, FIG_SEED, FIG_SNAPSHOT)
-    if (wildcards.delta0, wildcards.seed, wildcards.up_ratio) == figure_case:
-        params["snapshot_fronts"] = animation_fronts()
+    params = dict(config["shock"], up_ratios=run_ratios(wildcards.delta0))
+    if (wildcards.delta0, wildcards.seed) == (FIG_DELTA0, FIG_SEED):
+        params["snapshot"] = dict(
+            up_ratio=UP_RATIOS[FIG_SNAPSHOT], fronts=animation_fronts()
+        )
     return to_json(params)
+
+
+def run_ratios(delta0):
+    """The u_P ratios (values) run at delta0 (a label)."""
+    return [UP_RATIOS[r] for r in RUN_RATIOS[delta0]]
 
 
 def animation_fronts():
@@ -77,12 +102,16 @@ def fronts_params(wildcards):
     return to_json(config["fronts"])
 
 
-def all_runs():
-    return [(d, s, r) for d in DELTA0 for s in SEEDS for r in UP_RATIOS]
+def runs_file(delta0, seed):
+    return f"results/shocks/delta0_{delta0}/seed_{seed}.nc"
+
+
+def fronts_file(delta0, seed):
+    return f"results/fronts/delta0_{delta0}/seed_{seed}.nc"
 
 
 def front_files(wildcards=None):
-    return [f"results/fronts/delta0_{d}/seed_{s}/up_{r}.nc" for d, s, r in all_runs()]
+    return [fronts_file(d, s) for d in DELTA0 for s in SEEDS]
 
 
 def packing_files(wildcards=None):
@@ -93,13 +122,7 @@ def collect_params(wildcards):
     return to_json(
         dict(
             fronts=[
-                (
-                    DELTA0[d],
-                    SEEDS[s],
-                    UP_RATIOS[r],
-                    f"results/fronts/delta0_{d}/seed_{s}/up_{r}.nc",
-                )
-                for d, s, r in all_runs()
+                (DELTA0[d], SEEDS[s], fronts_file(d, s)) for d in DELTA0 for s in SEEDS
             ],
             packings=[
                 (DELTA0[d], SEEDS[s], f"results/packings/delta0_{d}/seed_{s}.nc")
@@ -117,13 +140,14 @@ MODEL = dict(
 )
 
 
-def shock_steps(wildcards):
+def shock_steps(delta0, ratio):
+    """Expected MD steps of the run at u_P ratio `ratio` on a packing at delta0 (values)."""
     p = config["packing"]
     return sizing.shock_steps(
         p["n"],
         p["aspect"],
-        DELTA0[wildcards.delta0],
-        UP_RATIOS[wildcards.up_ratio],
+        delta0,
+        ratio,
         config["shock"]["dt_factor"],
         config["shock"]["stop_fraction"],
         **MODEL,
@@ -136,8 +160,10 @@ def packing_runtime(wildcards):
 
 
 def shock_runtime(wildcards):
-    """Minutes for the expected MD steps of this run (jamshock.sizing)."""
-    return sizing.minutes(sizing.md_seconds(shock_steps(wildcards), N, THREADS))
+    """Minutes for the expected MD steps of the packing's runs (jamshock.sizing)."""
+    delta0 = DELTA0[wildcards.delta0]
+    steps = [shock_steps(delta0, r) for r in run_ratios(wildcards.delta0)]
+    return sizing.minutes(sum(sizing.md_seconds(s, N, THREADS) for s in steps))
 
 
 def chain_runtime(wildcards):
@@ -186,11 +212,13 @@ def curved_runtime(wildcards):
 
 
 def shock_memory_mb(wildcards):
-    """MB for the grains and the recorded fields (frames x bins along x)."""
+    """MB for the grains and the recorded fields (frames x bins along x) of every run of a
+    packing, which its job holds until it writes them."""
     bins = (
         sizing.box_length(N, config["packing"]["aspect"]) / config["shock"]["bin_width"]
     )
-    return sizing.memory_mb(N, config["shock"]["frames"], int(bins) + 1)
+    runs = max(len(r) for r in RUN_RATIOS.values())
+    return sizing.memory_mb(N, runs * config["shock"]["frames"], int(bins) + 1)
 
 
 def memory_mb(wildcards=None):
@@ -230,8 +258,8 @@ if FIG_SEED not in SEEDS:
     raise ValueError(
         f"config figures.seed={config['figures']['seed']!r} is not allowed; use one of {sorted(SEEDS)}"
     )
-FIG_SNAPSHOT = check_choice("figures", "snapshot_up_ratio", UP_RATIOS)
-FIG_PROFILE = check_choice("figures", "profile_up_ratio", UP_RATIOS)
+FIG_SNAPSHOT = check_choice("figures", "snapshot_up_ratio", RUN_RATIOS[FIG_DELTA0])
+FIG_PROFILE = check_choice("figures", "profile_up_ratio", RUN_RATIOS[FIG_DELTA0])
 FIGURES = [
     "fig1",
     "fig2a",
@@ -249,21 +277,41 @@ FIGURES = [
 ]
 
 
+STEADY_DELTA0 = sorted({FIG_DELTA0, label(min(DELTA0.values()))}, key=float)
+
+
 def steady_front_files(wildcards=None):
-    """Front files of the runs shown in the v_S(t) panel: the weakest, a crossover and the
-    strongest u_P, at the figures' delta0 and at the smallest, the figures' seed."""
-    ratios = sorted(UP_RATIOS, key=float)
-    chosen = [ratios[0], ratios[len(ratios) // 2], ratios[-1]]
-    delta0s = sorted({FIG_DELTA0, label(min(DELTA0.values()))}, key=float)
-    return [
-        f"results/fronts/delta0_{d}/seed_{FIG_SEED}/up_{r}.nc"
-        for d in delta0s
-        for r in chosen
-    ]
+    """Files of the fronts shown in the v_S(t) panel: the figures' seed at the figures' delta0
+    and at the smallest."""
+    return [fronts_file(d, FIG_SEED) for d in STEADY_DELTA0]
 
 
-def run_file(up_ratio):
-    return f"results/shocks/delta0_{FIG_DELTA0}/seed_{FIG_SEED}/up_{up_ratio}.nc"
+def steady_fronts():
+    """(fronts file, u_P ratio) of the v_S(t) panel's runs: the weakest, a crossover and the
+    strongest u_P of each delta0 of `steady_front_files`."""
+    chosen = []
+    for d in STEADY_DELTA0:
+        ratios = RUN_RATIOS[d]
+        for r in (ratios[0], ratios[len(ratios) // 2], ratios[-1]):
+            chosen.append((fronts_file(d, FIG_SEED), UP_RATIOS[r]))
+    return chosen
+
+
+def figures_params(wildcards):
+    return to_json(
+        dict(
+            snapshot_up_ratio=UP_RATIOS[FIG_SNAPSHOT],
+            profile_up_ratio=UP_RATIOS[FIG_PROFILE],
+            steady=steady_fronts(),
+        )
+    )
+
+
+def trajectories_params(wildcards):
+    return to_json(dict(snapshot_up_ratio=UP_RATIOS[FIG_SNAPSHOT]))
+
+
+FIGURE_RUNS = runs_file(FIG_DELTA0, FIG_SEED)
 
 
 CONVERGENCE = config["convergence"]
@@ -278,11 +326,13 @@ if CONVERGENCE_SEED not in SEEDS:
     )
 CONVERGENCE_RATIOS = []
 for ratio in CONVERGENCE["up_ratios"]:
-    if label(ratio) not in UP_RATIOS:
-        raise ValueError(
-            f"config convergence.up_ratios holds {ratio!r}, which is not allowed; use values "
-            f"of shock.up_ratios: {sorted(UP_RATIOS)}"
-        )
+    for d in CONVERGENCE_DELTA0:
+        if label(ratio) not in RUN_RATIOS[d]:
+            raise ValueError(
+                f"config convergence.up_ratios holds {ratio!r}, which is not allowed; use "
+                f"ratios run at delta0 = {d} (shock.up_ratios within shock.strain_max): "
+                f"{RUN_RATIOS[d]}"
+            )
     CONVERGENCE_RATIOS.append(label(ratio))
 
 
@@ -294,11 +344,7 @@ def convergence_packings(wildcards=None):
 
 
 def convergence_fronts(wildcards=None):
-    return [
-        f"results/fronts/delta0_{d}/seed_{CONVERGENCE_SEED}/up_{r}.nc"
-        for d in CONVERGENCE_DELTA0
-        for r in CONVERGENCE_RATIOS
-    ]
+    return [fronts_file(d, CONVERGENCE_SEED) for d in CONVERGENCE_DELTA0]
 
 
 def convergence_params(wildcards):
@@ -308,13 +354,8 @@ def convergence_params(wildcards):
                 (
                     DELTA0[d],
                     f"results/packings/delta0_{d}/seed_{CONVERGENCE_SEED}.nc",
-                    [
-                        (
-                            UP_RATIOS[r],
-                            f"results/fronts/delta0_{d}/seed_{CONVERGENCE_SEED}/up_{r}.nc",
-                        )
-                        for r in CONVERGENCE_RATIOS
-                    ],
+                    fronts_file(d, CONVERGENCE_SEED),
+                    [UP_RATIOS[r] for r in CONVERGENCE_RATIOS],
                 )
                 for d in CONVERGENCE_DELTA0
             ],
@@ -335,15 +376,7 @@ def convergence_runtime(wildcards):
     for d in CONVERGENCE_DELTA0:
         seconds += 3 * sizing.packing_seconds(N, DELTA0[d], THREADS)
         for r in CONVERGENCE_RATIOS:
-            steps = sizing.shock_steps(
-                N,
-                config["packing"]["aspect"],
-                DELTA0[d],
-                UP_RATIOS[r],
-                config["shock"]["dt_factor"],
-                config["shock"]["stop_fraction"],
-                **MODEL,
-            )
+            steps = shock_steps(DELTA0[d], UP_RATIOS[r])
             seconds += (1 + CONVERGENCE["dt_divisor"]) * sizing.md_seconds(
                 steps, N, THREADS
             )

@@ -2,8 +2,8 @@ rule figures:
     input:
         shocks="results/shocks.nc",
         scaling="results/scaling.nc",
-        snapshot=run_file(FIG_SNAPSHOT),
-        profile=run_file(FIG_PROFILE),
+        snapshot=FIGURE_RUNS,
+        profile=FIGURE_RUNS,
         chain="results/chain.nc",
         ordered="results/ordered.nc",
         curved="results/curved.nc",
@@ -32,7 +32,7 @@ rule figures:
         mem_mb=memory_mb,
         runtime=10,
     params:
-        args=lambda wildcards: to_json({}),
+        args=figures_params,
         code=code_version("figures"),
     shell:
         stage_command(

@@ -1,20 +1,20 @@
 rule fronts:
     input:
-        run="results/shocks/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
+        runs="results/shocks/delta0_{delta0}/seed_{seed}.nc",
     output:
-        front="results/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
+        fronts="results/fronts/delta0_{delta0}/seed_{seed}.nc",
     log:
-        "logs/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.log",
+        "logs/fronts/delta0_{delta0}/seed_{seed}.log",
     benchmark:
-        "results/benchmarks/fronts/delta0_{delta0}/seed_{seed}/up_{up_ratio}.tsv"
+        "results/benchmarks/fronts/delta0_{delta0}/seed_{seed}.tsv"
     conda:
         "envs/jamshock.yaml"
     threads: 1
     resources:
-        mem_mb=memory_mb,
+        mem_mb=shock_memory_mb,
         runtime=10,
     params:
         args=fronts_params,
         code=code_version("fronts"),
     shell:
-        stage_command("fronts", ["run"], ["front"])
+        stage_command("fronts", ["runs"], ["fronts"])

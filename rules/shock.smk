@@ -2,11 +2,11 @@ rule shock:
     input:
         packing="results/packings/delta0_{delta0}/seed_{seed}.nc",
     output:
-        run="results/shocks/delta0_{delta0}/seed_{seed}/up_{up_ratio}.nc",
+        runs="results/shocks/delta0_{delta0}/seed_{seed}.nc",
     log:
-        "logs/shock/delta0_{delta0}/seed_{seed}/up_{up_ratio}.log",
+        "logs/shock/delta0_{delta0}/seed_{seed}.log",
     benchmark:
-        "results/benchmarks/shock/delta0_{delta0}/seed_{seed}/up_{up_ratio}.tsv"
+        "results/benchmarks/shock/delta0_{delta0}/seed_{seed}.tsv"
     conda:
         "envs/jamshock.yaml"
     threads: THREADS
@@ -17,4 +17,4 @@ rule shock:
         args=shock_params,
         code=code_version("shock"),
     shell:
-        stage_command("shock", ["packing"], ["run"])
+        stage_command("shock", ["packing"], ["runs"])

@@ -1,6 +1,6 @@
 rule trajectories:
     input:
-        snapshot=run_file(FIG_SNAPSHOT),
+        snapshot=FIGURE_RUNS,
         curved="results/curved.nc",
     output:
         fig1="results/trajectories/fig1.gsd",
@@ -14,7 +14,7 @@ rule trajectories:
         mem_mb=memory_mb,
         runtime=10,
     params:
-        args=lambda wildcards: to_json({}),
+        args=trajectories_params,
         code=code_version("trajectories"),
     shell:
         stage_command("trajectories", ["snapshot", "curved"], ["fig1", "fig2c"])

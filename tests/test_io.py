@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from jamshock.io import DamagedInputError, read_dataset, write_dataset
+from jamshock.io import DamagedInputError, read_dataset, read_runs, run_group, write_dataset, write_runs
 from jamshock.packing import packing_dataset, packing_from_dataset
 
 
@@ -82,3 +82,30 @@ def test_damaged_input_names_the_file_and_the_remedy(tmp_path, damage):
 def test_missing_input_is_not_called_damaged(tmp_path):
     with pytest.raises(FileNotFoundError, match="does not exist"):
         read_dataset(tmp_path / "nowhere.nc")
+
+
+def _run(ratio):
+    return _small_dataset().assign(a=lambda ds: ds.a * ratio).assign_attrs(up_ratio=ratio)
+
+
+def test_runs_round_trip_one_group_each(tmp_path):
+    ratios = (0.01, 1.0, 1e4)
+    path = write_runs({r: _run(r) for r in ratios}, tmp_path / "runs.nc", {"seed": 3})
+    back = read_runs(path)
+    assert sorted(back) == list(ratios)
+    for r in ratios:
+        np.testing.assert_array_equal(back[r].a, _run(r).a)
+        assert json.loads(back[r].attrs["parameters"]) == {"seed": 3}
+    assert list(read_runs(path, [1.0])) == [1.0]
+    # what a user does in xarray
+    with xr.open_datatree(path) as tree:
+        assert sorted(tree.children) == sorted(run_group(r) for r in ratios)
+    with pytest.raises(DamagedInputError, match="group up_3 of input"):
+        read_runs(path, [3.0])
+
+
+def test_damaged_runs_name_the_file(tmp_path):
+    path = write_runs({1.0: _run(1.0)}, tmp_path / "runs.nc")
+    path.write_bytes(path.read_bytes()[:100])
+    with pytest.raises(DamagedInputError, match="Delete it and rerun"):
+        read_runs(path)

@@ -31,3 +31,28 @@ def test_inverse_and_continuity_at_one():
 
 def test_linear_contact_has_no_shock_speedup():
     assert front_speed_ratio(np.array([1.5, 3.0, 10.0]), alpha=2.0) == pytest.approx(1.0)
+
+
+def test_model_strain_is_piston_over_front_speed():
+    # u_P / v_S from its definition at two sound speeds (it must not depend on c), and the weak
+    # limit u_P / c = 2.25 r u* / c = 2.25 r delta0 / (1 - delta0)
+    from jamshock.theory import crossover_factor, crossover_speed, model_strain
+
+    for delta0 in (1e-5, 1e-3):
+        for ratio in (1e-3, 1.0, 1e3):
+            for c in (0.01, 3.0):
+                u_p = crossover_factor() * ratio * crossover_speed(c, delta0)
+                x = compression_ratio(u_p / crossover_speed(c, delta0))
+                v_s = c * front_speed_ratio(x)
+                assert model_strain(ratio, delta0) == pytest.approx(u_p / v_s, rel=1e-10)
+    assert model_strain(1e-6, 1e-3) == pytest.approx(2.25e-6 * 1e-3 / (1 - 1e-3), rel=1e-6)
+
+
+def test_ratios_within_strain_keep_the_weaker_runs():
+    from jamshock.theory import model_strain, ratios_within_strain
+
+    ratios = [0.01, 1.0, 100.0, 1e4]
+    # the model strain grows with the ratio and with delta0 (values printed in the module's use)
+    assert ratios_within_strain(ratios, 1e-5, 0.05) == ratios
+    assert ratios_within_strain(ratios, 1e-3, 0.05) == [0.01, 1.0]
+    assert model_strain(100.0, 1e-3) > 0.05 > model_strain(1e4, 1e-5)

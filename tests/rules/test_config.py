@@ -40,3 +40,36 @@ def test_bad_config_fails_before_any_job(tmp_path, path, value, expected):
     for word in expected:
         assert word in message, message
     assert not (workdir / "results").exists()
+
+
+def test_strain_limit_that_leaves_no_run_names_the_key(tmp_path):
+    workdir = copy_workflow(tmp_path)
+    config = yaml.safe_load((workdir / "config" / "smoke.yaml").read_text())
+    config["shock"]["strain_max"] = 1e-6
+    (workdir / "bad.yaml").write_text(yaml.safe_dump(config))
+    result = snakemake(workdir, "--configfile", "bad.yaml", check=False)
+    message = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert "shock.strain_max=1e-06 leaves no u_P ratio" in message, message
+    assert not (workdir / "results").exists()
+
+
+def test_each_delta0_runs_the_ratios_within_the_strain_limit(tmp_path):
+    # smoke at strain_max 0.05: ratio 20 has model strain 0.022 at delta0 = 0.001 and 0.090 at
+    # 0.004, so only the packing at 0.001 runs it; the figure run moves to 0.001
+    import json
+
+    workdir = copy_workflow(tmp_path)
+    config = yaml.safe_load((workdir / "config" / "smoke.yaml").read_text())
+    config["shock"]["strain_max"] = 0.05
+    config["figures"]["delta0"] = 0.001
+    config["convergence"]["up_ratios"] = [0.03, 1.0]
+    (workdir / "c.yaml").write_text(yaml.safe_dump(config))
+    result = snakemake(workdir, "results/shocks.nc", "-n", "-p", "--configfile", "c.yaml")
+    ratios = {}
+    for line in result.stdout.splitlines():
+        if "jamshock.stages shock" in line:
+            params = json.loads(line.split("--params '")[1].split("'")[0])
+            delta0 = line.split("results/packings/delta0_")[1].split("/")[0]
+            ratios.setdefault(delta0, set()).add(tuple(params["up_ratios"]))
+    assert ratios == {"0.001": {(0.03, 1.0, 20.0)}, "0.004": {(0.03, 1.0)}}

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
+from jamshock.io import read_runs
 from tests.rules.conftest import ROOT, copy_workflow, snakemake
 
 SHOCK_VARS = ["u_p", "v_s", "v_s_err", "delta_s", "piston_stress", "kinetic_energy", "potential_energy"]
@@ -157,7 +158,7 @@ def test_changed_parameter_reruns_only_what_depends_on_it(smoke_run):
     (workdir / "changed.yaml").write_text(changed)
     result = snakemake(workdir, "--configfile", "changed.yaml", "-n")
     jobs = _job_counts(result.stdout + result.stderr)
-    assert jobs.get("fronts") == 12 and jobs.get("collect") == 1
+    assert jobs.get("fronts") == 4 and jobs.get("collect") == 1  # one per packing
     assert "packing" not in jobs and "shock" not in jobs
 
 
@@ -187,22 +188,27 @@ def test_packing_rule_alone(tmp_path):
 
 
 def test_logs_report_progress(smoke_run):
-    log = (smoke_run / "logs/shock/delta0_0.004/seed_1/up_20.log").read_text()
+    log = (smoke_run / "logs/shock/delta0_0.004/seed_1.log").read_text()
     assert "done:" in log and "ns per particle-step" in log
+    assert "run 3 of 3 done" in log
 
 
 def _check_shock(path):
-    ds = xr.open_dataset(path)
-    assert ds.attrs["stop_reason"] == "front reached stop_fraction"
-    assert np.abs(ds.energy_error).max() < 1e-3
-    assert float(ds.work[-1]) > 0
+    runs = read_runs(path)
+    assert sorted(runs) == [0.03, 1.0, 20.0]
+    for ds in runs.values():
+        assert ds.attrs["stop_reason"] == "front reached stop_fraction"
+        assert np.abs(ds.energy_error).max() < 1e-3
+        assert float(ds.work[-1]) > 0
 
 
 def _check_front(path):
-    ds = xr.open_dataset(path)
-    # the error is the spread over six sub-windows of 10 frames in a 3.5-diameter-wide box:
-    # 12 % of v_S here (measured), where the least-squares error over frames said 1 %
-    assert float(ds.v_s) > 10 * float(ds.u_p) and float(ds.v_s_err) < 0.25 * float(ds.v_s)
+    fronts = read_runs(path)
+    assert sorted(fronts) == [0.03, 1.0, 20.0]
+    for ds in fronts.values():
+        # the error is the spread over six sub-windows of 10 frames in a 3.5-diameter-wide box:
+        # 12 % of v_S here (measured), where the least-squares error over frames said 1 %
+        assert float(ds.v_s) > 10 * float(ds.u_p) and float(ds.v_s_err) < 0.25 * float(ds.v_s)
 
 
 def _check_collect(path):
@@ -230,8 +236,8 @@ def _check_report(path):
 
 
 RULE_TARGETS = {
-    "shock": ("results/shocks/delta0_0.004/seed_2/up_1.nc", _check_shock),
-    "fronts": ("results/fronts/delta0_0.004/seed_2/up_1.nc", _check_front),
+    "shock": ("results/shocks/delta0_0.004/seed_2.nc", _check_shock),
+    "fronts": ("results/fronts/delta0_0.004/seed_2.nc", _check_front),
     "collect": ("results/shocks.nc", _check_collect),
     "scaling": ("results/scaling.nc", _check_scaling),
     "figures": ("results/figures/fig3b.png", _check_figure),
@@ -277,9 +283,9 @@ def test_job_sizes_follow_the_config_and_match_the_runs(smoke_run):
     from jamshock import sizing
 
     for path in (smoke_run / "results" / "shocks").rglob("*.nc"):
-        with xr.open_dataset(path) as run:
-            estimate = sizing.shock_steps(150, 12.0, run.attrs["delta0"], run.attrs["up_ratio"], 0.05, 0.8)
-            assert estimate == pytest.approx(int(run.attrs["steps"]), rel=0.25), path
+        for ratio, run in read_runs(path).items():
+            estimate = sizing.shock_steps(150, 12.0, run.attrs["delta0"], ratio, 0.05, 0.8)
+            assert estimate == pytest.approx(int(run.attrs["steps"]), rel=0.25), (path, ratio)
     smoke = _job_resources(snakemake(smoke_run, "-n", "-F", "--configfile", "config/smoke.yaml").stdout)
     for benchmark in (smoke_run / "results" / "benchmarks").rglob("*.tsv"):
         rule = benchmark.relative_to(smoke_run / "results" / "benchmarks").parts[0]
@@ -294,7 +300,7 @@ def test_job_sizes_follow_the_config_and_match_the_runs(smoke_run):
     assert largest(paper, "packing", "runtime") > largest(smoke, "packing", "runtime")
     assert largest(paper, "shock", "mem_mb") > largest(smoke, "shock", "mem_mb")
     packing = {w: int(r["runtime"]) for (name, w), r in paper.items() if name == "packing"}
-    assert packing["delta0=0.0001, seed=1"] > packing["delta0=0.005, seed=1"]
+    assert packing["delta0=1e-06, seed=1"] > packing["delta0=0.001, seed=1"]
 
 
 def test_outputs_follow_the_umask(smoke_run):
@@ -318,12 +324,12 @@ def test_truncated_packing_gives_a_clear_error(smoke_run, tmp_path):
     shutil.copytree(smoke_run, workdir, symlinks=True)
     packing = workdir / "results/packings/delta0_0.004/seed_1.nc"
     packing.write_bytes(packing.read_bytes()[:20000])
-    target = "results/shocks/delta0_0.004/seed_1/up_1.nc"
+    target = "results/shocks/delta0_0.004/seed_1.nc"
     (workdir / target).unlink()
     result = snakemake(workdir, target, "--allowed-rules", "shock", "--configfile", "config/smoke.yaml",
                        check=False)
     assert result.returncode != 0
-    log = (workdir / "logs/shock/delta0_0.004/seed_1/up_1.log").read_text()
+    log = (workdir / "logs/shock/delta0_0.004/seed_1.log").read_text()
     assert f"input {packing.relative_to(workdir)}" in log and "truncated or damaged" in log
     assert "Delete it and rerun" in log
     assert "Traceback" not in log
