@@ -289,7 +289,7 @@ def local_exponents(scaling, stem):
     _exponent_axes(ax, d, "slope of log $v_S$ on log $u_P$")
     ax = axes[2]
     dz, err = scaling.delta_z.values, scaling.delta_z_err.values
-    ax.errorbar(d, dz, yerr=err, fmt="o", color="tab:green", label="$\\Delta z = Z - 4$")
+    ax.errorbar(d, dz, yerr=err, fmt="o", color="tab:green", label="$\\Delta z = Z - Z_{iso}$")
     ok = np.isfinite(dz) & (dz > 0)
     if ok.any():
         anchor = np.exp(np.mean(np.log(dz[ok]) - 0.5 * np.log(d[ok])))

@@ -1,8 +1,8 @@
 """Finite-size study: the default's measurements in boxes of growing width W at a fixed length
 (the `finite_size_case` and `finite_size` stages).
 
-Near jamming the rigidity length l* = 1 / Delta z (Delta z = Z - 4, Z over non-rattlers) grows
-without bound, and a box narrower than l* may change the packings, the sound speed and the
+Near jamming the rigidity length l* = 1 / Delta z (Delta z = Z - Z_iso, Z over non-rattlers,
+Z_iso = 4 - N_w / N' the box's isostatic count) grows without bound, and a box narrower than l* may change the packings, the sound speed and the
 shocks.  Each case (delta0, W, seed) is a packing of a W x L box and its piston runs at a few
 u_P ratios; they are measured as the default's are (`scaling.per_packing`: v_S(0) from the weak
 runs, u_P*/u* from the master-curve fit) and set against W / l*.
@@ -18,7 +18,7 @@ import numpy as np
 import xarray as xr
 from scipy.stats import t as student_t
 
-from .scaling import ISOSTATIC_CONTACT_NUMBER, mean_and_error, per_packing
+from .scaling import excess_contact_number, mean_and_error, per_packing
 
 #: family-wise probability that a study with no finite-size effect reports one
 FAMILY_LEVEL = 0.05
@@ -27,7 +27,7 @@ FAMILY_LEVEL = 0.05
 MEASURES = {
     "v_s0_over_c": ("v_S(0) / c_M, v_S(0) from the weak runs", "1"),
     "crossover_ratio": ("u_P*/u* from the master-curve fit (model: 2.25)", "1"),
-    "delta_z": ("excess contact number Delta z = Z - 4", "1"),
+    "delta_z": ("excess contact number Delta z = Z - Z_iso, Z_iso = 4 - N_w / N'", "1"),
     "c_modulus": ("linear sound speed c_M", "v_g"),
 }
 
@@ -40,7 +40,7 @@ def case_measures(shocks, weak_max, strain_max, alpha=2.5):
     return {
         "v_s0_over_c": p["v_s0"] / c,
         "crossover_ratio": p["crossover_ratio"],
-        "delta_z": shocks.z.values - ISOSTATIC_CONTACT_NUMBER,
+        "delta_z": excess_contact_number(shocks),
         "c_modulus": c,
         "v_s_over_c": p["v"] / c[:, :, None],
     }

@@ -168,6 +168,11 @@ class PackingState:
                    (units E*, positive in compression)
     pressure       (sigma_xx + sigma_yy) / 2
     packing_fraction, contact_number (Z over non-rattlers, wall contacts included),
+    isostatic_contact_number  Z_iso = 4 - N_w / N', the Z of this box at jamming (N' non-rattlers,
+                   N_w of their wall contacts): Maxwell's count with 2 N' degrees of freedom, one
+                   zero mode (translation along the periodic y) and the one state of self-stress
+                   that carries the pressure gives N_c + N_w = 2 N' contacts, and Z = (2 N_c +
+                   N_w) / N'.  tests/test_packing.py finds N_c + N_w - 2 N' = 0 at delta0 = 1e-6.
     rattler_fraction, residual (max |F_i| over non-rattlers / mean contact force),
     mean_contact_force, left_wall_force, right_wall_force (per box, units E* x length),
     load_bearing_density   mass of the non-rattlers over W L: what a weak wave sets moving
@@ -179,6 +184,7 @@ class PackingState:
     pressure: float
     packing_fraction: float
     contact_number: float
+    isostatic_contact_number: float
     rattler_fraction: float
     residual: float
     mean_contact_force: float
@@ -209,7 +215,8 @@ def mechanical_state(packing, nl=None):
     stress = virial.sum(axis=0) / (packing.width * packing.length)
     mean_force = float(pair_force.mean()) if pair_force.size else 0.0
     n_stable = int(stable.sum())
-    z = (2 * keep.sum() + wall_contacts[stable].sum()) / n_stable if n_stable else 0.0
+    n_wall = wall_contacts[stable].sum()
+    z = (2 * keep.sum() + n_wall) / n_stable if n_stable else 0.0
     fmax = np.sqrt((forces[stable] ** 2).sum(axis=1)).max() if n_stable else 0.0
     return PackingState(
         mean_overlap=float(overlap.mean()) if overlap.size else 0.0,
@@ -217,6 +224,7 @@ def mechanical_state(packing, nl=None):
         pressure=float(0.5 * (stress[0] + stress[1])),
         packing_fraction=packing.packing_fraction,
         contact_number=float(z),
+        isostatic_contact_number=float(4.0 - n_wall / n_stable) if n_stable else 4.0,
         rattler_fraction=float(rattler.mean()),
         residual=float(fmax / mean_force) if mean_force > 0 else np.inf,
         mean_contact_force=mean_force,
@@ -444,6 +452,8 @@ def packing_dataset(packing, state=None, extra=None):
             ("pressure", "pressure (sigma_xx + sigma_yy) / 2", "E*"),
             ("packing_fraction", "packing fraction phi", "1"),
             ("contact_number", "contact number Z of non-rattlers", "1"),
+            ("isostatic_contact_number", "isostatic Z_iso = 4 - N_w / N' of the box (N_w wall contacts "
+             "of the N' non-rattlers)", "1"),
             ("rattler_fraction", "fraction of rattlers", "1"),
             ("residual", "max |F_i| of non-rattlers over the mean contact force", "1"),
             ("mean_contact_force", "mean grain-grain contact force", "E* diameter"),

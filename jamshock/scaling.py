@@ -21,7 +21,7 @@ n_seeds - 1 degrees of freedom; its coverage is measured in tests/test_scaling.p
   exponent_strong_prefactor A(delta0) at that slope ~ delta0^p (paper 0: v_S independent of P)
   slope_energy              one slope of log K on log U behind strong fronts, an intercept per
                             (delta0, seed) (paper 1), against the 1D model at the same delta_S/delta0
-  exponent_delta_z          Delta z = Z - 4 of the load-bearing grains ~ delta0^z (jamming: 1/2)
+  exponent_delta_z          Delta z = Z - Z_iso of the load-bearing grains ~ delta0^z (jamming: 1/2)
 Each exponent carries the attributes `verdict` and `verdict_reason` (see `verdict`).
 """
 
@@ -41,8 +41,13 @@ PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "strong_prefac
 # strong_min of the config are u_P ratios to u_P*_est and pick the runs of the fits
 RANGES = {"weak": (0.0, 0.3), "crossover": (0.3, 3.0), "strong": (3.0, np.inf)}
 CONFIDENCE = 0.95
-# Z_iso = 2d for frictionless disks
-ISOSTATIC_CONTACT_NUMBER = 4.0
+
+
+def excess_contact_number(shocks):
+    """Delta z = Z - Z_iso per packing (delta0, seed), Z_iso = 4 - N_w / N' the isostatic count of
+    the packing's box (`packing.PackingState`): the walls carry N_w of the constraints, which
+    is 0.019 of Z in a box 20 x 100 and more than Delta z below delta0 = 1e-5."""
+    return shocks.z.values - shocks.z_isostatic.values
 # the exponent of the shear-to-bulk ratio G/B ~ Delta z ~ delta0^(1/2) near jamming (O'Hern et al.,
 # PRE 68, 011306, 2003): the correction-to-scaling term of the sound speed
 CORRECTION_EXPONENT = 0.5
@@ -308,7 +313,7 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
         crossover_ratio=crossover_ratio, model_v=model_v, paper_u=paper_u, paper_v=paper_v,
         kinetic=shocks.kinetic_energy.values, potential=shocks.potential_energy.values,
         model_kinetic=model_k, model_potential=model_u,
-        delta_z=shocks.z.values - ISOSTATIC_CONTACT_NUMBER if "z" in shocks else np.full(shape, np.nan),
+        delta_z=excess_contact_number(shocks) if "z" in shocks else np.full(shape, np.nan),
     )
 
 
@@ -389,7 +394,7 @@ EXPONENTS = {
                                   "strong_prefactor", "the paper's 0 (v_S independent of P)"),
     "slope_energy": ("energy", "slope of log K on log U behind strong fronts in Hertz's range, an intercept per (delta0, seed)",
                      "energy", "the paper's 1 (K ~ U)"),
-    "exponent_delta_z": ("delta_z", "exponent z of Delta z = Z - 4 ~ delta0^z, load-bearing grains", "delta_z",
+    "exponent_delta_z": ("delta_z", "exponent z of Delta z = Z - Z_iso ~ delta0^z, load-bearing grains", "delta_z",
                          "jamming's 1/2"),
 }
 
@@ -583,8 +588,8 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         "v_s0_fit_seed": (dims2, p["v0_fit"], "V0 of the master-curve fit v_S = V0 F(u_P/u_P*)", "v_g"),
         "u_p_star_seed": (dims2, p["u_p_star"], "u_P* per packing: master-curve fit", "v_g"),
         "u_p_star_over_u_star_seed": (dims2, p["crossover_ratio"], "u_P*/u* per packing (model: 2.25)", "1"),
-        "delta_z_seed": (dims2, p["delta_z"], "Delta z = Z - 4 of the load-bearing grains (Z_iso = 4, "
-                         "no finite-N correction)", "1"),
+        "delta_z_seed": (dims2, p["delta_z"], "Delta z = Z - Z_iso of the load-bearing grains (Z_iso = "
+                         "4 - N_w / N', the box's isostatic count)", "1"),
         "c_modulus_mean": ("delta0", c_modulus, "c_M from the uniaxial modulus, mean over seeds", "v_g"),
         "data_u_p_ratio": (dims3, up_ratio, "u_P / u_P* (each packing's own u_P*)", "1"),
         "data_v_s_ratio": (dims3, p["v"] / p["v0_fit"][:, :, None], "v_S / V0 (each packing's own master-curve V0)", "1"),
@@ -605,13 +610,13 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         "model_energy": ((), fits["model_energy"][0], "1D model's slope of log K on log U at the same delta_S/delta0", "1"),
         "correction_v_s0": ((), fits["correction_v_s0"][0], "b of v_S(0) = A delta0^a (1 + b delta0^(1/2))^(1/2)", "1"),
         "delta_z_nonpositive": ((), int((p["delta_z"] <= 0).sum()),
-                                "packings with Z <= 4 (left out of the Delta z power law)", "1"),
+                                "packings with Z <= Z_iso (left out of the Delta z power law)", "1"),
         "runs_outside_hertz": ((), int((np.isfinite(p["strain"]) & ~p["hertz"]).sum()),
                                f"runs with strain u_P/v_S above {strain_max:g}", "1"),
     }
     for name, per_seed, long, units in (("v_s0", p["v_s0"], "v_S(0)", "v_g"), ("u_p_star", p["u_p_star"], "crossover speed u_P*", "v_g"),
                                         ("u_p_star_over_u_star", p["crossover_ratio"], "u_P*/u* (model: 2.25)", "1"),
-                                        ("delta_z", p["delta_z"], "Delta z = Z - 4", "1")):
+                                        ("delta_z", p["delta_z"], "Delta z = Z - Z_iso", "1")):
         mean, err = mean_and_error(per_seed)
         v[name] = ("delta0", mean, f"{long}, mean over seeds", units)
         v[name + "_err"] = ("delta0", err, f"standard error of {long} over seeds", units)

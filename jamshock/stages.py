@@ -140,6 +140,8 @@ PACKING_VARIABLES = {
     "delta0_measured": (lambda ds: ds.mean_overlap, "measured mean contact overlap delta0", "diameter"),
     "phi": (lambda ds: ds.packing_fraction, "packing fraction phi", "1"),
     "z": (lambda ds: ds.contact_number, "contact number Z of non-rattlers", "1"),
+    "z_isostatic": (lambda ds: ds.isostatic_contact_number,
+                    "isostatic contact number Z_iso = 4 - N_w / N' of the packing's box", "1"),
     "stress0": (lambda ds: ds.pressure, "initial pressure of the packing", "E*"),
     "stress0_xx": (lambda ds: ds.stress.sel(stress_component="xx"),
                    "initial stress sigma_xx of the packing (along the piston's motion)", "E*"),

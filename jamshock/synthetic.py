@@ -78,6 +78,7 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
             "delta0_load_bearing": (dims[:2], d),
             "c_modulus": (dims[:2], c * np.sqrt(1.0 - rattler_fraction)), "delta0_measured": (dims[:2], d),
             "z": (dims[:2], 4.0 + 3.5 * np.sqrt(d) * (1.0 + z_scatter * rng.normal(size=shape))),
+            "z_isostatic": (dims[:2], 4.0 * np.ones(shape)),
         },
         coords={
             "delta0": ("delta0", delta0, {"long_name": "target mean overlap delta0", "units": "diameter"}),

@@ -149,3 +149,28 @@ def test_rattlers_and_the_load_bearing_grains(small_packing):
     assert state.load_bearing_density == pytest.approx(density, rel=1e-12)
     assert state.load_bearing_overlap == pytest.approx(overlap, rel=1e-12)
     assert state.load_bearing_density < shrunk.packing_fraction
+
+
+def test_isostatic_count_of_a_box_with_walls():
+    """At jamming, N' non-rattlers with N_c contacts between them and N_w with the walls have
+    N_c + N_w = 2 N' (Maxwell: 2 N' degrees of freedom, the y translation, one state of
+    self-stress), so Z - Z_iso = 2 (N_c + N_w - 2 N') / N' >= 0 with Z_iso = 4 - N_w / N'.
+    Counted by an all-pairs search on 64-grain packings at delta0 = 1e-6: the excess was 0 for
+    8 seeds of 8 (and 0 or 1 at N = 200), where Z - 4 is negative."""
+    for seed in (1, 2, 3):
+        packing, report = make_packing(64, delta0=1e-6, aspect=4.0, seed=seed, tolerance=1e-6)
+        rattler, _, _ = _brute_force_load_bearing(packing)
+        pos, r = packing.positions, packing.radii
+        dy = pos[:, None, 1] - pos[None, :, 1]
+        dy -= packing.width * np.round(dy / packing.width)
+        touching = r[:, None] + r[None, :] > np.hypot(pos[:, None, 0] - pos[None, :, 0], dy)
+        np.fill_diagonal(touching, False)
+        alive = ~rattler
+        n_contacts = int(np.triu(touching & alive[:, None] & alive[None, :], 1).sum())
+        n_wall = int((((pos[:, 0] - r) < 0.0) | ((pos[:, 0] + r) > packing.length))[alive].sum())
+        n_alive = int(alive.sum())
+        assert n_contacts + n_wall - 2 * n_alive == 0, seed
+        state = report.state
+        assert state.isostatic_contact_number == pytest.approx(4.0 - n_wall / n_alive, rel=1e-12)
+        assert state.contact_number - state.isostatic_contact_number == pytest.approx(0.0, abs=1e-12)
+        assert state.contact_number < 4.0
