@@ -1,13 +1,14 @@
 # The default reproduction: 5 delta0 over 2 decades down to 1e-5, 8 seeds (enough for t
 # intervals whose coverage was measured, tests/test_scaling.py), u_P ratios over up to 6 decades
-# (each delta0 runs those inside Hertz's range, shock.strain_max), boxes 20 diameters wide (the
-# finite-size study found 10 too narrow at 1e-4 and 1e-3, 20 not).
+# (each delta0 runs those inside Hertz's range, shock.strain_max), boxes 40 diameters wide: the
+# finite-size study found 10 too narrow at 1e-4 and 1e-3, and at 1e-5 Delta z of the 20-wide
+# box 18 % below that of W = 40 and 80 (W / l* = 0.18), where 40 and 80 agree.
 model:
   alpha: 2.5
   prefactor_form: paper
 packing:
-  n: 2200
-  aspect: 5.0
+  n: 4400
+  aspect: 2.5
   delta0: [0.00001, 0.00003, 0.0001, 0.0003, 0.001]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   tolerance: 1.0e-6
