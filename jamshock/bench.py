@@ -39,7 +39,7 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
 
     from .contact import mean_pair_prefactor
     from .forces import compute_forces, force_buffers
-    from .packing import MEAN_GRAIN_MASS
+    from .units import MEAN_GRAIN_MASS
     from .neighbors import VerletList
     from .piston import expected_max_overlap, time_step, verlet_steps
     from .theory import chain_sound_speed, crossover_speed

@@ -14,7 +14,7 @@ import xarray as xr
 
 from .chain import precompressed_chain
 from .contact import PAPER, mean_pair_prefactor
-from .packing import MEAN_GRAIN_MASS
+from .units import MEAN_GRAIN_MASS
 from .effective import trajectory
 from .piston import PistonParameters, run_piston
 from .fronts import fit_speed

@@ -20,12 +20,8 @@ import numpy as np
 import xarray as xr
 
 from . import __version__
+from .units import REDUCED_UNITS
 
-REDUCED_UNITS = (
-    "lengths in mean grain diameter 2R = 1; mass in grain density 1 (m_i = pi R_i^2); "
-    "pressure and stress in the effective Young modulus E* = 1; speed in v_g = 1, the sound "
-    "speed inside a grain; time in diameter / v_g; energy in E* diameter^2 (2D)"
-)
 LIBRARIES = ("numpy", "numba", "scipy", "xarray", "netCDF4")
 
 

@@ -29,9 +29,8 @@ from .contact import (
 from .fire import FireParameters, minimise
 from .forces import compute_forces, contact_observables, contact_pairs, force_buffers
 from .neighbors import VerletList
+from .units import MEAN_RADIUS, RADIUS_SPREAD, box_size
 
-MEAN_RADIUS = 0.5
-RADIUS_SPREAD = (0.8, 1.2)
 MIN_GRAINS_ACROSS = 3.0
 DELTA0_MAX = 0.2
 PHI_START = 0.90
@@ -43,9 +42,6 @@ FIRE_TOLERANCE = 1e-4
 # Largest factor by which one rescaling aims to lower the mean overlap (same case: 2 and 10
 # took 0.94 and 1.15 million iterations, 4 took 0.37 million)
 DECOMPRESSION_STEP = 4.0
-MEAN_GRAIN_MASS = np.pi * MEAN_RADIUS**2
-#: mean grain area pi <R_i^2> of the uniform radius distribution
-MEAN_GRAIN_AREA = MEAN_GRAIN_MASS * (1 + (RADIUS_SPREAD[1] - 1) ** 2 / 3)
 
 
 def check_packing_parameters(n, delta0=None, pressure=None, aspect=1.0, alpha=2.5):
@@ -74,20 +70,6 @@ def check_packing_parameters(n, delta0=None, pressure=None, aspect=1.0, alpha=2.
 def random_radii(n, rng):
     """Radii uniform in [0.8, 1.2] x R, R = 1/2 (mean diameter 1)."""
     return MEAN_RADIUS * rng.uniform(*RADIUS_SPREAD, size=n)
-
-
-def box_size(n, phi, aspect, grain_area=None):
-    """(W, L) of a box with aspect ratio L/W holding n grains at packing fraction phi."""
-    if grain_area is None:
-        grain_area = n * MEAN_GRAIN_AREA
-    area = grain_area / phi
-    length = np.sqrt(area * aspect)
-    return area / length, length
-
-
-def grains_in_box(width, length, phi):
-    """Number of grains that fill a width x length box at packing fraction phi (on average)."""
-    return int(round(width * length * phi / MEAN_GRAIN_AREA))
 
 
 @dataclass
@@ -393,14 +375,17 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
 
 
 def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linearity=0.02,
-                     max_halvings=3):
+                     max_halvings=6):
     """P-wave modulus M = d sigma_xx / d epsilon_xx of a packing in the piston geometry.
 
     Compresses and stretches along x by +-strain (default delta0 / 20), re-minimises each and
     takes the central difference; then again at a quarter of that strain.  Near jamming a
     strain of delta0 / 20 can already rearrange the contacts (N = 2000 at delta0 = 1e-4: one
     packing in 8 gave c_M 30 % high), so the strain is quartered, up to max_halvings times,
-    until the two differences agree within `linearity`; the larger strain's, the less noisy,
+    until the two differences agree within `linearity`.  The strain of the first contact change
+    falls as 1/N: N = 4400 at delta0 = 1e-3 (seed 5, one thread) gave M = 7.23, 6.70, 4.66,
+    7.37, 7.32 e-3 at delta0/20 and four quarterings of it, with Z changing between compression
+    and extension down to 3e-6 (the same at FIRE residual 1e-8, so contact changes, not noise); the larger strain's, the less noisy,
     is returned (max_halvings = 0: one difference, unchecked).  Returns (M, c_M) with c_M = sqrt(M / rho0), rho0 = phi (grain density 1):
     the linear sound speed along x.  Raises RuntimeError if no strain gives a linear response.
     """

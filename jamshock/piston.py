@@ -32,7 +32,7 @@ from .forces import (
 )
 from .fronts import front_position, past_startup
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
-from .packing import MEAN_GRAIN_MASS
+from .units import MEAN_GRAIN_MASS
 from .theory import chain_sound_speed, compression_ratio, crossover_speed, front_speed_ratio
 
 

@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from .contact import mean_pair_prefactor, prefactor_form_code
-from .packing import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
+from .units import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
 from .piston import PistonParameters, expected_front, expected_max_overlap, time_step
 from .theory import chain_sound_speed, crossover_estimate, crossover_speed
 

@@ -9,7 +9,7 @@ from snakemake.utils import validate
 from jamshock import sizing
 from jamshock.code_version import stage_code_version
 from jamshock.lattice import PLANE_SPACING
-from jamshock.packing import MEAN_RADIUS, grains_in_box
+from jamshock.units import MEAN_RADIUS, grains_in_box
 from jamshock.theory import model_strain, ratios_within_strain
 
 validate(config, schema="../config/schema.yaml")

@@ -93,6 +93,25 @@ def test_modulus_stays_in_the_linear_range_near_jamming():
         numba.set_num_threads(threads)
 
 
+def test_modulus_of_a_larger_packing_needs_smaller_strains():
+    # The first contact change comes at smaller strain in a larger box: this packing (one
+    # thread) changed contacts down to a strain of 3e-6 and was linear only from 7.8e-7 on,
+    # four quarterings of delta0/20 (three were allowed before, and it raised).
+    threads = numba.get_num_threads()
+    numba.set_num_threads(1)
+    try:
+        packing, report = make_packing(4400, delta0=1e-3, aspect=2.5, seed=5, tolerance=1e-6)
+        delta0 = report.state.mean_overlap
+        # at 2e-7, four quarterings; smaller strains are noisy (2.6 % off at 5e-8, where the
+        # stress difference is 1e-10 of E*)
+        linear = uniaxial_modulus(packing, delta0, strain=delta0 / 20 / 4**4, max_halvings=0)[0]
+        assert uniaxial_modulus(packing, delta0)[0] == pytest.approx(linear, rel=0.02)
+        with pytest.raises(RuntimeError, match="non-linearly"):
+            uniaxial_modulus(packing, delta0, max_halvings=3)
+    finally:
+        numba.set_num_threads(threads)
+
+
 @pytest.mark.parametrize(
     "kwargs, name",
     [
