@@ -46,7 +46,7 @@ CONFIDENCE = 0.95
 def excess_contact_number(shocks):
     """Delta z = Z - Z_iso per packing (delta0, seed), Z_iso = 4 - N_w / N' the isostatic count of
     the packing's box (`packing.PackingState`): the walls carry N_w of the constraints, which
-    is 0.019 of Z in a box 20 x 100 and more than Delta z below delta0 = 1e-5."""
+    is 0.015 of Z in the default's 40 x 102 box and more than Delta z at delta0 = 1e-5."""
     return shocks.z.values - shocks.z_isostatic.values
 # the exponent of the shear-to-bulk ratio G/B ~ Delta z ~ delta0^(1/2) near jamming (O'Hern et al.,
 # PRE 68, 011306, 2003): the correction-to-scaling term of the sound speed
