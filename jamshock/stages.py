@@ -18,7 +18,7 @@ Inputs and outputs go by the names the rule gives them (`shock`: --input packing
     report       inputs shocks, scaling, chain, ordered, curved, convergence, figures;
                  outputs html
     chain, curved  outputs chain, curved;  ordered  inputs packing; outputs ordered
-    trajectories inputs snapshot (the Fig. 1 run), curved; outputs fig1, fig2c (GSD)
+    trajectories inputs snapshot (the Fig. 1 runs), ordered, curved; outputs fig1, fig2b, fig2c (GSD)
 
 Progress goes to stderr, which the rules send to their log files.
 """
@@ -333,14 +333,15 @@ def report_stage(params, inputs, outputs):
 
 def trajectories_stage(params, inputs, outputs):
     """GSD files of the figure runs: the Fig. 1 run's full snapshots (inputs snapshot, the file
-    of runs, and params "snapshot_up_ratio") and the Fig. 2c case's grains with their arrival
-    times (inputs curved); outputs fig1, fig2c."""
+    of runs, and params "snapshot_up_ratio"), the Fig. 2b lattice's (inputs ordered) and the
+    Fig. 2c case's grains with their arrival times (inputs curved); outputs fig1, fig2b, fig2c."""
     from .trajectory import curved_frames, piston_frames, write_gsd
 
     snapshot = read_dataset(inputs["snapshot"], run_group(params["snapshot_up_ratio"]))
     write_gsd(piston_frames(snapshot), outputs["fig1"])
+    write_gsd(piston_frames(read_dataset(inputs["ordered"]), prefix="lattice_"), outputs["fig2b"])
     write_gsd(curved_frames(read_dataset(inputs["curved"])), outputs["fig2c"])
-    log.info("trajectories written: %s, %s", outputs["fig1"], outputs["fig2c"])
+    log.info("trajectories written: %s, %s, %s", outputs["fig1"], outputs["fig2b"], outputs["fig2c"])
 
 
 def chain_stage(params, inputs, outputs):
@@ -387,7 +388,13 @@ def ordered_stage(params, inputs, outputs):
     out["plane_velocity"] = (("plane",), plane_velocities(lattice.positions[:, 0],
                                                           run_lattice.snapshot_velocity.values[-1][:, 0]) / u_p,
                              {"long_name": "mean x velocity of each crystal plane over u_P (snapshot)", "units": "1"})
-    out.attrs.update({"u_p": u_p, "disordered_delta0": float(disordered.mean_overlap)})
+    # the lattice's full snapshot (front at 0.6 L), for its GSD file (`trajectories`)
+    snapshot = run_lattice[["radius", "snapshot_position", "snapshot_velocity", "snapshot_pressure"]]
+    out = out.merge(snapshot.rename({name: f"lattice_{name}" for name in snapshot.data_vars})
+                    .rename_dims(grain="lattice_grain"))
+    out.attrs.update({"u_p": u_p, "disordered_delta0": float(disordered.mean_overlap),
+                      "lattice_box_length": run_lattice.attrs["box_length"],
+                      "lattice_box_width": run_lattice.attrs["box_width"]})
     write_dataset(out, outputs["ordered"], params)
 
 

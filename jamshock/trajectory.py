@@ -42,14 +42,16 @@ def gsd_frame(step, positions, radii, box, velocities=None, per_grain=None):
     return frame
 
 
-def piston_frames(run):
+def piston_frames(run, prefix=""):
     """One frame per full snapshot of a piston run (`piston.run_piston`), the step being the
-    snapshot's index."""
-    box = (float(run.attrs["box_length"]), float(run.attrs["box_width"]))
-    radii = run.radius.values
-    return [gsd_frame(k, run.snapshot_position.values[k], radii, box,
-                      run.snapshot_velocity.values[k], {"pressure": run.snapshot_pressure.values[k]})
-            for k in range(run.sizes["snapshot"])]
+    snapshot's index; prefix: that of the run's variables and box attributes in a dataset that
+    holds more than one run (results/ordered.nc: 'lattice_')."""
+    box = (float(run.attrs[prefix + "box_length"]), float(run.attrs[prefix + "box_width"]))
+    radii = run[prefix + "radius"].values
+    positions, velocities, pressures = (run[prefix + name].values for name in (
+        "snapshot_position", "snapshot_velocity", "snapshot_pressure"))
+    return [gsd_frame(k, positions[k], radii, box, velocities[k], {"pressure": pressures[k]})
+            for k in range(len(positions))]
 
 
 def curved_frames(curved):

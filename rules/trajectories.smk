@@ -1,9 +1,11 @@
 rule trajectories:
     input:
         snapshot=FIGURE_RUNS,
+        ordered="results/ordered.nc",
         curved="results/curved.nc",
     output:
         fig1="results/trajectories/fig1.gsd",
+        fig2b="results/trajectories/fig2b.gsd",
         fig2c="results/trajectories/fig2c.gsd",
     log:
         "logs/trajectories.log",
@@ -17,4 +19,8 @@ rule trajectories:
         args=trajectories_params,
         code=code_version("trajectories"),
     shell:
-        stage_command("trajectories", ["snapshot", "curved"], ["fig1", "fig2c"])
+        stage_command(
+            "trajectories",
+            ["snapshot", "ordered", "curved"],
+            ["fig1", "fig2b", "fig2c"],
+        )

@@ -48,3 +48,17 @@ def test_ovito_opens_the_trajectory(run_with_snapshots, tmp_path):
     assert cell[1, 1] == pytest.approx(run.attrs["box_width"], rel=1e-6)
     np.testing.assert_allclose(np.asarray(data.particles["Radius"]), run.radius.values, rtol=1e-6)
     np.testing.assert_allclose(np.asarray(data.particles["pressure"]), run.snapshot_pressure.values[2], rtol=1e-6)
+
+
+def test_frames_of_a_run_stored_under_a_prefix(run_with_snapshots):
+    # results/ordered.nc holds the lattice run's snapshot as lattice_*: the same frames
+    run = run_with_snapshots
+    names = ["radius", "snapshot_position", "snapshot_velocity", "snapshot_pressure"]
+    stored = run[names].rename({n: f"lattice_{n}" for n in names})
+    stored.attrs = {f"lattice_{k}": run.attrs[k] for k in ("box_length", "box_width")}
+    plain, prefixed = piston_frames(run), piston_frames(stored, prefix="lattice_")
+    assert len(prefixed) == len(plain) == 3
+    for a, b in zip(plain, prefixed):
+        np.testing.assert_array_equal(a.particles.position, b.particles.position)
+        np.testing.assert_array_equal(a.log["particles/pressure"], b.log["particles/pressure"])
+        assert list(a.configuration.box) == list(b.configuration.box)

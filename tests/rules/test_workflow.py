@@ -358,3 +358,25 @@ def test_scaling_rule_on_model_data(smoke_run, tmp_path, law, verdict):
     assert abs(float(ds.exponent_strong) - float(ds.model_slope_strong)) < 0.005
     log = (workdir / "logs" / "scaling.log").read_text()
     assert f"exponent_v_s0 = {float(ds.exponent_v_s0):.4f}" in log and verdict in log
+
+
+def test_figure_trajectories_open_in_gsd_and_ovito(smoke_run):
+    """The GSD files of the figure runs: the Fig. 2b lattice's snapshot holds every grain of the
+    lattice in its box, and OVITO sees the same."""
+    import gsd.hoomd
+    from ovito.io import import_file
+
+    ordered = xr.open_dataset(smoke_run / "results" / "ordered.nc")
+    path = smoke_run / "results" / "trajectories" / "fig2b.gsd"
+    with gsd.hoomd.open(path, mode="r") as trajectory:
+        frame = trajectory[0]
+        assert frame.particles.N == ordered.sizes["lattice_grain"] == 120 * 6  # planes x rows
+        half_box = [0.5 * ordered.attrs["lattice_box_length"], 0.5 * ordered.attrs["lattice_box_width"]]
+        # float32 positions, centred on the box: exact to float32 rounding
+        np.testing.assert_allclose(frame.particles.position[:, :2] + half_box,
+                                   ordered.lattice_snapshot_position.values[0], rtol=0, atol=1e-4)
+    data = import_file(str(path)).compute(0)
+    assert data.particles.count == ordered.sizes["lattice_grain"]
+    assert np.asarray(data.cell[...])[0, 0] == pytest.approx(ordered.attrs["lattice_box_length"], rel=1e-6)
+    for name in ("fig1", "fig2c"):
+        assert import_file(str(smoke_run / "results" / "trajectories" / f"{name}.gsd")).source.num_frames >= 1
