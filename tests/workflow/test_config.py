@@ -3,7 +3,7 @@
 import pytest
 import yaml
 
-from tests.rules.conftest import copy_workflow, snakemake
+from tests.workflow.conftest import copy_workflow, snakemake
 
 
 def _with(config, path, value):

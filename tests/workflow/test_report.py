@@ -8,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.rules.conftest import snakemake
+from tests.workflow.conftest import snakemake
 
 VOID = {"meta", "img", "br", "hr", "link", "input"}
 

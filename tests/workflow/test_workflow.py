@@ -7,7 +7,7 @@ import pytest
 import xarray as xr
 
 from jamshock.io import read_runs
-from tests.rules.conftest import ROOT, copy_workflow, snakemake
+from tests.workflow.conftest import ROOT, copy_workflow, snakemake
 
 SHOCK_VARS = ["u_p", "v_s", "v_s_err", "delta_s", "piston_stress", "kinetic_energy", "potential_energy"]
 PACKING_VARS = ["delta0_measured", "phi", "z", "stress0", "stress0_xx", "density0", "c_modulus"]
@@ -44,7 +44,7 @@ def test_smoke_contract(smoke_run):
     assert "git_commit" in ds.attrs and "jamshock_version" in ds.attrs
 
 
-def test_extras_contract(smoke_run):
+def test_chain_lattice_and_curved_contract(smoke_run):
     """The chain, lattice and curved-piston rules on the smoke config, checked by meaning."""
     chain = xr.open_dataset(smoke_run / "results" / "chain.nc")
     # a 200-grain chain: the widest front (gamma = 0.3, u_P = 0.5 u*) leaves 1.9e-3 (measured)

@@ -26,7 +26,7 @@ from .conftest import copy_workflow
 pytestmark = pytest.mark.slurm
 
 SLURM_CONF = Path("/etc/slurm/slurm.conf")
-MARK = "# written by jamshock tests/rules/test_slurm.py"
+MARK = "# written by jamshock tests/workflow/test_slurm.py"
 DAEMONS = ("slurmctld", "slurmd", "munged", "sbatch", "squeue", "scancel", "sinfo")
 
 

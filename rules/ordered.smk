@@ -1,0 +1,20 @@
+rule ordered:
+    input:
+        packing=f"results/packings/delta0_{label(min(config['packing']['delta0']))}/seed_{FIG_SEED}.nc",
+    output:
+        ordered="results/ordered.nc",
+    log:
+        "logs/ordered.log",
+    benchmark:
+        "results/benchmarks/ordered/ordered.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: THREADS
+    resources:
+        mem_mb=memory_mb,
+        runtime=ordered_runtime,
+    params:
+        args=lambda wildcards: to_json(config["ordered"]),
+        code=code_version("ordered"),
+    shell:
+        stage_command("ordered", ["packing"], ["ordered"])
