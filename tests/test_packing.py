@@ -131,17 +131,23 @@ def test_bad_parameters_raise(kwargs, name):
         make_packing(**kwargs)
 
 
-def _brute_force_load_bearing(packing):
-    """Rattlers by an all-pairs contact search and iterative pruning (grains with < 3 contacts,
-    walls counted), then the non-rattlers' mass per area and mean contact overlap."""
+def _brute_force_contacts(packing):
+    """All-pairs search: pair overlaps (N, N) (diagonal -1) and each grain's wall contacts (N,)."""
     pos, r, width = packing.positions, packing.radii, packing.width
     dx = pos[:, None, 0] - pos[None, :, 0]
     dy = pos[:, None, 1] - pos[None, :, 1]
     dy -= width * np.round(dy / width)
     overlap = r[:, None] + r[None, :] - np.hypot(dx, dy)
     np.fill_diagonal(overlap, -1.0)
-    touching = overlap > 0.0
     walls = ((pos[:, 0] - r) < 0.0).astype(int) + ((pos[:, 0] + r) > packing.length).astype(int)
+    return overlap, walls
+
+
+def _brute_force_load_bearing(packing):
+    """Rattlers by an all-pairs contact search and iterative pruning (grains with < 3 contacts,
+    walls counted), then the non-rattlers' mass per area and mean contact overlap."""
+    overlap, walls = _brute_force_contacts(packing)
+    touching = overlap > 0.0
     rattler = np.zeros(packing.n, dtype=bool)
     while True:
         alive = touching & ~rattler[:, None] & ~rattler[None, :]
@@ -179,14 +185,10 @@ def test_isostatic_count_of_a_box_with_walls():
     for seed in (1, 2, 3):
         packing, report = make_packing(64, delta0=1e-6, aspect=4.0, seed=seed, tolerance=1e-6)
         rattler, _, _ = _brute_force_load_bearing(packing)
-        pos, r = packing.positions, packing.radii
-        dy = pos[:, None, 1] - pos[None, :, 1]
-        dy -= packing.width * np.round(dy / packing.width)
-        touching = r[:, None] + r[None, :] > np.hypot(pos[:, None, 0] - pos[None, :, 0], dy)
-        np.fill_diagonal(touching, False)
+        overlap, walls = _brute_force_contacts(packing)
         alive = ~rattler
-        n_contacts = int(np.triu(touching & alive[:, None] & alive[None, :], 1).sum())
-        n_wall = int((((pos[:, 0] - r) < 0.0) | ((pos[:, 0] + r) > packing.length))[alive].sum())
+        n_contacts = int(np.triu((overlap > 0.0) & alive[:, None] & alive[None, :], 1).sum())
+        n_wall = int(walls[alive].sum())
         n_alive = int(alive.sum())
         assert n_contacts + n_wall - 2 * n_alive == 0, seed
         state = report.state
