@@ -20,7 +20,7 @@ import time
 def _packing_for_md(n, delta0, seed):
     import numpy as np
 
-    from .packing import Packing, make_packing, spatially_sorted
+    from .systems.packing import Packing, make_packing, spatially_sorted
 
     tiles = max(1, n // 10_000)
     base, _ = make_packing(n // tiles, delta0=delta0, aspect=1.0 / tiles if tiles == 1 else 1.0,
@@ -37,12 +37,12 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
     import numba
     import numpy as np
 
-    from .contact import mean_pair_prefactor
-    from .forces import compute_forces, force_buffers
+    from .md.contact import mean_pair_prefactor
+    from .md.forces import compute_forces, force_buffers
     from .units import MEAN_GRAIN_MASS
-    from .neighbors import VerletList
-    from .piston import expected_max_overlap, time_step, verlet_steps
-    from .theory import chain_sound_speed, crossover_speed
+    from .md.neighbors import VerletList
+    from .piston.run import expected_max_overlap, time_step, verlet_steps
+    from .model.theory import chain_sound_speed, crossover_speed
 
     packing = _packing_for_md(n, delta0, seed)
     eps = mean_pair_prefactor(packing.form)
@@ -138,7 +138,7 @@ def bench_lammps(n, delta0=1e-2, steps=2000, seed=0, executable="lmp"):
 
 
 def bench_packing(n, delta0, aspect=1.0, seed=0, tolerance=1e-6):
-    from .packing import make_packing
+    from .systems.packing import make_packing
 
     make_packing(40, delta0=1e-2, seed=1)  # compile outside the timing
     start = time.perf_counter()
@@ -157,7 +157,7 @@ def bench_series(n, delta0s, seeds, aspect=1.0, tolerance=1e-6):
     series and for independent packings (one series per target), and the wall times."""
     import numpy as np
 
-    from .packing import decompression_series, make_packing, uniaxial_modulus
+    from .systems.packing import decompression_series, make_packing, uniaxial_modulus
 
     def measured(packing, report):
         state = report.state

@@ -15,4 +15,4 @@ rule chain:
         args=lambda wildcards: to_json(config["chain"]),
         code=code_version("chain"),
     shell:
-        stage_command("chain", outputs=["chain"])
+        job_command("chain", outputs=["chain"])

@@ -18,4 +18,4 @@ rule collect:
         args=collect_params,
         code=code_version("collect"),
     shell:
-        stage_command("collect", outputs=["shocks"])
+        job_command("collect", outputs=["shocks"])

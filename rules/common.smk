@@ -6,21 +6,21 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from jamshock import sizing
-from jamshock.code_version import stage_code_version
-from jamshock.lattice import PLANE_SPACING
+from jamshock.workflow import sizing
+from jamshock.workflow.code_version import job_code_version
+from jamshock.systems.lattice import PLANE_SPACING
 from jamshock.units import MEAN_RADIUS, grains_in_box
-from jamshock.theory import model_strain, ratios_within_strain
+from jamshock.model.theory import model_strain, ratios_within_strain
 
 validate(config, schema="../config/schema.yaml")
 
 
-def code_version(stage):
-    """Hash of the jamshock code the rule's stage runs (`jamshock.code_version`): a rule
-    reruns when that code changes, and not when another stage's does."""
+def code_version(rule):
+    """Hash of the jamshock code the rule's job runs (`jamshock.workflow.code_version`): a rule
+    reruns when that code changes, and not when another rule's does."""
     import jamshock
 
-    return stage_code_version(stage, Path(jamshock.__file__).parent)
+    return job_code_version(rule, Path(jamshock.__file__).parent)
 
 
 def label(value):
@@ -35,7 +35,7 @@ UP_RATIOS = {label(r): r for r in config["shock"]["up_ratios"]}
 
 def hertz_ratios(delta0):
     """Labels of the u_P ratios run at delta0: those whose model strain u_P / v_S
-    (jamshock.theory.model_strain) is at most shock.strain_max, so every run stays inside
+    (jamshock.model.theory.model_strain) is at most shock.strain_max, so every run stays inside
     Hertz's small-strain range and packings nearer jamming reach stronger shocks."""
     limit = config["shock"]["strain_max"]
     alpha = config["model"]["alpha"]
@@ -155,12 +155,12 @@ def shock_steps(delta0, ratio):
 
 
 def packing_runtime(wildcards):
-    """Minutes for FIRE to jam N grains at delta0 (jamshock.sizing)."""
+    """Minutes for FIRE to jam N grains at delta0 (jamshock.workflow.sizing)."""
     return sizing.minutes(sizing.packing_seconds(N, DELTA0[wildcards.delta0], THREADS))
 
 
 def shock_runtime(wildcards):
-    """Minutes for the expected MD steps of the packing's runs (jamshock.sizing)."""
+    """Minutes for the expected MD steps of the packing's runs (jamshock.workflow.sizing)."""
     delta0 = DELTA0[wildcards.delta0]
     steps = [shock_steps(delta0, r) for r in run_ratios(wildcards.delta0)]
     return sizing.minutes(sum(sizing.md_seconds(s, N, THREADS) for s in steps))
@@ -222,12 +222,12 @@ def shock_memory_mb(wildcards):
 
 
 def memory_mb(wildcards=None):
-    """MB for a job holding the packing's grains (jamshock.sizing)."""
+    """MB for a job holding the packing's grains (jamshock.workflow.sizing)."""
     return sizing.memory_mb(N)
 
 
-def stage_command(stage, inputs=(), outputs=()):
-    """Shell command of a stage with its inputs and outputs by name (NAME={input.NAME}; an
+def job_command(rule, inputs=(), outputs=()):
+    """Shell command of a rule's job with its inputs and outputs by name (NAME={input.NAME}; an
     entry NAME=PATH passes a fixed path), Numba's threads and a node-local cache."""
 
     def named(kind, names):
@@ -237,7 +237,7 @@ def stage_command(stage, inputs=(), outputs=()):
     return (
         "export NUMBA_NUM_THREADS={threads} "
         'NUMBA_CACHE_DIR="${{TMPDIR:-/tmp}}/jamshock-numba"; '
-        f"python -m jamshock.stages {stage} --params '{{params.args}}'{given} "
+        f"python -m jamshock.workflow.jobs {rule} --params '{{params.args}}'{given} "
         f"--output {named('output', outputs)} > {{log}} 2>&1"
     )
 

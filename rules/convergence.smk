@@ -18,4 +18,4 @@ rule convergence:
         args=convergence_params,
         code=code_version("convergence"),
     shell:
-        stage_command("convergence", outputs=["convergence"])
+        job_command("convergence", outputs=["convergence"])

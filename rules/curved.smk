@@ -15,4 +15,4 @@ rule curved:
         args=lambda wildcards: to_json(dict(config["curved"], **config["model"])),
         code=code_version("curved"),
     shell:
-        stage_command("curved", outputs=["curved"])
+        job_command("curved", outputs=["curved"])

@@ -35,7 +35,7 @@ rule figures:
         args=figures_params,
         code=code_version("figures"),
     shell:
-        stage_command(
+        job_command(
             "figures",
             [
                 "shocks",

@@ -15,7 +15,7 @@ rule finite_size_case:
         args=finite_size_case_params,
         code=code_version("finite_size_case"),
     shell:
-        stage_command("finite_size_case", outputs=["case"])
+        job_command("finite_size_case", outputs=["case"])
 
 
 rule finite_size:
@@ -37,4 +37,4 @@ rule finite_size:
         args=finite_size_params,
         code=code_version("finite_size"),
     shell:
-        stage_command("finite_size", outputs=["finite_size"])
+        job_command("finite_size", outputs=["finite_size"])

@@ -17,4 +17,4 @@ rule fronts:
         args=fronts_params,
         code=code_version("fronts"),
     shell:
-        stage_command("fronts", ["runs"], ["fronts"])
+        job_command("fronts", ["runs"], ["fronts"])

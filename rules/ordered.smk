@@ -17,4 +17,4 @@ rule ordered:
         args=lambda wildcards: to_json(config["ordered"]),
         code=code_version("ordered"),
     shell:
-        stage_command("ordered", ["packing"], ["ordered"])
+        job_command("ordered", ["packing"], ["ordered"])

@@ -15,4 +15,4 @@ rule packing:
         args=packing_params,
         code=code_version("packing"),
     shell:
-        stage_command("packing", outputs=["packing"])
+        job_command("packing", outputs=["packing"])

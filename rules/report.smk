@@ -26,7 +26,7 @@ rule report:
         args=report_params,
         code=code_version("report"),
     shell:
-        stage_command(
+        job_command(
             "report",
             [
                 "shocks",

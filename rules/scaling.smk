@@ -17,4 +17,4 @@ rule scaling:
         args=scaling_params,
         code=code_version("scaling"),
     shell:
-        stage_command("scaling", ["shocks"], ["scaling"])
+        job_command("scaling", ["shocks"], ["scaling"])

@@ -17,4 +17,4 @@ rule shock:
         args=shock_params,
         code=code_version("shock"),
     shell:
-        stage_command("shock", ["packing"], ["runs"])
+        job_command("shock", ["packing"], ["runs"])

@@ -19,7 +19,7 @@ rule trajectories:
         args=trajectories_params,
         code=code_version("trajectories"),
     shell:
-        stage_command(
+        job_command(
             "trajectories",
             ["snapshot", "ordered", "curved"],
             ["fig1", "fig2b", "fig2c"],

@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from jamshock.packing import make_packing
+from jamshock.systems.packing import make_packing
 
 
 @pytest.fixture(scope="session")

@@ -4,7 +4,7 @@ import math
 
 import pytest
 
-from jamshock.contact import (
+from jamshock.md.contact import (
     PAPER,
     TEXTBOOK,
     check_alpha,

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from jamshock.effective import trajectory
-from jamshock.theory import (
+from jamshock.model.effective import trajectory
+from jamshock.model.theory import (
     chain_sound_speed,
     compression_ratio,
     critical_damping,

@@ -4,9 +4,9 @@ import numba
 import numpy as np
 import pytest
 
-from jamshock.contact import PAPER, TEXTBOOK
-from jamshock.forces import compute_forces, contact_observables, force_buffers
-from jamshock.neighbors import VerletList
+from jamshock.md.contact import PAPER, TEXTBOOK
+from jamshock.md.forces import compute_forces, contact_observables, force_buffers
+from jamshock.md.neighbors import VerletList
 from tests.conftest import random_overlapping
 
 WIDTH, LENGTH = 6.0, 8.0
@@ -98,7 +98,7 @@ def test_piston_contact_is_the_distance_along_the_face_normal(amplitude, wavelen
     config/paper.yaml (A = 2, lambda = W / 4)."""
     from scipy.optimize import minimize_scalar
 
-    from jamshock.forces import piston_contact
+    from jamshock.md.forces import piston_contact
 
     q = 2 * np.pi / wavelength
     rng = np.random.default_rng(3)

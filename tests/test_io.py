@@ -9,8 +9,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from jamshock.io import DamagedInputError, read_dataset, read_runs, run_group, write_dataset, write_runs
-from jamshock.packing import packing_dataset, packing_from_dataset
+from jamshock.output.io import DamagedInputError, read_dataset, read_runs, run_group, write_dataset, write_runs
+from jamshock.systems.packing import packing_dataset, packing_from_dataset
 
 
 def test_packing_round_trip_is_exact(small_packing, tmp_path):

@@ -2,10 +2,10 @@
 
 import numpy as np
 
-from jamshock.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
-from jamshock.packing import mechanical_state
-from jamshock.piston import PistonParameters, run_piston
-from jamshock.profiles import velocity_overshoot
+from jamshock.systems.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
+from jamshock.systems.packing import mechanical_state
+from jamshock.piston.run import PistonParameters, run_piston
+from jamshock.analysis.fronts import velocity_overshoot
 
 
 def test_lattice_touches_without_overlap_and_oscillates():

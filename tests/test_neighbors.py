@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from jamshock.neighbors import VerletList, brute_force_pairs, listed_pairs
+from jamshock.md.neighbors import VerletList, brute_force_pairs, listed_pairs
 from tests.conftest import random_overlapping
 
 WIDTH, LENGTH, SKIN = 9.0, 20.0, 0.2

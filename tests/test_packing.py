@@ -4,7 +4,7 @@ import numba
 import numpy as np
 import pytest
 
-from jamshock.packing import (
+from jamshock.systems.packing import (
     decompression_series,
     make_packing,
     mechanical_state,

@@ -5,11 +5,11 @@ import numba
 import numpy as np
 import pytest
 
-from jamshock.chain import precompressed_chain
-from jamshock.chainstudy import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
-from jamshock.forces import compute_forces, contact_observables, force_buffers
-from jamshock.neighbors import VerletList
-from jamshock.piston import (
+from jamshock.systems.chain import precompressed_chain
+from jamshock.studies.chain_shocks import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
+from jamshock.md.forces import compute_forces, contact_observables, force_buffers
+from jamshock.md.neighbors import VerletList
+from jamshock.piston.run import (
     PistonParameters,
     SimulationError,
     _overlaps,
@@ -17,7 +17,7 @@ from jamshock.piston import (
     time_step,
     verlet_steps,
 )
-from jamshock.theory import front_speed_ratio
+from jamshock.model.theory import front_speed_ratio
 
 
 def _energy(packing, positions, velocities, nl):
@@ -80,7 +80,7 @@ def test_energy_check_fails_a_weak_run_with_a_wrong_piston_force(small_packing, 
     piston force 3 % too large in the work it does (a perturbed wall force), the budget is off
     by 3 % of W: far beyond the tolerance relative to W, but only ~5e-4 of W + U0, which the
     check relative to W + U0 let through."""
-    import jamshock.piston as piston
+    import jamshock.piston.run as piston
 
     packing, report = small_packing
     delta0 = report.state.mean_overlap

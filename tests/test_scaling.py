@@ -5,7 +5,7 @@ one that breaks the paper's law."""
 import numpy as np
 import pytest
 
-from jamshock.scaling import (
+from jamshock.analysis.scaling import (
     corrected_power_law,
     coverage,
     exponent_fits,
@@ -19,7 +19,7 @@ from jamshock.scaling import (
     verdict,
     within_slope,
 )
-from jamshock.synthetic import DELTA0, RATIOS, corrected_law, model_shocks, pure_law, violating_law
+from jamshock.analysis.synthetic import DELTA0, RATIOS, corrected_law, model_shocks, pure_law, violating_law
 
 LAWS = {"pure": pure_law, "corrected": corrected_law, "violating": violating_law}
 # Six delta0 over 2.5 decades: four over 1.5 decades cannot tell a delta0^(1/2) correction from a
@@ -188,7 +188,7 @@ def test_run_checks_on_model_data_with_rattlers():
     """Model fronts that carry only the load-bearing 96 % of the mass: the momentum ratio with
     rho0 is 0.96 and 1 with rho_lb, and the weak runs' v_S / c_M exceeds that of a packing
     without rattlers by exactly the correction sqrt(rho0 / rho_lb)."""
-    from jamshock.validity import run_validity
+    from jamshock.analysis.validity import run_validity
 
     kwargs = dict(run_noise=0.003, seed_scatter=0.0)
     checks = run_validity(model_shocks(pure_law, rattler_fraction=0.04, **kwargs), weak_max=0.1)

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from jamshock.theory import compression_ratio, front_speed_ratio, piston_speed_ratio
+from jamshock.model.theory import compression_ratio, front_speed_ratio, piston_speed_ratio
 
 
 def test_weak_limit():
@@ -36,7 +36,7 @@ def test_linear_contact_has_no_shock_speedup():
 def test_model_strain_is_piston_over_front_speed():
     # u_P / v_S from its definition at two sound speeds (it must not depend on c), and the weak
     # limit u_P / c = 2.25 r u* / c = 2.25 r delta0 / (1 - delta0)
-    from jamshock.theory import crossover_factor, crossover_speed, model_strain
+    from jamshock.model.theory import crossover_factor, crossover_speed, model_strain
 
     for delta0 in (1e-5, 1e-3):
         for ratio in (1e-3, 1.0, 1e3):
@@ -49,7 +49,7 @@ def test_model_strain_is_piston_over_front_speed():
 
 
 def test_ratios_within_strain_keep_the_weaker_runs():
-    from jamshock.theory import model_strain, ratios_within_strain
+    from jamshock.model.theory import model_strain, ratios_within_strain
 
     ratios = [0.01, 1.0, 100.0, 1e4]
     # the model strain grows with the ratio and with delta0 (values printed in the module's use)

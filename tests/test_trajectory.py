@@ -4,8 +4,8 @@ import gsd.hoomd
 import numpy as np
 import pytest
 
-from jamshock.piston import PistonParameters, run_piston
-from jamshock.trajectory import piston_frames, write_gsd
+from jamshock.piston.run import PistonParameters, run_piston
+from jamshock.output.trajectory import piston_frames, write_gsd
 
 
 @pytest.fixture(scope="module")

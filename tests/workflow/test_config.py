@@ -68,7 +68,7 @@ def test_each_delta0_runs_the_ratios_within_the_strain_limit(tmp_path):
     result = snakemake(workdir, "results/shocks.nc", "-n", "-p", "--configfile", "c.yaml")
     ratios = {}
     for line in result.stdout.splitlines():
-        if "jamshock.stages shock" in line:
+        if "jamshock.workflow.jobs shock" in line:
             params = json.loads(line.split("--params '")[1].split("'")[0])
             delta0 = line.split("results/packings/delta0_")[1].split("/")[0]
             ratios.setdefault(delta0, set()).add(tuple(params["up_ratios"]))

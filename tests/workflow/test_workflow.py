@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from jamshock.io import read_runs
+from jamshock.output.io import read_runs
 from tests.workflow.conftest import ROOT, copy_workflow, snakemake
 
 SHOCK_VARS = ["u_p", "v_s", "v_s_err", "delta_s", "piston_stress", "kinetic_energy", "potential_energy"]
@@ -35,7 +35,7 @@ def test_smoke_contract(smoke_run):
     assert np.all(ds.v_s.isel(up_ratio=-1) > ds.v_s.isel(up_ratio=0))
     # momentum across the strongest fronts: piston stress - initial stress = rho0 v_S u_P.  In a
     # 3.5-diameter-wide box of 150 grains this is a plumbing check, not a physics one (that is
-    # jamshock.validity's on the default runs, within 4 % with the load-bearing density): on the
+    # jamshock.analysis.validity's on the default runs, within 4 % with the load-bearing density): on the
     # packings of the decompression protocol one run in four is 31 % low (six of its own error
     # bars, measured), on the earlier packings all were within 25 %.  Bound 35 %.
     strong = ds.isel(up_ratio=-1)
@@ -280,7 +280,7 @@ def test_job_sizes_follow_the_config_and_match_the_runs(smoke_run):
     """The shock rule's MD-step estimate is within 25 % of the steps the smoke runs took; every
     job asked for more time and memory than it used; paper-scale jobs ask for more (shock
     runtimes of both sit at the fixed per-job allowance)."""
-    from jamshock import sizing
+    from jamshock.workflow import sizing
 
     for path in (smoke_run / "results" / "shocks").rglob("*.nc"):
         for ratio, run in read_runs(path).items():
@@ -343,7 +343,7 @@ def test_scaling_rule_on_model_data(smoke_run, tmp_path, law, verdict):
     place of results/shocks.nc: the verdict on v_S(0) ~ delta0^(1/4) comes out by the rules."""
     import shutil
 
-    from jamshock.synthetic import corrected_law, model_shocks, pure_law, violating_law
+    from jamshock.analysis.synthetic import corrected_law, model_shocks, pure_law, violating_law
 
     laws = {"pure": pure_law, "corrected": corrected_law, "violating": violating_law}
     workdir = tmp_path / "w"

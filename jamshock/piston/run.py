@@ -20,8 +20,8 @@ import numba as nb
 import numpy as np
 import xarray as xr
 
-from .contact import PAPER, check_alpha, contact_stiffness, mean_pair_prefactor, wall_prefactor
-from .forces import (
+from ..md.contact import PAPER, check_alpha, contact_stiffness, mean_pair_prefactor, wall_prefactor
+from ..md.forces import (
     compute_forces,
     contact_observables,
     contact_pairs,
@@ -30,10 +30,10 @@ from .forces import (
     pair_forces,
     piston_contact,
 )
-from .fronts import front_position, past_startup
-from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
-from .units import MEAN_GRAIN_MASS
-from .theory import chain_sound_speed, compression_ratio, crossover_speed, front_speed_ratio
+from ..analysis.locate import front_position, past_startup
+from ..md.neighbors import VerletList, rebuild_verlet_lists, squared_displacement
+from ..units import MEAN_GRAIN_MASS
+from ..model.theory import chain_sound_speed, compression_ratio, crossover_speed, front_speed_ratio
 
 
 class SimulationError(RuntimeError):

@@ -11,10 +11,10 @@ v_S), reduced by lateral spreading.
 import numpy as np
 import xarray as xr
 
-from .io import cf_attrs
+from ..output.io import cf_attrs
 
-from .modulation import decay, front_modulation
-from .piston import PistonParameters, expected_front, run_piston
+from ..analysis.modulation import decay, front_modulation
+from ..piston.run import PistonParameters, expected_front, run_piston
 
 #: a front counts as stable when the modulation left at the end is below this fraction of its
 #: initial value

@@ -21,7 +21,7 @@ From the fields u(x, t), delta(x, t), sigma_xx(x, t) and energies per grain reco
 import numpy as np
 import xarray as xr
 
-from .fronts import (
+from .locate import (
     block_error,
     blocks_of,
     fitted_front,

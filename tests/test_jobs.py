@@ -5,8 +5,8 @@ import json
 import pytest
 import xarray as xr
 
-from jamshock.stages import main, named_paths
-from jamshock.synthetic import model_shocks, pure_law
+from jamshock.workflow.jobs import main, named_paths
+from jamshock.analysis.synthetic import model_shocks, pure_law
 
 
 def test_named_paths():

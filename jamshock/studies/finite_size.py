@@ -18,7 +18,7 @@ import numpy as np
 import xarray as xr
 from scipy.stats import t as student_t
 
-from .scaling import excess_contact_number, mean_and_error, per_packing
+from ..analysis.scaling import excess_contact_number, mean_and_error, per_packing
 
 #: family-wise probability that a study with no finite-size effect reports one
 FAMILY_LEVEL = 0.05

@@ -19,8 +19,8 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from . import __version__
-from .units import REDUCED_UNITS
+from .. import __version__
+from ..units import REDUCED_UNITS
 
 LIBRARIES = ("numpy", "numba", "scipy", "xarray", "netCDF4")
 

@@ -33,7 +33,7 @@ import xarray as xr
 from scipy import stats
 from scipy.optimize import minimize_scalar
 
-from .theory import crossover_factor, crossover_speed, front_speed_ratio, model_energies, piston_speed_ratio
+from ..model.theory import crossover_factor, crossover_speed, front_speed_ratio, model_energies, piston_speed_ratio
 
 PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "strong_prefactor": 0.0,
                    "energy": 1.0, "crossover_ratio": 0.0, "delta_z": 0.5}
@@ -460,7 +460,7 @@ COVERED = {"v_s0": "exponent_v_s0", "v_s0_asymptotic": "exponent_v_s0_asymptotic
 
 def coverage(law, n_seeds, delta0, ratios, noise, replicas, weak_max=0.1, strong_min=10.0, strain_max=0.05,
              alpha=2.5, rng_seed=0, runs=None):
-    """Fraction of `replicas` sets of model data (jamshock.synthetic.model_shocks with the given
+    """Fraction of `replicas` sets of model data (jamshock.analysis.synthetic.model_shocks with the given
     law c(delta0), design and noise = (seed_scatter, shared_scatter, run_noise)) whose 95 %
     intervals contain the truth, the same estimate on the noise-free data; {name: fraction}
     over COVERED (local exponents: the mean over the pairs).  runs: bool (delta0, up_ratio), the

@@ -18,8 +18,8 @@ time t_flat at which it does.
 import numpy as np
 import xarray as xr
 
-from .fronts import fit_speed
-from .io import cf_attrs
+from .locate import fit_speed
+from ..output.io import cf_attrs
 
 MIN_GRAINS = 20
 

@@ -12,7 +12,7 @@ import numpy as np
 import yaml
 
 from .io import provenance
-from .scaling import format_interval
+from ..analysis.scaling import format_interval
 
 def _interval(scaling, name):
     return format_interval(*(float(scaling[name + suffix]) for suffix in ("", "_low", "_high")))

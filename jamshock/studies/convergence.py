@@ -13,9 +13,9 @@ import dataclasses
 import numpy as np
 import xarray as xr
 
-from .packing import Packing, relax, uniaxial_modulus
-from .piston import run_piston
-from .profiles import measure_front
+from ..systems.packing import Packing, relax, uniaxial_modulus
+from ..piston.run import run_piston
+from ..analysis.fronts import measure_front
 
 VARIANTS = ("half_time_step", "tighter_packing")
 MEASURED = {

@@ -18,7 +18,7 @@ import numba
 import numpy as np
 import xarray as xr
 
-from .contact import (
+from ..md.contact import (
     check_alpha,
     contact_force,
     contact_stiffness,
@@ -26,10 +26,10 @@ from .contact import (
     prefactor_form_code,
     wall_prefactor,
 )
-from .fire import FireParameters, minimise
-from .forces import compute_forces, contact_observables, contact_pairs, force_buffers
-from .neighbors import VerletList
-from .units import MEAN_RADIUS, RADIUS_SPREAD, box_size
+from ..md.fire import FireParameters, minimise
+from ..md.forces import compute_forces, contact_observables, contact_pairs, force_buffers
+from ..md.neighbors import VerletList
+from ..units import MEAN_RADIUS, RADIUS_SPREAD, box_size
 
 MIN_GRAINS_ACROSS = 3.0
 DELTA0_MAX = 0.2

@@ -4,7 +4,7 @@ touch (zero initial overlap), crystal planes perpendicular to the piston's motio
 import numpy as np
 
 from .packing import Packing
-from .units import MEAN_RADIUS
+from ..units import MEAN_RADIUS
 
 #: distance between neighbouring crystal planes of grains of diameter 1
 PLANE_SPACING = np.sqrt(3.0) / 2.0

@@ -1,11 +1,11 @@
-"""The workflow's stages, one function each, and the command line the rules call:
+"""The job each Snakemake rule runs, one function per rule, and the command line the rules call:
 
-    python -m jamshock.stages STAGE --params JSON [--input NAME=PATH [PATH ...] ...]
-                              --output NAME=PATH [NAME=PATH ...]
+    python -m jamshock.workflow.jobs RULE --params JSON [--input NAME=PATH [PATH ...] ...]
+                                     --output NAME=PATH [NAME=PATH ...]
 
 Inputs and outputs go by the names the rule gives them (`shock`: --input packing=P.nc
---output runs=R.nc); a name followed by several paths stands for a list.  Each stage is
-`<stage>_stage(params, inputs, outputs)` with inputs and outputs as {name: path or [paths]}:
+--output runs=R.nc); a name followed by several paths stands for a list.  Each job is
+`<rule>_job(params, inputs, outputs)` with inputs and outputs as {name: path or [paths]}:
 
     packing      outputs packing
     shock        inputs packing; outputs runs (every run on the packing, one group each)
@@ -34,13 +34,13 @@ from pathlib import Path
 import numpy as np
 import xarray as xr
 
-from .io import DamagedInputError, read_dataset, read_runs, run_group, write_dataset, write_runs
+from ..output.io import DamagedInputError, read_dataset, read_runs, run_group, write_dataset, write_runs
 
 log = logging.getLogger("jamshock")
 
 def jammed_packing(params):
     """A packing at the target delta0 of `params` with its state, modulus M and c_M."""
-    from .packing import make_packing, uniaxial_modulus
+    from ..systems.packing import make_packing, uniaxial_modulus
 
     packing, report = make_packing(
         params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
@@ -55,13 +55,13 @@ def jammed_packing(params):
     return packing, report, modulus, c_modulus
 
 
-def packing_stage(params, inputs, outputs):
+def packing_job(params, inputs, outputs):
     write_dataset(jammed_packing_dataset(params), outputs["packing"], params)
 
 
 def jammed_packing_dataset(params):
     """`jammed_packing` as the Dataset of a packing file: positions, radii, state, M, c_M."""
-    from .packing import packing_dataset
+    from ..systems.packing import packing_dataset
 
     packing, report, modulus, c_modulus = jammed_packing(params)
     extra = {
@@ -76,7 +76,7 @@ def jammed_packing_dataset(params):
 
 def piston_parameters(params, u_p):
     """The PistonParameters of a piston run of the workflow (config section `shock`)."""
-    from .piston import PistonParameters
+    from ..piston.run import PistonParameters
 
     return PistonParameters(
         u_p=u_p, dt_factor=params["dt_factor"], frames=params["frames"],
@@ -86,7 +86,7 @@ def piston_parameters(params, u_p):
     )
 
 
-def shock_stage(params, inputs, outputs):
+def shock_job(params, inputs, outputs):
     """Every piston run on one packing, in one file of runs (`io.write_runs`): params hold the
     config's `shock` section, "up_ratios" (the packing's delta0's runs) and, for the Fig. 1
     packing, "snapshot": {"up_ratio", "fronts"} (that run's full snapshots)."""
@@ -106,9 +106,9 @@ def shock_stage(params, inputs, outputs):
 def shock_run(pk, params):
     """The piston run on the packing Dataset `pk` at u_P = params["up_ratio"] u_P*_est, with
     the rest of params the config's `shock` section."""
-    from .packing import packing_from_dataset
-    from .piston import run_piston
-    from .theory import crossover_estimate
+    from ..systems.packing import packing_from_dataset
+    from ..piston.run import run_piston
+    from ..model.theory import crossover_estimate
 
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
@@ -119,9 +119,9 @@ def shock_run(pk, params):
     return ds
 
 
-def fronts_stage(params, inputs, outputs):
+def fronts_job(params, inputs, outputs):
     """The fronts of one packing's runs (inputs runs), one group each (outputs fronts)."""
-    from .profiles import measure_front
+    from ..analysis.fronts import measure_front
 
     fronts = {}
     for ratio, run in read_runs(inputs["runs"]).items():
@@ -188,7 +188,7 @@ def shocks_dataset(fronts, packings):
     )
 
 
-def collect_stage(params, inputs, outputs):
+def collect_job(params, inputs, outputs):
     """One dataset over (delta0, seed, up_ratio) from the per-run front and packing files.
 
     params["fronts"] and params["packings"] list (delta0, seed, path of fronts) and
@@ -201,12 +201,12 @@ def collect_stage(params, inputs, outputs):
     write_dataset(shocks_dataset(fronts, packings), outputs["shocks"], params)
 
 
-def finite_size_case_stage(params, inputs, outputs):
+def finite_size_case_job(params, inputs, outputs):
     """One case of the finite-size study: params hold the packing's ("n", "aspect", "delta0",
     "seed", "tolerance", the model), "width" (nominal), "up_ratios", and the config's "shock"
     and "fronts" sections.  outputs: case, a Dataset laid out as results/shocks.nc (one
     delta0, one seed) with the box's size."""
-    from .profiles import measure_front
+    from ..analysis.fronts import measure_front
 
     pk = jammed_packing_dataset(params)
     key = (params["delta0"], params["seed"])
@@ -225,11 +225,11 @@ def finite_size_case_stage(params, inputs, outputs):
     write_dataset(ds, outputs["case"], params)
 
 
-def finite_size_stage(params, inputs, outputs):
+def finite_size_job(params, inputs, outputs):
     """params: "cases" lists (nominal width, case path); "length" (nominal L), "weak_max",
     "strain_max", "alpha".
     outputs: finite_size."""
-    from .finite_size import finite_size_dataset
+    from ..studies.finite_size import finite_size_dataset
 
     by_width = {}
     for width, path in params["cases"]:
@@ -246,9 +246,9 @@ def finite_size_stage(params, inputs, outputs):
     write_dataset(ds, outputs["finite_size"], params)
 
 
-def scaling_stage(params, inputs, outputs):
-    from .scaling import scaling_dataset
-    from .validity import run_validity
+def scaling_job(params, inputs, outputs):
+    from ..analysis.scaling import scaling_dataset
+    from ..analysis.validity import run_validity
 
     shocks = read_dataset(inputs["shocks"])
     ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["strain_max"],
@@ -264,11 +264,11 @@ def scaling_stage(params, inputs, outputs):
     write_dataset(ds, outputs["scaling"], params)
 
 
-def convergence_stage(params, inputs, outputs):
+def convergence_job(params, inputs, outputs):
     """params: "cases" lists (delta0, packing path, fronts path, [up_ratio, ...]); "shock",
     "fronts" the workflow's sections; "packing_tolerance", "dt_divisor", "tolerance_divisor"."""
-    from .convergence import convergence_study
-    from .packing import packing_from_dataset
+    from ..studies.convergence import convergence_study
+    from ..systems.packing import packing_from_dataset
 
     cases = [(delta0, packing_from_dataset(read_dataset(path)), read_runs(fronts, ratios))
              for delta0, path, fronts, ratios in params["cases"]]
@@ -283,12 +283,12 @@ def convergence_stage(params, inputs, outputs):
     write_dataset(ds, outputs["convergence"], params)
 
 
-def figures_stage(params, inputs, outputs):
+def figures_job(params, inputs, outputs):
     """inputs: shocks, scaling, snapshot and profile (files of runs), chain, ordered, curved,
     finite_size, and steady (files of fronts, one or more); params: "snapshot_up_ratio" and
     "profile_up_ratio" (the runs of Fig. 1 and Fig. 2a), "steady": [(fronts path, up_ratio), ...];
     outputs: figures (the folder)."""
-    from . import figures
+    from ..output import figures
 
     data = {name: read_dataset(inputs[name]) for name in (
         "shocks", "scaling", "chain", "ordered", "curved", "finite_size")}
@@ -314,10 +314,10 @@ def figures_stage(params, inputs, outputs):
     log.info("figures written to %s", out)
 
 
-def report_stage(params, inputs, outputs):
+def report_job(params, inputs, outputs):
     """inputs: shocks, scaling, chain, ordered, curved, convergence, finite_size, figures (the
     folder); outputs: html."""
-    from .report import render
+    from ..output.report import render
 
     figure_dir = Path(inputs["figures"])
     figs = {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}
@@ -331,11 +331,11 @@ def report_stage(params, inputs, outputs):
     log.info("report written to %s", outputs["html"])
 
 
-def trajectories_stage(params, inputs, outputs):
+def trajectories_job(params, inputs, outputs):
     """GSD files of the figure runs: the Fig. 1 run's full snapshots (inputs snapshot, the file
     of runs, and params "snapshot_up_ratio"), the Fig. 2b lattice's (inputs ordered) and the
     Fig. 2c case's grains with their arrival times (inputs curved); outputs fig1, fig2b, fig2c."""
-    from .trajectory import curved_frames, piston_frames, write_gsd
+    from ..output.trajectory import curved_frames, piston_frames, write_gsd
 
     snapshot = read_dataset(inputs["snapshot"], run_group(params["snapshot_up_ratio"]))
     write_gsd(piston_frames(snapshot), outputs["fig1"])
@@ -344,8 +344,8 @@ def trajectories_stage(params, inputs, outputs):
     log.info("trajectories written: %s, %s, %s", outputs["fig1"], outputs["fig2b"], outputs["fig2c"])
 
 
-def chain_stage(params, inputs, outputs):
-    from .chainstudy import chain_study
+def chain_job(params, inputs, outputs):
+    from ..studies.chain_shocks import chain_study
 
     ds = chain_study(params["n"], params["delta0"], params["up_ratios"], params["dampings"],
                      params["scan_dampings"], params["scan_up_ratio"], params["margin"],
@@ -356,12 +356,12 @@ def chain_stage(params, inputs, outputs):
     write_dataset(ds, outputs["chain"], params)
 
 
-def ordered_stage(params, inputs, outputs):
+def ordered_job(params, inputs, outputs):
     """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
-    from .lattice import PLANE_SPACING, plane_velocities, triangular_lattice
-    from .packing import packing_from_dataset
-    from .piston import PistonParameters, run_piston
-    from .profiles import velocity_overshoot
+    from ..systems.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
+    from ..systems.packing import packing_from_dataset
+    from ..piston.run import PistonParameters, run_piston
+    from ..analysis.fronts import velocity_overshoot
 
     lattice = triangular_lattice(params["planes"], params["rows"])
     disordered = read_dataset(inputs["packing"])
@@ -398,10 +398,10 @@ def ordered_stage(params, inputs, outputs):
     write_dataset(out, outputs["ordered"], params)
 
 
-def curved_stage(params, inputs, outputs):
+def curved_job(params, inputs, outputs):
     """Fig. 2c: sinusoidal pistons into disordered packings of a wide box, one per delta0."""
-    from .curvedstudy import curved_study
-    from .theory import crossover_estimate
+    from ..studies.curved_piston import curved_study
+    from ..model.theory import crossover_estimate
 
     packings = []
     for delta0 in params["delta0"]:
@@ -419,12 +419,12 @@ def curved_stage(params, inputs, outputs):
     write_dataset(ds, outputs["curved"], params)
 
 
-STAGES = {
-    "packing": packing_stage, "shock": shock_stage, "fronts": fronts_stage,
-    "collect": collect_stage, "scaling": scaling_stage, "figures": figures_stage,
-    "report": report_stage, "chain": chain_stage, "ordered": ordered_stage,
-    "curved": curved_stage, "convergence": convergence_stage, "trajectories": trajectories_stage,
-    "finite_size_case": finite_size_case_stage, "finite_size": finite_size_stage,
+JOBS_BY_RULE = {
+    "packing": packing_job, "shock": shock_job, "fronts": fronts_job,
+    "collect": collect_job, "scaling": scaling_job, "figures": figures_job,
+    "report": report_job, "chain": chain_job, "ordered": ordered_job,
+    "curved": curved_job, "convergence": convergence_job, "trajectories": trajectories_job,
+    "finite_size_case": finite_size_case_job, "finite_size": finite_size_job,
 }
 
 
@@ -454,21 +454,21 @@ def named_paths(tokens):
 
 def main(argv=None):
     signal.signal(signal.SIGTERM, _stop_on_signal)
-    parser = argparse.ArgumentParser(prog="python -m jamshock.stages")
-    parser.add_argument("stage", choices=sorted(STAGES))
-    parser.add_argument("--params", required=True, help="JSON object of the stage's parameters")
+    parser = argparse.ArgumentParser(prog="python -m jamshock.workflow.jobs")
+    parser.add_argument("rule", choices=sorted(JOBS_BY_RULE))
+    parser.add_argument("--params", required=True, help="JSON object of the job's parameters")
     parser.add_argument("--input", nargs="*", default=[], help="NAME=PATH [PATH ...] ...")
     parser.add_argument("--output", nargs="+", required=True, help="NAME=PATH ...")
     args = parser.parse_args(argv)
     logging.basicConfig(level=logging.INFO, stream=sys.stderr,
                         format="%(asctime)s %(levelname)s %(message)s")
     try:
-        STAGES[args.stage](json.loads(args.params), named_paths(args.input),
+        JOBS_BY_RULE[args.rule](json.loads(args.params), named_paths(args.input),
                            named_paths(args.output))
     except (DamagedInputError, FileNotFoundError) as error:
         # An unreadable input is the user's to fix, not a bug: the message, without a traceback.
         log.error("%s", error)
-        raise SystemExit(f"{args.stage}: {error}") from None
+        raise SystemExit(f"{args.rule}: {error}") from None
 
 
 if __name__ == "__main__":

@@ -12,14 +12,14 @@ wake of an oscillatory front has died out and a wide monotonic front has not yet
 import numpy as np
 import xarray as xr
 
-from .chain import precompressed_chain
-from .contact import PAPER, mean_pair_prefactor
-from .units import MEAN_GRAIN_MASS
-from .effective import trajectory
-from .piston import PistonParameters, run_piston
-from .fronts import fit_speed
-from .profiles import measure_front, velocity_overshoot
-from .theory import (
+from ..systems.chain import precompressed_chain
+from ..md.contact import PAPER, mean_pair_prefactor
+from ..units import MEAN_GRAIN_MASS
+from ..model.effective import trajectory
+from ..piston.run import PistonParameters, run_piston
+from ..analysis.locate import fit_speed
+from ..analysis.fronts import measure_front, velocity_overshoot
+from ..model.theory import (
     chain_sound_speed,
     compression_ratio,
     critical_damping,

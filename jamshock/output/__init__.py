@@ -1,0 +1,1 @@
+"""What leaves the pipeline: netCDF files, figures, GSD trajectories and the HTML report."""

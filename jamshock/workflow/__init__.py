@@ -1,0 +1,1 @@
+"""What the Snakemake rules call: one job per rule, the jobs' code versions and their sizes on a cluster."""

@@ -1,0 +1,124 @@
+"""What a workflow rule's results depend on in the jamshock sources, as a hash (the rules'
+`code` param): the job function the rule runs (`jamshock.workflow.jobs.<rule>_job`), the
+helpers of `jamshock.workflow.jobs` it calls and the module-level names it uses, and every
+jamshock module these import, transitively (imports read from the sources, not executed).
+
+So a rule reruns when the code it runs changes and not when another rule's does: an edit of
+`output/figures.py` reruns `figures` (and `report`, whose input changed), an edit of the force
+kernel reruns everything from the packings on.  The hash covers file contents only, so a
+project directory that is moved or copied, or a package installed elsewhere, reruns nothing.
+
+Modules are named by their dotted path below the package (`md.forces`); a package's
+`__init__` counts only where a name is imported from it (`from .. import __version__`): the
+subpackages' hold nothing but their docstrings.
+"""
+
+import ast
+import hashlib
+from pathlib import Path
+
+JOBS = "workflow.jobs"
+
+
+def module_file(name, package_dir):
+    """The source file of module `name` ('md.forces', or 'md.__init__' for a package)."""
+    return Path(package_dir, *name.split(".")).with_suffix(".py")
+
+
+def _resolve(parts, names, package_dir):
+    """Modules that `from <parts> import <names>` reads: each name that is a module of the
+    package `parts`, and that package's __init__ for names defined in it; or the module
+    `parts` itself."""
+    if module_file(".".join(parts), package_dir).exists():
+        return {".".join(parts)}
+    found = set()
+    for name in names:
+        module = ".".join(parts + [name])
+        found.add(module if module_file(module, package_dir).exists()
+                  else ".".join(parts + ["__init__"]))
+    return found
+
+
+def imported_modules(node, here, package_dir):
+    """The jamshock modules an AST node of a module in package `here` ('' for the top level,
+    'workflow' for jamshock/workflow) imports anywhere: `from .x import ...`,
+    `from ..md import forces`, `from .. import __version__`, `from jamshock.md.forces import
+    ...`, `import jamshock.md.forces`."""
+    package = here.split(".") if here else []
+    found = set()
+    for child in ast.walk(node):
+        if isinstance(child, ast.ImportFrom):
+            names = [alias.name for alias in child.names]
+            if child.level:
+                base = package[:len(package) - (child.level - 1)]
+                parts = base + (child.module.split(".") if child.module else [])
+            elif child.module and child.module.startswith("jamshock."):
+                parts = child.module.split(".")[1:]
+            else:
+                continue
+            found |= _resolve(parts, names, package_dir)
+        elif isinstance(child, ast.Import):
+            for alias in child.names:
+                if alias.name.startswith("jamshock."):
+                    found.add(alias.name.split(".", 1)[1])
+    return found
+
+
+def module_closure(names, package_dir):
+    """The modules `names` and all jamshock modules they import, transitively."""
+    seen, todo = set(), list(names)
+    while todo:
+        name = todo.pop()
+        if name in seen:
+            continue
+        seen.add(name)
+        tree = ast.parse(module_file(name, package_dir).read_text())
+        todo.extend(imported_modules(tree, name.rpartition(".")[0], package_dir))
+    return seen
+
+
+def _names_used(node):
+    return {child.id for child in ast.walk(node) if isinstance(child, ast.Name)}
+
+
+def job_dependencies(rule, package_dir):
+    """What the rule's job depends on: ({name: source} of the job function, the
+    jamshock.workflow.jobs helpers and module-level names it uses, and that module's imports;
+    the sorted jamshock modules it imports, transitively).  Raises ValueError if
+    jamshock.workflow.jobs has no `<rule>_job`."""
+    source = module_file(JOBS, package_dir).read_text()
+    tree = ast.parse(source)
+    functions = {node.name: node for node in tree.body if isinstance(node, ast.FunctionDef)}
+    assigned = {target.id: node for node in tree.body if isinstance(node, ast.Assign)
+                for target in node.targets if isinstance(target, ast.Name)}
+    imports = [node for node in tree.body if isinstance(node, ast.ImportFrom | ast.Import)]
+    entry = f"{rule}_job"
+    if entry not in functions:
+        raise ValueError(f"rule {rule!r} is not allowed; jamshock.{JOBS} has no {entry}()")
+    chosen, todo = {}, [entry]
+    while todo:
+        name = todo.pop()
+        node = functions.get(name) or assigned.get(name)
+        if name in chosen or node is None:
+            continue
+        chosen[name] = node
+        todo.extend(_names_used(node))
+    modules = set()
+    for node in list(chosen.values()) + imports:
+        modules |= imported_modules(node, JOBS.rpartition(".")[0], package_dir)
+    parts = {name: ast.get_source_segment(source, node) for name, node in chosen.items()}
+    parts["<imports>"] = "\n".join(ast.get_source_segment(source, node) for node in imports)
+    return parts, sorted(module_closure(modules, package_dir))
+
+
+def job_code_version(rule, package_dir):
+    """16-hex-digit hash of `job_dependencies`: the rule's `code` param."""
+    parts, modules = job_dependencies(rule, package_dir)
+    digest = hashlib.sha256()
+    for name in sorted(parts):
+        digest.update(name.encode())
+        digest.update(parts[name].encode())
+    for name in modules:
+        digest.update(name.encode())
+        digest.update(module_file(name, package_dir).read_bytes())
+    return digest.hexdigest()[:16]
