@@ -41,7 +41,8 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
     from .md.forces import compute_forces, force_buffers
     from .units import MEAN_GRAIN_MASS
     from .md.neighbors import VerletList
-    from .piston.run import expected_max_overlap, time_step, verlet_steps
+    from .md.integrator import Grains, Walls, verlet_steps
+    from .piston.parameters import expected_max_overlap, time_step
     from .model.theory import chain_sound_speed, crossover_speed
 
     packing = _packing_for_md(n, delta0, seed)
@@ -62,10 +63,11 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
                        packing.width, packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length,
                        0.0, forces, force_buffers(packing.n, nl.pairs.shape[1], count))
         start = time.perf_counter()
-        rebuilds = verlet_steps(positions, velocities, forces, 1.0 / packing.masses, nl.radii,
-                     packing.width, packing.alpha, packing.form, nl.reference, nl.skin, nl.x_lo,
-                     nl.x_hi, nl.cell_size, nl.pairs, nl.n_pairs, count, 0.0, dt, n_steps, u_p, 0.0,
-                     1.0, packing.length, 0.0, 0.0, 0.0)[-1]
+        rebuilds = verlet_steps(
+            Grains(positions, velocities, forces, nl.radii, 1.0 / packing.masses), packing.width,
+            packing.contact_law(), Walls(float(u_p), 0.0, 1.0, packing.length), nl.table(),
+            nl.n_pairs, count, 0.0, dt, n_steps, 0.0, 0.0,
+        )[-1]
         return time.perf_counter() - start, rebuilds, nl.n_pairs / packing.n
 
     previous = numba.get_num_threads()

@@ -5,7 +5,8 @@ import numpy as np
 import pytest
 
 from jamshock.md.contact import PAPER, TEXTBOOK
-from jamshock.md.forces import compute_forces, contact_observables, force_buffers
+from jamshock.md.forces import compute_forces, force_buffers
+from jamshock.md.observables import contact_observables
 from jamshock.md.neighbors import VerletList
 from tests.conftest import random_overlapping
 

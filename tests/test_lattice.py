@@ -4,7 +4,8 @@ import numpy as np
 
 from jamshock.systems.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
 from jamshock.systems.packing import mechanical_state
-from jamshock.piston.run import PistonParameters, run_piston
+from jamshock.piston.parameters import PistonParameters
+from jamshock.piston.run import run_piston
 from jamshock.analysis.fronts import velocity_overshoot
 
 

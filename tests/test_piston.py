@@ -7,16 +7,13 @@ import pytest
 
 from jamshock.systems.chain import precompressed_chain
 from jamshock.studies.chain_shocks import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
-from jamshock.md.forces import compute_forces, contact_observables, force_buffers
+from jamshock.md.forces import compute_forces, force_buffers
+from jamshock.md.observables import contact_observables
 from jamshock.md.neighbors import VerletList
-from jamshock.piston.run import (
-    PistonParameters,
-    SimulationError,
-    _overlaps,
-    run_piston,
-    time_step,
-    verlet_steps,
-)
+from jamshock.md.integrator import Grains, Walls, verlet_steps
+from jamshock.piston.checks import SimulationError, largest_overlaps
+from jamshock.piston.parameters import PistonParameters, time_step
+from jamshock.piston.run import run_piston
 from jamshock.model.theory import front_speed_ratio
 
 
@@ -45,9 +42,9 @@ def test_nve_energy_conservation(small_packing):
     energies = []
     for _ in range(20):
         nl.n_pairs, *_ = verlet_steps(
-            positions, velocities, forces, 1.0 / packing.masses, nl.radii, packing.width,
-            packing.alpha, packing.form, nl.reference, nl.skin, nl.x_lo, nl.x_hi, nl.cell_size,
-            nl.pairs, nl.n_pairs, numba.get_num_threads(), 0.0, dt, 250, 0.0, 0.0, 1.0, packing.length, 0.0, 0.0, 0.0,
+            Grains(positions, velocities, forces, nl.radii, 1.0 / packing.masses), packing.width,
+            packing.contact_law(), Walls(0.0, 0.0, 1.0, packing.length), nl.table(), nl.n_pairs,
+            numba.get_num_threads(), 0.0, dt, 250, 0.0, 0.0,
         )
         assert nl.n_pairs > 0
         energies.append(_energy(packing, positions, velocities, nl))
@@ -172,8 +169,8 @@ def test_overlap_is_judged_against_the_smaller_grain_of_its_contact():
     radii = np.array([0.4, 0.6, 0.6])
     positions = np.array([[-0.05, 1.0], [3.0, 1.0], [3.75, 1.0]])
     contacts = (np.array([1]), np.array([2]), np.array([0.45]))
-    largest, relative = _overlaps(positions, radii, contacts, (0.0, 0.0, 1.0), 10.0)
+    largest, relative = largest_overlaps(positions, radii, contacts, (0.0, 0.0, 1.0), 10.0)
     assert largest == pytest.approx(0.45)
     assert relative == pytest.approx(0.45 / 0.4)
     positions[0, 0] = 1.0  # away from the piston: only the deep but sound pair contact is left
-    assert _overlaps(positions, radii, contacts, (0.0, 0.0, 1.0), 10.0)[1] == pytest.approx(0.75)
+    assert largest_overlaps(positions, radii, contacts, (0.0, 0.0, 1.0), 10.0)[1] == pytest.approx(0.75)

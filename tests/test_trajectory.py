@@ -4,7 +4,8 @@ import gsd.hoomd
 import numpy as np
 import pytest
 
-from jamshock.piston.run import PistonParameters, run_piston
+from jamshock.piston.parameters import PistonParameters
+from jamshock.piston.run import run_piston
 from jamshock.output.trajectory import piston_frames, write_gsd
 
 

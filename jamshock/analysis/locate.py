@@ -27,8 +27,8 @@ def past_startup(front, length):
     """Whether the front has left the start-up: past STARTUP_FRACTION of the box length.
 
     Until then the energy that changed hands is tiny and a fixed O(dt) start-up error of the
-    trapezoid rules (visible with strong dashpots) dominates it, so `piston.run_piston` judges the
-    budget relative to W + U0 there and relative to the energy moved after."""
+    trapezoid rules (visible with strong dashpots) dominates it, so `piston.checks.check_energy`
+    judges the budget relative to W + U0 there and relative to the energy moved after."""
     return bool(np.isfinite(front) and front >= STARTUP_FRACTION * length)
 
 

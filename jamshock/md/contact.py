@@ -13,6 +13,7 @@ All functions are scalar Numba kernels, inlined into the loops that call them.
 """
 
 import math
+from typing import NamedTuple
 
 import numba as nb
 
@@ -22,6 +23,22 @@ PREFACTOR_FORMS = {"paper": PAPER, "textbook": TEXTBOOK}
 
 ALPHA_MIN = 2.0
 ALPHA_MAX = 4.0
+
+
+class ContactLaw(NamedTuple):
+    """The contact law as the compiled loops take it.  `prefactor_form` is a form's name
+    everywhere (config, files, `Packing`); `form` is always its integer code, PAPER or
+    TEXTBOOK (`prefactor_form_code`), and only kernels see it."""
+
+    alpha: float       # exponent of Eq. 1 (Hertz: 5/2)
+    form: int          # PAPER or TEXTBOOK
+    damping: float     # dashpot coefficient gamma between touching grains (0: none)
+
+    @classmethod
+    def of(cls, alpha, prefactor_form, damping=0.0):
+        """From the exponent and the form's name; the types fixed, so that one compiled
+        version of a loop serves every call."""
+        return cls(float(alpha), prefactor_form_code(prefactor_form), float(damping))
 
 
 def prefactor_form_code(name):

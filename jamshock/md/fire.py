@@ -11,10 +11,12 @@ configuration (overlaps of order a radius) from throwing grains through each oth
 import math
 import time
 from dataclasses import dataclass
+from typing import NamedTuple
 
 import numba as nb
 import numpy as np
 
+from .contact import ContactLaw
 from .forces import compute_forces, force_buffers
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 
@@ -47,6 +49,27 @@ class FireParameters:
     alpha_start: float = 0.1
     f_alpha: float = 0.99
     max_step: float = 0.05
+
+    def settings(self):
+        """These parameters as the compiled loop takes them (`FireSettings`)."""
+        return FireSettings(float(self.dt_start), float(self.dt_max_factor * self.dt_start),
+                            float(self.dt_min_factor * self.dt_start), int(self.n_delay),
+                            float(self.f_inc), float(self.f_dec), float(self.alpha_start),
+                            float(self.f_alpha), float(self.max_step))
+
+
+class FireSettings(NamedTuple):
+    """FIRE's parameters with the time steps in units of time (`FireParameters.settings`)."""
+
+    dt_start: float
+    dt_max: float
+    dt_min: float
+    n_delay: int
+    f_inc: float
+    f_dec: float
+    alpha_start: float
+    f_alpha: float
+    max_step: float       # largest displacement of a grain in one iteration, diameters
 
 
 @nb.njit(cache=True, parallel=True)
@@ -108,18 +131,21 @@ def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_
 
 
 @nb.njit(cache=True)
-def fire_loop(
-    positions, radii, width, length, alpha, form,
-    reference, skin, cell_size, pairs, count, threads,
-    force_tolerance, max_iterations,
-    dt_start, dt_max, dt_min, n_delay, f_inc, f_dec, alpha_start, f_alpha, max_step,
-):
+def fire_loop(positions, radii, width, length, law, table, count, threads, force_tolerance,
+              max_iterations, settings):
     """Minimise the energy in place until max_i |F_i| < force_tolerance.
 
-    pairs and count: the Verlet list (`neighbors.VerletList`), rebuilt here as grains move.
+    positions (N, 2), radii (N,) in a W x length box (flat walls at x = 0 and x = length);
+    law: `contact.ContactLaw` (its damping plays no part: FIRE follows the energy); table,
+    count: the Verlet list (`neighbors.VerletTable` and its number of pairs), rebuilt here as
+    grains move; threads: see `forces.force_buffers`; settings: `FireSettings`.
     Returns (status, iterations, max_force, count).  Status LIST_OVERFLOW asks the caller to
     enlarge the list and call again (the positions are then a valid intermediate state).
     """
+    alpha, form = law.alpha, law.form
+    (dt_start, dt_max, dt_min, n_delay, f_inc, f_dec, alpha_start, f_alpha,
+     max_step) = settings
+    pairs = table.pairs
     n = positions.shape[0]
     buffers = force_buffers(n, pairs.shape[1], threads)
     velocities = np.zeros((n, 2))
@@ -150,12 +176,10 @@ def fire_loop(
         # |v + dt F|^2 from the reductions, so the mixing needs no extra pass
         kicked2 = dt * dt * f2 if retreat else v2 + 2.0 * dt * power + dt * dt * f2
         scale = mix * math.sqrt(kicked2 / f2) if f2 > 0.0 else 0.0
-        moved = _step(positions, velocities, forces, reference, width, dt, 1.0 - mix, scale,
-                      max_step, retreat, threads)
-        if moved > 0.5 * skin:
-            count = rebuild_verlet_lists(
-                positions, reference, radii, width, skin, 0.0, length, cell_size, pairs
-            )
+        moved = _step(positions, velocities, forces, table.reference, width, dt, 1.0 - mix,
+                      scale, max_step, retreat, threads)
+        if moved > 0.5 * table.skin:
+            count = rebuild_verlet_lists(positions, radii, width, table)
             if count < 0:
                 return LIST_OVERFLOW, it + 1, math.sqrt(fmax2), count
         compute_forces(
@@ -184,16 +208,13 @@ def minimise(positions, radii, width, length, alpha, form, force_tolerance, para
     """
     nl = neighbor_list or VerletList(radii, width, 0.0, length)
     nl.build(positions)
+    law = ContactLaw(float(alpha), int(form), 0.0)
     start = time.perf_counter()
     done = 0
     while True:
         status, iterations, fmax, count = fire_loop(
-            positions, nl.radii, width, length, alpha, form,
-            nl.reference, nl.skin, nl.cell_size, nl.pairs, nl.n_pairs, nb.get_num_threads(),
-            force_tolerance, max_iterations - done,
-            params.dt_start, params.dt_max_factor * params.dt_start,
-            params.dt_min_factor * params.dt_start, params.n_delay, params.f_inc,
-            params.f_dec, params.alpha_start, params.f_alpha, params.max_step,
+            positions, nl.radii, width, length, law, nl.table(), nl.n_pairs,
+            nb.get_num_threads(), force_tolerance, max_iterations - done, params.settings(),
         )
         done += iterations
         if status != LIST_OVERFLOW:

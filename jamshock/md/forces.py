@@ -1,4 +1,5 @@
-"""Forces and per-particle contact observables of a disk system between two walls.
+"""Forces on the grains of a disk system between two walls: the hot path of FIRE and of the
+piston runs (what is measured of the contacts is in `observables`).
 
 The box: a left wall (the piston) whose face sits at x_w(y) = piston_x + A (sin(q y) - 1), a flat right
 wall at x = wall_x, periodic y of width W.  A grain touching the left wall has overlap
@@ -18,13 +19,7 @@ import math
 import numba as nb
 import numpy as np
 
-from .contact import (
-    _power,
-    contact_energy,
-    contact_force,
-    pair_prefactor,
-    wall_prefactor,
-)
+from .contact import _power, contact_force, pair_prefactor, wall_prefactor
 from .neighbors import minimum_image
 
 
@@ -256,93 +251,3 @@ def compute_forces(
         pushed += on_piston
         resisted += on_wall
     return pushed, resisted, dissipation
-
-
-@nb.njit(cache=True)
-def contact_observables(
-    positions, radii, pairs, count, width, alpha, form,
-    piston_x, amplitude, wavenumber, wall_x,
-):
-    """Per-grain contact quantities.
-
-    Returns
-      energy (N,)      potential energy: half of each pair's V plus the whole wall V
-      virial (N, 3)    xx, yy, xy of sum_j (1/2) r_ij (x) f_ij plus (x_i - x_contact) (x) f_wall
-                       (units energy; divided by an area it is the contact stress, positive in
-                       compression)
-      contacts (N,)    number of grain-grain contacts
-      wall_contacts (N,) number of wall contacts
-      overlap_sum (N,) sum of the grain-grain overlaps delta_ij of the grain's contacts
-    """
-    n = positions.shape[0]
-    energy = np.zeros(n)
-    virial = np.zeros((n, 3))
-    contacts = np.zeros(n, dtype=np.int64)
-    wall_contacts = np.zeros(n, dtype=np.int64)
-    overlap_sum = np.zeros(n)
-    for p in range(count):
-        i = pairs[0, p]
-        j = pairs[1, p]
-        dx = positions[i, 0] - positions[j, 0]
-        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
-        dist = math.sqrt(dx * dx + dy * dy)
-        delta = radii[i] + radii[j] - dist
-        if delta > 0.0:
-            eps = pair_prefactor(radii[i], radii[j], form)
-            f = contact_force(eps, delta, alpha) / dist
-            half_energy = 0.5 * contact_energy(eps, delta, alpha)
-            for side in range(2):
-                a = i if side == 0 else j
-                energy[a] += half_energy
-                virial[a, 0] += 0.5 * dx * dx * f
-                virial[a, 1] += 0.5 * dy * dy * f
-                virial[a, 2] += 0.5 * dx * dy * f
-                contacts[a] += 1
-                overlap_sum[a] += delta
-    for i in range(n):
-        xi = positions[i, 0]
-        ri = radii[i]
-        gap, nx, ny = xi - piston_x, 1.0, 0.0
-        if xi - ri < piston_x:
-            gap, nx, ny = piston_contact(xi, positions[i, 1], piston_x, amplitude, wavenumber)
-        delta = ri - gap
-        if delta > 0.0:
-            eps = wall_prefactor(ri, form)
-            f = contact_force(eps, delta, alpha)
-            energy[i] += contact_energy(eps, delta, alpha)
-            # arm gap n (centre minus contact point) times the force f n
-            virial[i, 0] += gap * f * nx * nx
-            virial[i, 1] += gap * f * ny * ny
-            virial[i, 2] += gap * f * nx * ny
-            wall_contacts[i] += 1
-        delta = ri - (wall_x - xi)
-        if delta > 0.0:
-            eps = wall_prefactor(ri, form)
-            f = contact_force(eps, delta, alpha)
-            energy[i] += contact_energy(eps, delta, alpha)
-            virial[i, 0] += (wall_x - xi) * f
-            wall_contacts[i] += 1
-    return energy, virial, contacts, wall_contacts, overlap_sum
-
-
-@nb.njit(cache=True)
-def contact_pairs(positions, radii, pairs, count, width, alpha, form):
-    """Touching grain pairs i < j: arrays (i, j, overlap delta_ij, normal force magnitude)."""
-    first = np.empty(count, dtype=np.int64)
-    second = np.empty(count, dtype=np.int64)
-    overlap = np.empty(count)
-    force = np.empty(count)
-    m = 0
-    for p in range(count):
-        i = pairs[0, p]
-        j = pairs[1, p]
-        dx = positions[i, 0] - positions[j, 0]
-        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
-        delta = radii[i] + radii[j] - math.sqrt(dx * dx + dy * dy)
-        if delta > 0.0:
-            first[m] = i
-            second[m] = j
-            overlap[m] = delta
-            force[m] = contact_force(pair_prefactor(radii[i], radii[j], form), delta, alpha)
-            m += 1
-    return first[:m], second[:m], overlap[:m], force[:m]

@@ -11,6 +11,8 @@ thread add up a share of the pairs over its own band of grains (`forces.pair_for
 Minimum-image distances in y are exact for W >= 2 (2 R_max + skin).
 """
 
+from typing import NamedTuple
+
 import numba as nb
 import numpy as np
 
@@ -145,16 +147,29 @@ def max_displacement(positions, reference, width):
     return np.sqrt(largest)
 
 
+class VerletTable(NamedTuple):
+    """A `VerletList`'s arrays and geometry, as the compiled loops take them
+    (`VerletList.table`): lengths in diameters."""
+
+    skin: float
+    x_lo: float              # the cells cover [x_lo, x_hi]
+    x_hi: float
+    cell_size: float
+    reference: np.ndarray    # (N, 2) positions at the last build
+    pairs: np.ndarray        # (2, capacity) uint32; the first `count` columns are the pairs
+
+
 @nb.njit(cache=True)
-def rebuild_verlet_lists(positions, reference, radii, width, skin, x_lo, x_hi, cell_size, pairs):
+def rebuild_verlet_lists(positions, radii, width, table):
     """Rebuild the list at `positions` inside a compiled loop and make them the reference.
 
     Returns the number of pairs, or -1 if they overflow the table: the caller must then leave
     the loop and enlarge it (`VerletList.build`)."""
-    count = fill_pairs(positions, radii, width, skin, x_lo, x_hi, cell_size, pairs)
-    if count > pairs.shape[1]:
+    count = fill_pairs(positions, radii, width, table.skin, table.x_lo, table.x_hi,
+                       table.cell_size, table.pairs)
+    if count > table.pairs.shape[1]:
         return -1
-    reference[:] = positions
+    table.reference[:] = positions
     return count
 
 
@@ -191,6 +206,11 @@ class VerletList:
         self.n_pairs = int(count)
         self.reference[:] = positions
         self.builds += 1
+
+    def table(self):
+        """The list as a `VerletTable`, valid until the next `build` (which may enlarge it)."""
+        return VerletTable(self.skin, self.x_lo, self.x_hi, self.cell_size, self.reference,
+                           self.pairs)
 
     def update(self, positions):
         if max_displacement(positions, self.reference, self.width) > 0.5 * self.skin:

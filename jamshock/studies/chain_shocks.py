@@ -16,7 +16,8 @@ from ..systems.chain import precompressed_chain
 from ..md.contact import PAPER, mean_pair_prefactor
 from ..units import MEAN_GRAIN_MASS
 from ..model.effective import trajectory
-from ..piston.run import PistonParameters, run_piston
+from ..piston.parameters import PistonParameters
+from ..piston.run import run_piston
 from ..analysis.locate import fit_speed
 from ..analysis.fronts import measure_front, velocity_overshoot
 from ..model.theory import (

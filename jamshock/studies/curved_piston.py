@@ -14,7 +14,8 @@ import xarray as xr
 from ..output.io import cf_attrs
 
 from ..analysis.modulation import decay, front_modulation
-from ..piston.run import PistonParameters, expected_front, run_piston
+from ..piston.parameters import PistonParameters, expected_front
+from ..piston.run import run_piston
 
 #: a front counts as stable when the modulation left at the end is below this fraction of its
 #: initial value

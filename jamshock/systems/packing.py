@@ -19,6 +19,7 @@ import numpy as np
 import xarray as xr
 
 from ..md.contact import (
+    ContactLaw,
     check_alpha,
     contact_force,
     contact_stiffness,
@@ -27,7 +28,8 @@ from ..md.contact import (
     wall_prefactor,
 )
 from ..md.fire import FireParameters, minimise
-from ..md.forces import compute_forces, contact_observables, contact_pairs, force_buffers
+from ..md.forces import compute_forces, force_buffers
+from ..md.observables import contact_observables, contact_pairs
 from ..md.neighbors import VerletList
 from ..units import MEAN_RADIUS, RADIUS_SPREAD, box_size
 
@@ -95,6 +97,10 @@ class Packing:
     @property
     def form(self):
         return prefactor_form_code(self.prefactor_form)
+
+    def contact_law(self, damping=0.0):
+        """The grains' `ContactLaw`, with dashpots of coefficient `damping` between them."""
+        return ContactLaw.of(self.alpha, self.prefactor_form, damping)
 
     @property
     def packing_fraction(self):

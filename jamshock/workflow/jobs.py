@@ -76,7 +76,7 @@ def jammed_packing_dataset(params):
 
 def piston_parameters(params, u_p):
     """The PistonParameters of a piston run of the workflow (config section `shock`)."""
-    from ..piston.run import PistonParameters
+    from ..piston.parameters import PistonParameters
 
     return PistonParameters(
         u_p=u_p, dt_factor=params["dt_factor"], frames=params["frames"],
@@ -360,7 +360,8 @@ def ordered_job(params, inputs, outputs):
     """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
     from ..systems.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
     from ..systems.packing import packing_from_dataset
-    from ..piston.run import PistonParameters, run_piston
+    from ..piston.parameters import PistonParameters
+    from ..piston.run import run_piston
     from ..analysis.fronts import velocity_overshoot
 
     lattice = triangular_lattice(params["planes"], params["rows"])

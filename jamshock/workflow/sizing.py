@@ -17,7 +17,7 @@ import numpy as np
 
 from ..md.contact import mean_pair_prefactor, prefactor_form_code
 from ..units import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
-from ..piston.run import PistonParameters, expected_front, expected_max_overlap, time_step
+from ..piston.parameters import PistonParameters, expected_front, expected_max_overlap, time_step
 from ..model.theory import chain_sound_speed, crossover_estimate, crossover_speed
 
 #: jammed packing fraction of the bidisperse-like 2D packings, for the box length

@@ -1,0 +1,83 @@
+"""The checks that stop a piston run that went numerically wrong: non-finite positions, an
+overlap beyond the radius of the smaller body of its contact, an energy budget that does not
+close.  Each raises a `SimulationError` that says what happened and what to change.
+"""
+
+import numpy as np
+
+from ..analysis.locate import past_startup
+from ..md.forces import piston_contact
+from ..md.observables import contact_pairs
+
+
+class SimulationError(RuntimeError):
+    """A run went numerically wrong; the message says what happened and what to change."""
+
+
+def budget_error(kinetic_change, potential_change, dissipated, work):
+    """Energy budget error dK + dU + D - W, relative to the energy that changed hands: the
+    larger of W and |dK| + |dU| (0 when nothing has moved).
+
+    Not relative to W + U0: a weak wave's W is a few percent of the packing's stored energy U0,
+    and an error measured against U0 would hide a budget that is wrong by as much as the wave's
+    own energy.  |dK| + |dU| takes over where grains move before the piston does work (a curved
+    face starts recessed, releasing the grains that touched the flat wall)."""
+    error = kinetic_change + potential_change + dissipated - work
+    scale = max(work, abs(kinetic_change) + abs(potential_change))
+    return error / scale if scale > 0.0 else 0.0
+
+
+def touching_pairs(positions, packing, nl):
+    """(i, j, overlap) of the touching pairs of the Verlet list `nl`."""
+    return contact_pairs(positions, packing.radii, nl.pairs, nl.n_pairs, packing.width,
+                         packing.alpha, packing.form)[:3]
+
+
+def largest_overlaps(positions, radii, contacts, piston, wall_x):
+    """Largest overlap of any contact, grain-grain (`contacts` = (i, j, overlap), as from
+    `touching_pairs`) or with either wall, and the largest overlap relative to the radius of
+    the smaller body in its contact (a wall counts as infinitely large): above 1 a grain's
+    centre has passed into the other body.  piston = (x, amplitude, wavenumber) of the face."""
+    first, second, overlap = contacts
+    gap = positions[:, 0] - piston[0]
+    for i in np.flatnonzero(gap < radii):  # only these can touch the face
+        gap[i] = piston_contact(positions[i, 0], positions[i, 1], *piston)[0]
+    wall = np.maximum(radii - gap, radii - (wall_x - positions[:, 0]))
+    largest = max(overlap.max(initial=0.0), wall.max())
+    relative = max((overlap / np.minimum(radii[first], radii[second])).max(initial=0.0),
+                   (wall / radii).max())
+    return largest, relative
+
+
+def check_finite(positions, velocities, step, t, dt, dt_factor):
+    if not np.all(np.isfinite(positions)) or not np.all(np.isfinite(velocities)):
+        raise SimulationError(
+            f"NaN or infinite positions at step {step} (t={t:.4g}); the integration blew "
+            f"up: lower dt_factor (now {dt_factor}) or set a smaller dt (now {dt:.3g})"
+        )
+
+
+def check_overlaps(largest, relative, step, t, dt):
+    """`largest_overlaps`' results: a relative overlap above 1 stops the run."""
+    if relative > 1.0:
+        raise SimulationError(
+            f"an overlap reached {relative:.3g} times the radius of the smaller grain of its "
+            f"contact at step {step} (t={t:.4g}; largest overlap {largest:.3g}): a grain's "
+            f"centre passed into its neighbour; the piston is too fast for the contact law or "
+            f"the time step too long: lower u_p, or dt (now {dt:.3g})"
+        )
+
+
+def check_energy(error, scale, initial_energy, work, front, length, tolerance, step, t, dt,
+                 dt_factor):
+    """The budget error (`budget_error`, relative to `scale`) against `tolerance`.  Until the
+    front is past its start-up (`locate.past_startup`) it is judged relative to W + U0
+    instead: a fixed O(dt) start-up error of the trapezoid rules dominates the little energy
+    that has changed hands by then."""
+    judged = error if past_startup(front, length) else error * scale / (work + initial_energy)
+    if abs(judged) > tolerance:
+        raise SimulationError(
+            f"energy budget error {error:.3g} exceeds energy_tolerance="
+            f"{tolerance:g} at step {step} (t={t:.4g}); lower dt_factor "
+            f"(now {dt_factor}) or dt (now {dt:.3g})"
+        )
