@@ -33,6 +33,22 @@ def test_linear_contact_has_no_shock_speedup():
     assert front_speed_ratio(np.array([1.5, 3.0, 10.0]), alpha=2.0) == pytest.approx(1.0)
 
 
+def test_mass_balance_solves_eq2_for_either_unknown():
+    # Eq. 2 is mass conservation across the front: in the front's frame grains arrive at v_S
+    # spaced 2R - delta0 and leave at v_S - u_P spaced 2R - delta_S, and as many leave as
+    # arrive.  Both solutions are checked against that grain flux, to rounding.
+    from jamshock.model.theory import mass_balance
+
+    u_p, delta0, delta_s = 3e-4, 1e-3, np.array([1.5e-3, 4e-3, 2e-2])
+    v_s = mass_balance(u_p, delta0, delta_s=delta_s)
+    assert v_s / (1 - delta0) == pytest.approx((v_s - u_p) / (1 - delta_s), rel=1e-12)
+    assert mass_balance(u_p, delta0, v_s=v_s) == pytest.approx(delta_s, rel=1e-13)
+    assert np.all(mass_balance(u_p, delta0, v_s=v_s, diameter=2.0) > delta_s)  # 2R enters as given
+    for given in ({}, {"v_s": 1.0, "delta_s": 2e-3}):
+        with pytest.raises(ValueError, match="exactly one"):
+            mass_balance(u_p, delta0, **given)
+
+
 def test_model_strain_is_piston_over_front_speed():
     # u_P / v_S from its definition at two sound speeds (it must not depend on c), and the weak
     # limit u_P / c = 2.25 r u* / c = 2.25 r delta0 / (1 - delta0)

@@ -1,14 +1,14 @@
-"""Front measurements from a piston run's y-averaged profiles (the `fronts` stage).
+"""Front measurements from a piston run's y-averaged profiles (the `fronts` rule).
 
 From the fields u(x, t), delta(x, t), sigma_xx(x, t) and energies per grain recorded by
-`piston.run_piston`:
+`piston.run.run_piston`:
   front_position(t), front_width(t), front_plateau(t)
                               centre, width and plateau of the fitted front shape
-                              (`fronts.fitted_front`)
+                              (`locate.fitted_front`)
   front_speed(t)              running slope of front_position over 15 frames
   v_s, v_s_err                speed of the fitted centre over the steady window; the error from
-                              the spread over sub-windows (`fronts.steady_speed`)
-  plateau                     whether v_S(t) is steady over the window (`fronts.steady_speed`)
+                              the spread over sub-windows (`locate.steady_speed`)
+  plateau                     whether v_S(t) is steady over the window (`locate.steady_speed`)
   v_s_crossing, v_s_integral  the same fit for the u_P / 2 crossing and the integral front
   delta_s                     mean contact overlap of the material shocked inside the steady
                               window, `margin` front widths behind the front: delta0 plus its

@@ -33,7 +33,14 @@ import xarray as xr
 from scipy import stats
 from scipy.optimize import minimize_scalar
 
-from ..model.theory import crossover_factor, crossover_speed, front_speed_ratio, model_energies, piston_speed_ratio
+from ..model.theory import (
+    crossover_factor,
+    crossover_speed,
+    front_speed_ratio,
+    mass_balance,
+    model_energies,
+    piston_speed_ratio,
+)
 
 PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "strong_prefactor": 0.0,
                    "energy": 1.0, "crossover_ratio": 0.0, "delta_z": 0.5}
@@ -278,7 +285,7 @@ def verdict(fit, claim, claim_text, corrected=None, what="free fit"):
 def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
     """Everything estimated from one packing's runs, as arrays over (delta0, seed[, up_ratio]).
 
-    Runs whose front speed has no plateau over the steady window (`fronts.steady_speed`) are
+    Runs whose front speed has no plateau over the steady window (`locate.steady_speed`) are
     left out: their v_S is not a steady shock's."""
     u = shocks.u_p.values
     v = np.where(shocks.plateau.values == 1, shocks.v_s.values, np.nan)
@@ -578,7 +585,7 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         "deviation_unfitted": p["v"] / (c_m * model_ratio(
             p["u"] / (crossover_factor(alpha) * crossover_speed(c_m, delta0[:, :, None])), alpha)),
     }
-    delta_s_eq2 = delta0[:, :, None] + p["u"] * (1 - delta0[:, :, None]) / p["v"]
+    delta_s_eq2 = mass_balance(p["u"], delta0[:, :, None], v_s=p["v"])
     dims2, dims3 = ("delta0", "seed"), ("delta0", "seed", "up_ratio")
     v = {  # name: (dims, values, long name, units)
         "strain": (dims3, p["strain"], "strain behind the front u_P / v_S", "1"),

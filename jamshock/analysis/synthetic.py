@@ -1,5 +1,5 @@
 """shocks.nc-like data built from the model itself, with known truth: for the scaling tests and
-for the coverage the scaling stage measures at a run's own design.
+for the coverage the scaling rule measures at a run's own design.
 
 Every run obeys Eqs. 2 + 5 exactly: a packing of sound speed c at overlap delta0 driven at
 u_P = ratio 2.25 u*, u* = c delta0 / (2R - delta0), has v_S = c F with F from the exact

@@ -21,7 +21,7 @@ def momentum_ratio(shocks, density):
 
 def run_validity(shocks, weak_max):
     """A Dataset of the run checks over (delta0, seed, up_ratio) of a collected shocks dataset
-    (the `collect` stage's), for the scaling file and the report."""
+    (the `collect` rule's), for the scaling file and the report."""
     ratios = shocks.up_ratio.values
     weak = ratios <= weak_max
     if not weak.any():

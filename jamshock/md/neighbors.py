@@ -1,9 +1,9 @@
 """Neighbour search: cell lists feeding Verlet lists with a skin.
 
-Geometry shared by every stage: walls bound x (the cells cover [x_lo, x_hi]; a particle pushed
-slightly beyond is put in the edge cell), y is periodic with width W.  Two disks are neighbours
-when their centre distance is below R_i + R_j + skin (polydisperse cut-off), so a list stays
-complete until some particle has moved more than skin / 2 since it was built.
+Geometry shared by FIRE and the piston runs: walls bound x (the cells cover [x_lo, x_hi]; a
+particle pushed slightly beyond is put in the edge cell), y is periodic with width W.  Two disks
+are neighbours when their centre distance is below R_i + R_j + skin (polydisperse cut-off), so
+a list stays complete until some particle has moved more than skin / 2 since it was built.
 
 The list is a flat half list of pairs (i, j), i < j, in order of i, so each pair is evaluated
 once; the force kernels compute every pair's force in one vectorised pass and then let each

@@ -24,6 +24,17 @@ def front_speed_ratio(x, alpha=2.5):
     return np.where(near, 1.0 + (alpha - 2.0) * (x - 1.0) / 4.0, ratio)
 
 
+def mass_balance(u_p, delta0, *, v_s=None, delta_s=None, diameter=1.0):
+    """Eq. 2, mass conservation across a steady front, v_S = u_P (2R - delta0) / (delta_S -
+    delta0): v_S from delta_S, or delta_S from v_S; give exactly one of them.  Arrays
+    broadcast; lengths in diameters (2R = `diameter`)."""
+    if (v_s is None) == (delta_s is None):
+        raise ValueError("mass_balance needs exactly one of v_s and delta_s")
+    if v_s is None:
+        return u_p * (diameter - delta0) / (delta_s - delta0)
+    return delta0 + u_p * (diameter - delta0) / v_s
+
+
 def piston_speed_ratio(x, alpha=2.5):
     """u_P / u* at compression ratio x (Eqs. 2 and 5)."""
     x = np.asarray(x, dtype=float)
@@ -66,7 +77,7 @@ def model_strain(up_ratio, delta0, alpha=2.5, diameter=1.0):
     (x - 1) delta0 / (2R - delta0).  It depends on delta0 and the ratio only, not on c, so the
     workflow can choose each delta0's runs before any packing exists."""
     x = compression_ratio(crossover_factor(alpha) * up_ratio, alpha)
-    return (x - 1.0) * delta0 / (diameter - delta0)
+    return 1.0 / mass_balance(1.0, delta0, delta_s=x * delta0, diameter=diameter)
 
 
 def ratios_within_strain(up_ratios, delta0, strain_max, alpha=2.5):

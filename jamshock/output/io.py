@@ -16,7 +16,6 @@ import tempfile
 from importlib import metadata
 from pathlib import Path
 
-import numpy as np
 import xarray as xr
 
 from .. import __version__

@@ -43,7 +43,7 @@ def gsd_frame(step, positions, radii, box, velocities=None, per_grain=None):
 
 
 def piston_frames(run, prefix=""):
-    """One frame per full snapshot of a piston run (`piston.run_piston`), the step being the
+    """One frame per full snapshot of a piston run (`piston.run.run_piston`), the step being the
     snapshot's index; prefix: that of the run's variables and box attributes in a dataset that
     holds more than one run (results/ordered.nc: 'lattice_')."""
     box = (float(run.attrs[prefix + "box_length"]), float(run.attrs[prefix + "box_width"]))

@@ -1,5 +1,5 @@
 """Finite-size study: the default's measurements in boxes of growing width W at a fixed length
-(the `finite_size_case` and `finite_size` stages).
+(the `finite_size_case` and `finite_size` rules).
 
 Near jamming the rigidity length l* = 1 / Delta z (Delta z = Z - Z_iso, Z over non-rattlers,
 Z_iso = 4 - N_w / N' the box's isostatic count) grows without bound, and a box narrower than l* may change the packings, the sound speed and the

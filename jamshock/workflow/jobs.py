@@ -358,45 +358,11 @@ def chain_job(params, inputs, outputs):
 
 def ordered_job(params, inputs, outputs):
     """Fig. 2b: the triangular lattice at zero overlap against a disordered packing, same u_P."""
-    from ..systems.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
-    from ..systems.packing import packing_from_dataset
-    from ..piston.parameters import PistonParameters
-    from ..piston.run import run_piston
-    from ..analysis.fronts import velocity_overshoot
+    from ..studies.lattice_shocks import lattice_study
 
-    lattice = triangular_lattice(params["planes"], params["rows"])
-    disordered = read_dataset(inputs["packing"])
-    u_p = params["u_p"]
-    piston = dict(u_p=u_p, frames=params["frames"], snapshot_fronts=(0.6,))
-    run_lattice = run_piston(lattice, PistonParameters(bin_width=PLANE_SPACING, **piston),
-                             delta0=0.0, log=log.info)
-    run_disordered = run_piston(packing_from_dataset(disordered), PistonParameters(**piston),
-                                delta0=float(disordered.mean_overlap), log=log.info)
-    overshoot = {name: velocity_overshoot(run)
-                 for name, run in (("lattice", run_lattice), ("disordered", run_disordered))}
-    log.info("overshoot of u/u_P behind the front: lattice %.3f, disordered %.3f",
-             overshoot["lattice"], overshoot["disordered"])
-    out = xr.Dataset()
-    for name, run in (("lattice", run_lattice), ("disordered", run_disordered)):
-        k = run.sizes["time"] - 1
-        out[f"{name}_x"] = (f"{name}_bin", run.x.values, {"long_name": f"bin centre ({name})", "units": "diameter"})
-        out[f"{name}_velocity"] = (f"{name}_bin", run.velocity_x.values[k] / u_p,
-                                   {"long_name": f"u/u_P at the last frame ({name})", "units": "1"})
-        out[f"{name}_front"] = ((), float(run.front_position_online.values[k]),
-                                {"long_name": f"front position at the last frame ({name})", "units": "diameter"})
-        out[f"{name}_overshoot"] = ((), overshoot[name], {"long_name": f"peak u/u_P - 1 behind the front ({name})", "units": "1"})
-    # inset: x velocity of a few crystal planes against time, from the lattice snapshots' frames
-    out["plane_velocity"] = (("plane",), plane_velocities(lattice.positions[:, 0],
-                                                          run_lattice.snapshot_velocity.values[-1][:, 0]) / u_p,
-                             {"long_name": "mean x velocity of each crystal plane over u_P (snapshot)", "units": "1"})
-    # the lattice's full snapshot (front at 0.6 L), for its GSD file (`trajectories`)
-    snapshot = run_lattice[["radius", "snapshot_position", "snapshot_velocity", "snapshot_pressure"]]
-    out = out.merge(snapshot.rename({name: f"lattice_{name}" for name in snapshot.data_vars})
-                    .rename_dims(grain="lattice_grain"))
-    out.attrs.update({"u_p": u_p, "disordered_delta0": float(disordered.mean_overlap),
-                      "lattice_box_length": run_lattice.attrs["box_length"],
-                      "lattice_box_width": run_lattice.attrs["box_width"]})
-    write_dataset(out, outputs["ordered"], params)
+    ds = lattice_study(params["planes"], params["rows"], read_dataset(inputs["packing"]),
+                       params["u_p"], params["frames"], log=log.info)
+    write_dataset(ds, outputs["ordered"], params)
 
 
 def curved_job(params, inputs, outputs):

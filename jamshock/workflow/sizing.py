@@ -7,7 +7,7 @@ are sized to be generous, not tight: a job killed by its time limit costs more t
 asked for too much.
 
 Measured on the 2-core development machine (README, Performance): 51 ns per particle-step of
-MD at N = 10 000 on one thread, 70 ns per particle-iteration of FIRE; peak memory of a stage is
+MD at N = 10 000 on one thread, 70 ns per particle-iteration of FIRE; peak memory of a job is
 ~250 MB, nearly all of it the interpreter, Numba and xarray.
 """
 
@@ -76,7 +76,7 @@ def shock_steps(n, aspect, delta0, up_ratio, dt_factor=PistonParameters.dt_facto
 
 
 def chain_steps(n, delta0, up_ratio, alpha=2.5, prefactor_form="paper"):
-    """Expected MD steps of a chain run (`chainstudy.chain_run`: u_P = up_ratio u*)."""
+    """Expected MD steps of a chain run (`studies.chain_shocks.chain_run`: u_P = up_ratio u*)."""
     eps = mean_pair_prefactor(prefactor_form_code(prefactor_form))
     c = chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS, alpha)
     return piston_steps(n * (1.0 - delta0), delta0, up_ratio * crossover_speed(c, delta0),
