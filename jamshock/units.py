@@ -35,3 +35,9 @@ def box_size(n, phi, aspect, grain_area=None):
 def grains_in_box(width, length, phi):
     """Number of grains that fill a width x length box at packing fraction phi (on average)."""
     return int(round(width * length * phi / MEAN_GRAIN_AREA))
+
+
+def cf_attrs(long_name, units):
+    """The CF attributes every variable carries: a long name and its units, in the reduced
+    units above ('diameter', 'v_g', 'E*', '1', ...)."""
+    return {"long_name": long_name, "units": units}

@@ -7,6 +7,7 @@ import pytest
 from jamshock.md.contact import (
     PAPER,
     TEXTBOOK,
+    ContactLaw,
     check_alpha,
     contact_energy,
     contact_force,
@@ -55,3 +56,11 @@ def test_bad_alpha_and_form():
             check_alpha(bad)
     with pytest.raises(ValueError, match="prefactor_form"):
         prefactor_form_code("hooke")
+
+
+def test_contact_law_carries_the_form_code_of_a_name():
+    assert ContactLaw.of(2.5, "paper") == (2.5, PAPER, 0.0)
+    law = ContactLaw.of(3, "textbook", damping=1)
+    assert law == (3.0, TEXTBOOK, 1.0) and type(law.alpha) is float and type(law.form) is int
+    with pytest.raises(ValueError, match="prefactor_form='hooke'"):
+        ContactLaw.of(2.5, "hooke")

@@ -8,7 +8,6 @@ import pytest
 from jamshock.analysis.scaling import (
     corrected_power_law,
     coverage,
-    exponent_fits,
     jackknife,
     master_curve,
     master_curve_fit,

@@ -21,14 +21,13 @@ From the fields u(x, t), delta(x, t), sigma_xx(x, t) and energies per grain reco
 import numpy as np
 import xarray as xr
 
+from ..piston.online_front import front_position, past_startup
 from .locate import (
     block_error,
     blocks_of,
     fitted_front,
-    front_position,
     integral_front_position,
     material_origin,
-    past_startup,
     running_speed,
     steady_speed,
     steady_window,

@@ -1,8 +1,8 @@
 """Locating a compression front in y-averaged profiles, and its speed over a window of frames.
 
 The front's position is the centre of a fitted front shape (`fitted_front`).  The u_P / 2
-crossing (`front_position`) is kept as the cheap on-line locator that stops a run, and as a
-diagnostic: the most advanced noisy bin above u_P / 2 is biased forward for broad fronts, and
+crossing (`piston.online_front.front_position`) is the cheap on-line locator that stops a run,
+the fit's first guess, and a diagnostic: the most advanced noisy bin above u_P / 2 is biased forward for broad fronts, and
 a level fixed at u_P / 2 follows the rear of a front whose plateau lies below u_P (rattlers are
 left behind by weak waves).
 """
@@ -12,42 +12,13 @@ import warnings
 import numpy as np
 from scipy.optimize import OptimizeWarning, curve_fit
 
+from ..piston.online_front import front_position
+
 #: sub-windows of the steady window whose spread of speeds gives the speed's error
 BLOCKS = 6
 #: a front speed that changes by less than this fraction across the steady window is steady
 #: even where the blocks resolve the change (the seed-to-seed scatter of v_S is ~3 %)
 PLATEAU_TOLERANCE = 0.01
-
-
-#: the start-up ends when the front has crossed this fraction of the box length
-STARTUP_FRACTION = 0.05
-
-
-def past_startup(front, length):
-    """Whether the front has left the start-up: past STARTUP_FRACTION of the box length.
-
-    Until then the energy that changed hands is tiny and a fixed O(dt) start-up error of the
-    trapezoid rules (visible with strong dashpots) dominates it, so `piston.checks.check_energy`
-    judges the budget relative to W + U0 there and relative to the energy moved after."""
-    return bool(np.isfinite(front) and front >= STARTUP_FRACTION * length)
-
-
-def front_position(x, velocity, u_p):
-    """Position where the y-averaged velocity profile u(x) last crosses u_P / 2 (from the piston
-    side towards the far wall), interpolated linearly between bins.
-
-    x (M,) bin centres (ascending), velocity (M,) bin means (NaN for empty bins).  Returns NaN
-    when no bin moves faster than u_P / 2.
-    """
-    u = np.asarray(velocity, dtype=float)
-    above = np.flatnonzero(np.nan_to_num(u, nan=-np.inf) > 0.5 * u_p)
-    if above.size == 0:
-        return np.nan
-    k = above[-1]
-    if k + 1 >= u.size or not np.isfinite(u[k + 1]):
-        return float(x[k])
-    u0, u1 = u[k], u[k + 1]
-    return float(x[k] + (x[k + 1] - x[k]) * (u0 - 0.5 * u_p) / (u0 - u1))
 
 
 def integral_front_position(x, velocity, piston_position, u_p):

@@ -19,7 +19,7 @@ import numpy as np
 import xarray as xr
 
 from .locate import fit_speed
-from ..output.io import cf_attrs
+from ..units import cf_attrs
 
 MIN_GRAINS = 20
 

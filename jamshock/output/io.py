@@ -65,11 +65,6 @@ def check_cf(ds):
         raise ValueError(f"variables without units/long_name: {missing}")
 
 
-def cf_attrs(long_name, units):
-    """The CF attributes every variable carries."""
-    return {"long_name": long_name, "units": units}
-
-
 class DamagedInputError(OSError):
     """An input file exists but cannot be read as netCDF (truncated, damaged or not netCDF)."""
 

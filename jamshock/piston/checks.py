@@ -5,9 +5,9 @@ close.  Each raises a `SimulationError` that says what happened and what to chan
 
 import numpy as np
 
-from ..analysis.locate import past_startup
 from ..md.forces import piston_contact
 from ..md.observables import contact_pairs
+from .online_front import past_startup
 
 
 class SimulationError(RuntimeError):
@@ -71,7 +71,7 @@ def check_overlaps(largest, relative, step, t, dt):
 def check_energy(error, scale, initial_energy, work, front, length, tolerance, step, t, dt,
                  dt_factor):
     """The budget error (`budget_error`, relative to `scale`) against `tolerance`.  Until the
-    front is past its start-up (`locate.past_startup`) it is judged relative to W + U0
+    front is past its start-up (`online_front.past_startup`) it is judged relative to W + U0
     instead: a fixed O(dt) start-up error of the trapezoid rules dominates the little energy
     that has changed hands by then."""
     judged = error if past_startup(front, length) else error * scale / (work + initial_energy)

@@ -10,7 +10,7 @@ files (`jamshock.units`).
 import numpy as np
 import xarray as xr
 
-from ..analysis.locate import front_position
+from .online_front import front_position
 
 
 FIELD_ATTRS = {

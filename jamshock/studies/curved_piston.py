@@ -11,7 +11,7 @@ v_S), reduced by lateral spreading.
 import numpy as np
 import xarray as xr
 
-from ..output.io import cf_attrs
+from ..units import cf_attrs
 
 from ..analysis.modulation import decay, front_modulation
 from ..piston.parameters import PistonParameters, expected_front
