@@ -39,11 +39,11 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
 
     from .md.contact import mean_pair_prefactor
     from .md.forces import compute_forces, force_buffers
-    from .units import MEAN_GRAIN_MASS
-    from .md.neighbors import VerletList
     from .md.integrator import Grains, Walls, verlet_steps
-    from .piston.parameters import expected_max_overlap, time_step
+    from .md.neighbors import VerletList
     from .model.theory import chain_sound_speed, crossover_speed
+    from .piston.parameters import expected_max_overlap, time_step
+    from .units import MEAN_GRAIN_MASS
 
     packing = _packing_for_md(n, delta0, seed)
     eps = mean_pair_prefactor(packing.form)

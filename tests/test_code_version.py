@@ -24,7 +24,7 @@ def test_analysis_jobs_do_not_depend_on_the_md_kernels():
     assert "piston_parameters" in job_dependencies("shock", PACKAGE)[0]
 
 
-def test_a_module_edit_changes_the_versions_of_the_stages_importing_it(tmp_path):
+def test_a_module_edit_changes_the_versions_of_the_jobs_importing_it(tmp_path):
     package = shutil.copytree(PACKAGE, tmp_path / "jamshock", ignore=shutil.ignore_patterns("__pycache__"))
     rules = ("packing", "shock", "fronts", "scaling", "figures", "report")
     before = {r: job_code_version(r, package) for r in rules}

@@ -4,8 +4,8 @@ is known, and the study's measures on model shocks (no width dependence by const
 import numpy as np
 import pytest
 
-from jamshock.studies.finite_size import FAMILY_LEVEL, finite_size_dataset, free_width
 from jamshock.analysis.synthetic import model_shocks, pure_law
+from jamshock.studies.finite_size import FAMILY_LEVEL, finite_size_dataset, free_width
 
 WIDTHS = np.array([10.0, 20.0, 40.0, 80.0])
 

@@ -6,8 +6,8 @@ import pytest
 
 from jamshock.md.contact import PAPER, TEXTBOOK
 from jamshock.md.forces import compute_forces, force_buffers
-from jamshock.md.observables import contact_observables
 from jamshock.md.neighbors import VerletList
+from jamshock.md.observables import contact_observables
 from tests.conftest import random_overlapping
 
 WIDTH, LENGTH = 6.0, 8.0

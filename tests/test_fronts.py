@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from jamshock.analysis.locate import front_shape, steady_speed
 from jamshock.analysis.fronts import measure_front
+from jamshock.analysis.locate import front_shape, steady_speed
 
 
 def _synthetic_run(v_s=0.3, u_p=0.01, width=2.0, length=200.0, delta0=1e-3, strain_rise=5e-4,

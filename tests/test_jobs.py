@@ -1,12 +1,12 @@
-"""The stages' command line: inputs and outputs by name, each stage runnable on its own."""
+"""The jobs' command line: inputs and outputs by name, each job runnable on its own."""
 
 import json
 
 import pytest
 import xarray as xr
 
-from jamshock.workflow.jobs import main, named_paths
 from jamshock.analysis.synthetic import model_shocks, pure_law
+from jamshock.workflow.jobs import main, named_paths
 
 
 def test_named_paths():
@@ -16,7 +16,7 @@ def test_named_paths():
         named_paths(["x.nc"])
 
 
-def test_scaling_stage_alone_on_model_data(tmp_path):
+def test_scaling_job_alone_on_model_data(tmp_path):
     shocks = tmp_path / "shocks.nc"
     model_shocks(pure_law).to_netcdf(shocks)  # model data: no CF attributes to write
     params = dict(alpha=2.5, weak_max=0.1, strong_min=10.0, strain_max=0.05, coverage_replicas=0)

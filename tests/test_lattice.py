@@ -2,11 +2,11 @@
 
 import numpy as np
 
-from jamshock.systems.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
-from jamshock.systems.packing import mechanical_state
+from jamshock.analysis.fronts import velocity_overshoot
 from jamshock.piston.parameters import PistonParameters
 from jamshock.piston.run import run_piston
-from jamshock.analysis.fronts import velocity_overshoot
+from jamshock.systems.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
+from jamshock.systems.packing import mechanical_state
 
 
 def test_lattice_touches_without_overlap_and_oscillates():

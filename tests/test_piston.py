@@ -5,16 +5,16 @@ import numba
 import numpy as np
 import pytest
 
-from jamshock.systems.chain import precompressed_chain
-from jamshock.studies.chain_shocks import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
 from jamshock.md.forces import compute_forces, force_buffers
-from jamshock.md.observables import contact_observables
-from jamshock.md.neighbors import VerletList
 from jamshock.md.integrator import Grains, Walls, verlet_steps
+from jamshock.md.neighbors import VerletList
+from jamshock.md.observables import contact_observables
+from jamshock.model.theory import front_speed_ratio
 from jamshock.piston.checks import SimulationError, largest_overlaps
 from jamshock.piston.parameters import PistonParameters, time_step
 from jamshock.piston.run import run_piston
-from jamshock.model.theory import front_speed_ratio
+from jamshock.studies.chain_shocks import SNAPSHOT_FRONTS, arrival_front_speed, chain_run, relaxed_overlap
+from jamshock.systems.chain import precompressed_chain
 
 
 def _energy(packing, positions, velocities, nl):

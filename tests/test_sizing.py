@@ -2,8 +2,8 @@
 
 import pytest
 
-from jamshock.workflow import sizing
 from jamshock.md.contact import mean_pair_prefactor, prefactor_form_code
+from jamshock.workflow import sizing
 
 
 def test_prefactor_form_changes_the_expected_steps():

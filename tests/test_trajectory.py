@@ -4,9 +4,9 @@ import gsd.hoomd
 import numpy as np
 import pytest
 
+from jamshock.output.trajectory import piston_frames, write_gsd
 from jamshock.piston.parameters import PistonParameters
 from jamshock.piston.run import run_piston
-from jamshock.output.trajectory import piston_frames, write_gsd
 
 
 @pytest.fixture(scope="module")

@@ -18,8 +18,8 @@ time t_flat at which it does.
 import numpy as np
 import xarray as xr
 
-from .locate import fit_speed
 from ..units import cf_attrs
+from .locate import fit_speed
 
 MIN_GRAINS = 20
 

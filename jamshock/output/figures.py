@@ -13,8 +13,8 @@ from scipy.interpolate import griddata  # noqa: E402
 from scipy.ndimage import gaussian_filter  # noqa: E402
 
 from ..analysis.locate import fitted_front, front_shape  # noqa: E402
-from .io import write_atomically  # noqa: E402
 from ..analysis.scaling import mean_and_error  # noqa: E402
+from .io import write_atomically  # noqa: E402
 
 plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 10})
 

@@ -11,8 +11,8 @@ import jinja2
 import numpy as np
 import yaml
 
-from .io import provenance
 from ..analysis.scaling import format_interval
+from .io import provenance
 
 def _interval(scaling, name):
     return format_interval(*(float(scaling[name + suffix]) for suffix in ("", "_low", "_high")))

@@ -12,14 +12,10 @@ wake of an oscillatory front has died out and a wide monotonic front has not yet
 import numpy as np
 import xarray as xr
 
-from ..systems.chain import precompressed_chain
-from ..md.contact import PAPER, mean_pair_prefactor
-from ..units import MEAN_GRAIN_MASS
-from ..model.effective import trajectory
-from ..piston.parameters import PistonParameters
-from ..piston.run import run_piston
-from ..analysis.locate import fit_speed
 from ..analysis.fronts import measure_front, velocity_overshoot
+from ..analysis.locate import fit_speed
+from ..md.contact import PAPER, mean_pair_prefactor
+from ..model.effective import trajectory
 from ..model.theory import (
     chain_sound_speed,
     compression_ratio,
@@ -29,6 +25,10 @@ from ..model.theory import (
     front_speed_ratio,
     mass_balance,
 )
+from ..piston.parameters import PistonParameters
+from ..piston.run import run_piston
+from ..systems.chain import precompressed_chain
+from ..units import MEAN_GRAIN_MASS
 
 MASS = MEAN_GRAIN_MASS  # a grain of diameter 1
 

@@ -13,9 +13,9 @@ import dataclasses
 import numpy as np
 import xarray as xr
 
-from ..systems.packing import Packing, relax, uniaxial_modulus
-from ..piston.run import run_piston
 from ..analysis.fronts import measure_front
+from ..piston.run import run_piston
+from ..systems.packing import Packing, relax, uniaxial_modulus
 
 VARIANTS = ("half_time_step", "tighter_packing")
 MEASURED = {

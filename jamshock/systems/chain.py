@@ -7,8 +7,8 @@ Rankine-Hugoniot relations of Eqs. 2 and 5 exactly (`theory`).
 import numpy as np
 
 from ..md.contact import contact_force, pair_prefactor, prefactor_form_code, wall_prefactor
-from .packing import Packing
 from ..units import MEAN_RADIUS
+from .packing import Packing
 
 
 def precompressed_chain(n, delta0, alpha=2.5, prefactor_form="paper", width=1.5):

@@ -3,8 +3,8 @@ touch (zero initial overlap), crystal planes perpendicular to the piston's motio
 
 import numpy as np
 
-from .packing import Packing
 from ..units import MEAN_RADIUS
+from .packing import Packing
 
 #: distance between neighbouring crystal planes of grains of diameter 1
 PLANE_SPACING = np.sqrt(3.0) / 2.0

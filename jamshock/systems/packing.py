@@ -29,8 +29,8 @@ from ..md.contact import (
 )
 from ..md.fire import FireParameters, minimise
 from ..md.forces import compute_forces, force_buffers
-from ..md.observables import contact_observables, contact_pairs
 from ..md.neighbors import VerletList
+from ..md.observables import contact_observables, contact_pairs
 from ..units import MEAN_RADIUS, RADIUS_SPREAD, box_size
 
 MIN_GRAINS_ACROSS = 3.0

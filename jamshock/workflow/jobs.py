@@ -106,9 +106,9 @@ def shock_job(params, inputs, outputs):
 def shock_run(pk, params):
     """The piston run on the packing Dataset `pk` at u_P = params["up_ratio"] u_P*_est, with
     the rest of params the config's `shock` section."""
-    from ..systems.packing import packing_from_dataset
-    from ..piston.run import run_piston
     from ..model.theory import crossover_estimate
+    from ..piston.run import run_piston
+    from ..systems.packing import packing_from_dataset
 
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
@@ -367,8 +367,8 @@ def ordered_job(params, inputs, outputs):
 
 def curved_job(params, inputs, outputs):
     """Fig. 2c: sinusoidal pistons into disordered packings of a wide box, one per delta0."""
-    from ..studies.curved_piston import curved_study
     from ..model.theory import crossover_estimate
+    from ..studies.curved_piston import curved_study
 
     packings = []
     for delta0 in params["delta0"]:

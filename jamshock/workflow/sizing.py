@@ -16,9 +16,9 @@ import math
 import numpy as np
 
 from ..md.contact import mean_pair_prefactor, prefactor_form_code
-from ..units import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
-from ..piston.parameters import PistonParameters, expected_front, expected_max_overlap, time_step
 from ..model.theory import chain_sound_speed, crossover_estimate, crossover_speed
+from ..piston.parameters import PistonParameters, expected_front, expected_max_overlap, time_step
+from ..units import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
 
 #: jammed packing fraction of the bidisperse-like 2D packings, for the box length
 PHI_JAMMED = 0.84

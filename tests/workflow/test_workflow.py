@@ -108,7 +108,7 @@ def _scheduled(result):
 def test_reruns_follow_the_code_each_rule_runs(smoke_run, tmp_path):
     """The finished smoke project, copied, with a copy of the package put first on the path:
     nothing to do; then an edit of one module at a time schedules exactly the rules whose
-    stages import it (and what depends on their outputs)."""
+    jobs import it (and what depends on their outputs)."""
     project = tmp_path / "project"
     shutil.copytree(smoke_run, project, symlinks=True)
     package = tmp_path / "package" / "jamshock"
@@ -122,11 +122,11 @@ def test_reruns_follow_the_code_each_rule_runs(smoke_run, tmp_path):
     everything = set(_scheduled(snakemake(project, "--configfile", "config/smoke.yaml", "-n",
                                           "--forceall", env=env)))
     for module, rules in (
-        ("figures.py", {"figures", "report", "all"}),
-        ("report.py", {"report", "all"}),
-        ("scaling.py", {"scaling", "finite_size", "figures", "report", "all"}),
-        ("finite_size.py", {"finite_size", "figures", "report", "all"}),
-        ("forces.py", everything),
+        ("output/figures.py", {"figures", "report", "all"}),
+        ("output/report.py", {"report", "all"}),
+        ("analysis/scaling.py", {"scaling", "finite_size", "figures", "report", "all"}),
+        ("studies/finite_size.py", {"finite_size", "figures", "report", "all"}),
+        ("md/forces.py", everything),
     ):
         path = package / module
         original = path.read_text()
