@@ -6,21 +6,21 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from jamshock.workflow import sizing
-from jamshock.workflow.code_version import job_code_version
+from jamshock.model.theory import model_strain, ratios_within_strain
 from jamshock.systems.lattice import PLANE_SPACING
 from jamshock.units import MEAN_RADIUS, grains_in_box
-from jamshock.model.theory import model_strain, ratios_within_strain
+from jamshock.workflow import sizing
+from jamshock.workflow.code_version import job_code_version
 
 validate(config, schema="../config/schema.yaml")
 
 
-def code_version(rule):
+def code_version(rule_name):
     """Hash of the jamshock code the rule's job runs (`jamshock.workflow.code_version`): a rule
     reruns when that code changes, and not when another rule's does."""
     import jamshock
 
-    return job_code_version(rule, Path(jamshock.__file__).parent)
+    return job_code_version(rule_name, Path(jamshock.__file__).parent)
 
 
 def label(value):
@@ -226,7 +226,7 @@ def memory_mb(wildcards=None):
     return sizing.memory_mb(N)
 
 
-def job_command(rule, inputs=(), outputs=()):
+def job_command(rule_name, inputs=(), outputs=()):
     """Shell command of a rule's job with its inputs and outputs by name (NAME={input.NAME}; an
     entry NAME=PATH passes a fixed path), Numba's threads and a node-local cache."""
 
@@ -237,7 +237,7 @@ def job_command(rule, inputs=(), outputs=()):
     return (
         "export NUMBA_NUM_THREADS={threads} "
         'NUMBA_CACHE_DIR="${{TMPDIR:-/tmp}}/jamshock-numba"; '
-        f"python -m jamshock.workflow.jobs {rule} --params '{{params.args}}'{given} "
+        f"python -m jamshock.workflow.jobs {rule_name} --params '{{params.args}}'{given} "
         f"--output {named('output', outputs)} > {{log}} 2>&1"
     )
 

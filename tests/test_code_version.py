@@ -1,12 +1,13 @@
 """Each rule's code version follows the modules its job imports, and only those."""
 
+import ast
 import shutil
 from pathlib import Path
 
 import pytest
 
 import jamshock
-from jamshock.workflow.code_version import job_code_version, job_dependencies
+from jamshock.workflow.code_version import imported_modules, job_code_version, job_dependencies
 
 PACKAGE = Path(jamshock.__file__).parent
 MD = {"md.forces", "md.neighbors", "md.fire", "md.contact", "piston.run", "systems.packing"}
@@ -43,3 +44,21 @@ def test_a_module_edit_changes_the_versions_of_the_jobs_importing_it(tmp_path):
 def test_unknown_rule_is_refused():
     with pytest.raises(ValueError, match="nonsense"):
         job_code_version("nonsense", PACKAGE)
+
+
+@pytest.mark.parametrize("source, here, expected", [
+    ("from .forces import compute_forces", "md", {"md.forces"}),
+    ("from ..md.forces import compute_forces", "piston", {"md.forces"}),
+    ("from ..md import forces, neighbors", "piston", {"md.forces", "md.neighbors"}),
+    ("from ..output import figures", "workflow", {"output.figures"}),
+    ("from .. import __version__", "output", {"__init__"}),
+    ("from .. import md", "workflow", {"md.__init__"}),
+    ("from jamshock.md.forces import compute_forces", "", {"md.forces"}),
+    ("from jamshock import units", "", {"units"}),
+    ("import jamshock.md.forces", "", {"md.forces"}),
+    ("import jamshock.md", "", {"md.__init__"}),
+    ("import numpy\nfrom scipy import stats", "analysis", set()),
+    ("def f():\n    from ..units import cf_attrs", "analysis", {"units"}),
+])
+def test_imports_resolve_to_module_files(source, here, expected):
+    assert imported_modules(ast.parse(source), here, PACKAGE) == expected

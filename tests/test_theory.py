@@ -40,13 +40,15 @@ def test_mass_balance_solves_eq2_for_either_unknown():
     from jamshock.model.theory import mass_balance
 
     u_p, delta0, delta_s = 3e-4, 1e-3, np.array([1.5e-3, 4e-3, 2e-2])
-    v_s = mass_balance(u_p, delta0, delta_s=delta_s)
+    v_s = mass_balance(delta0, u_p=u_p, delta_s=delta_s)
     assert v_s / (1 - delta0) == pytest.approx((v_s - u_p) / (1 - delta_s), rel=1e-12)
-    assert mass_balance(u_p, delta0, v_s=v_s) == pytest.approx(delta_s, rel=1e-13)
-    assert np.all(mass_balance(u_p, delta0, v_s=v_s, diameter=2.0) > delta_s)  # 2R enters as given
-    for given in ({}, {"v_s": 1.0, "delta_s": 2e-3}):
-        with pytest.raises(ValueError, match="exactly one"):
-            mass_balance(u_p, delta0, **given)
+    assert mass_balance(delta0, u_p=u_p, v_s=v_s) == pytest.approx(delta_s, rel=1e-13)
+    assert mass_balance(delta0, v_s=v_s, delta_s=delta_s) == pytest.approx(u_p, rel=1e-13)
+    assert np.all(mass_balance(delta0, u_p=u_p, v_s=v_s, diameter=2.0) > delta_s)  # 2R as given
+    for given in ({"u_p": u_p}, {"u_p": u_p, "v_s": 1.0, "delta_s": 2e-3}):
+        with pytest.raises(ValueError, match="exactly two"):
+            mass_balance(delta0, **given)
+    assert mass_balance(delta0, v_s=1.0, delta_s=delta0) == 0.0  # no front, no strain
 
 
 def test_model_strain_is_piston_over_front_speed():

@@ -145,7 +145,7 @@ def measure_front(run, window=(0.3, 0.75), margin=2.0):
         "steady_frames": (int(steady.sum()), "frames in the steady window", "1"),
         "energy_error_max": (float(np.abs(run.energy_error.values[after_startup]).max(initial=0.0)),
                              "largest energy budget error of the run after the start-up, "
-                             "relative to the energy moved (piston.budget_error)", "1"),
+                             "relative to the energy moved (piston.checks.budget_error)", "1"),
     }
     ds = xr.Dataset(
         {name: ((), value, {"long_name": ln, "units": units}) for name, (value, ln, units) in scalars.items()},

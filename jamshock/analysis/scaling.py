@@ -52,7 +52,7 @@ CONFIDENCE = 0.95
 
 def excess_contact_number(shocks):
     """Delta z = Z - Z_iso per packing (delta0, seed), Z_iso = 4 - N_w / N' the isostatic count of
-    the packing's box (`packing.PackingState`): the walls carry N_w of the constraints, which
+    the packing's box (`systems.packing.PackingState`): the walls carry N_w of the constraints, which
     is 0.015 of Z in the default's 40 x 102 box and more than Delta z at delta0 = 1e-5."""
     return shocks.z.values - shocks.z_isostatic.values
 # the exponent of the shear-to-bulk ratio G/B ~ Delta z ~ delta0^(1/2) near jamming (O'Hern et al.,
@@ -585,7 +585,7 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         "deviation_unfitted": p["v"] / (c_m * model_ratio(
             p["u"] / (crossover_factor(alpha) * crossover_speed(c_m, delta0[:, :, None])), alpha)),
     }
-    delta_s_eq2 = mass_balance(p["u"], delta0[:, :, None], v_s=p["v"])
+    delta_s_eq2 = mass_balance(delta0[:, :, None], u_p=p["u"], v_s=p["v"])
     dims2, dims3 = ("delta0", "seed"), ("delta0", "seed", "up_ratio")
     v = {  # name: (dims, values, long name, units)
         "strain": (dims3, p["strain"], "strain behind the front u_P / v_S", "1"),

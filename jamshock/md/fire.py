@@ -16,7 +16,6 @@ from typing import NamedTuple
 import numba as nb
 import numpy as np
 
-from .contact import ContactLaw
 from .forces import compute_forces, force_buffers
 from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
 
@@ -33,7 +32,7 @@ class FireParameters:
     delay are the original FIRE values (alpha_start = 0.1, N_delay = 5): near jamming these
     converged in 2 to 10 times fewer iterations than FIRE 2.0's alpha_start = 0.25,
     N_delay = 20 (2000- and 4000-grain packings at delta0 = 1e-3).  dt_max = 6 dt_start: on
-    the decompression protocol (`packing`), N = 4000 at delta0 = 1e-4, seed 1 took 129 000
+    the decompression protocol (`systems.packing`), N = 4000 at delta0 = 1e-4, seed 1 took 129 000
     iterations with dt_max = 3 dt_start, 34 000 with 6, 282 000 with 10 and 1.9 million with
     15.  dt_start is set by the stiffest kind of contact (a wall), so 6 dt_start is about
     half the stability limit 2 / omega_max of the bulk's grain-grain contacts; beyond it the
@@ -200,15 +199,15 @@ class MinimisationResult:
     wall_time: float
 
 
-def minimise(positions, radii, width, length, alpha, form, force_tolerance, params,
+def minimise(positions, radii, width, length, law, force_tolerance, params,
              max_iterations=2_000_000, neighbor_list=None):
-    """Relax `positions` (N, 2) in place between walls at x = 0 and x = length.
+    """Relax `positions` (N, 2) in place between walls at x = 0 and x = length, for grains
+    of the `contact.ContactLaw` law; params: `FireParameters`.
 
     Returns a MinimisationResult; positions are left at the last iterate either way.
     """
     nl = neighbor_list or VerletList(radii, width, 0.0, length)
     nl.build(positions)
-    law = ContactLaw(float(alpha), int(form), 0.0)
     start = time.perf_counter()
     done = 0
     while True:

@@ -24,15 +24,20 @@ def front_speed_ratio(x, alpha=2.5):
     return np.where(near, 1.0 + (alpha - 2.0) * (x - 1.0) / 4.0, ratio)
 
 
-def mass_balance(u_p, delta0, *, v_s=None, delta_s=None, diameter=1.0):
-    """Eq. 2, mass conservation across a steady front, v_S = u_P (2R - delta0) / (delta_S -
-    delta0): v_S from delta_S, or delta_S from v_S; give exactly one of them.  Arrays
-    broadcast; lengths in diameters (2R = `diameter`)."""
-    if (v_s is None) == (delta_s is None):
-        raise ValueError("mass_balance needs exactly one of v_s and delta_s")
+def mass_balance(delta0, *, u_p=None, v_s=None, delta_s=None, diameter=1.0):
+    """Eq. 2, mass conservation across a steady front, v_S (delta_S - delta0) = u_P (2R -
+    delta0), solved for the one of u_p, v_s and delta_s left out.  Arrays broadcast; lengths in
+    diameters (2R = `diameter`)."""
+    missing = [name for name, value in (("u_p", u_p), ("v_s", v_s), ("delta_s", delta_s))
+               if value is None]
+    if len(missing) != 1:
+        raise ValueError(f"mass_balance needs exactly two of u_p, v_s and delta_s; "
+                         f"{' and '.join(missing) or 'none'} missing")
     if v_s is None:
         return u_p * (diameter - delta0) / (delta_s - delta0)
-    return delta0 + u_p * (diameter - delta0) / v_s
+    if delta_s is None:
+        return delta0 + u_p * (diameter - delta0) / v_s
+    return v_s * (delta_s - delta0) / (diameter - delta0)
 
 
 def piston_speed_ratio(x, alpha=2.5):
@@ -77,7 +82,7 @@ def model_strain(up_ratio, delta0, alpha=2.5, diameter=1.0):
     (x - 1) delta0 / (2R - delta0).  It depends on delta0 and the ratio only, not on c, so the
     workflow can choose each delta0's runs before any packing exists."""
     x = compression_ratio(crossover_factor(alpha) * up_ratio, alpha)
-    return 1.0 / mass_balance(1.0, delta0, delta_s=x * delta0, diameter=diameter)
+    return mass_balance(delta0, v_s=1.0, delta_s=x * delta0, diameter=diameter)
 
 
 def ratios_within_strain(up_ratios, delta0, strain_max, alpha=2.5):

@@ -50,6 +50,7 @@ def largest_overlaps(positions, radii, contacts, piston, wall_x):
 
 
 def check_finite(positions, velocities, step, t, dt, dt_factor):
+    """A NaN or an infinity in the positions or velocities stops the run."""
     if not np.all(np.isfinite(positions)) or not np.all(np.isfinite(velocities)):
         raise SimulationError(
             f"NaN or infinite positions at step {step} (t={t:.4g}); the integration blew "

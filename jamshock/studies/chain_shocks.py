@@ -96,7 +96,7 @@ def chain_study(n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, ma
             delta_s = relaxed_overlap(run, v_s, margin)
             out["u_p"][i, j], out["v_s"][i, j], out["delta_s"][i, j] = u_p, v_s, delta_s
             out["v_s_err"][i, j] = v_s_err
-            out["eq2_error"][i, j] = mass_balance(u_p, delta0, delta_s=delta_s) / v_s - 1
+            out["eq2_error"][i, j] = mass_balance(delta0, u_p=u_p, delta_s=delta_s) / v_s - 1
             out["eq5_error"][i, j] = c * float(front_speed_ratio(delta_s / delta0)) / v_s - 1
             out["overshoot"][i, j] = velocity_overshoot(run, window, overshoot_margin)
             if log:

@@ -1,8 +1,8 @@
 """Fig. 2c: fronts driven by sinusoidal pistons into disordered packings, and their flattening.
 
 For each packing (one per delta0) and each (amplitude A, mode m) the piston face
-u_P t + A (sin(2 pi y / lambda) - 1), lambda = W / m, drives a front; `modulation` reads the
-front's modulation a(t) from the grains' arrival times and summarises its decay.  The face
+u_P t + A (sin(2 pi y / lambda) - 1), lambda = W / m, drives a front; `analysis.modulation`
+reads the front's modulation a(t) from the grains' arrival times and summarises its decay.  The face
 starts behind the packing (a flat-walled packing); its leading parts touch first, so the front
 starts with a modulation of order A v_S / u_P (the delay 2 A / u_P of the trailing parts times
 v_S), reduced by lateral spreading.

@@ -2,7 +2,7 @@
 disordered packing, driven by the same piston.
 
 Measured for each: the last frame's u/u_P profile, the front, and the overshoot of u/u_P
-behind the front (`fronts.velocity_overshoot`), which the paper's Fig. 2b contrasts between
+behind the front (`analysis.fronts.velocity_overshoot`), which the paper's Fig. 2b contrasts between
 the lattice and the disordered packing; for the lattice also the velocities of its crystal
 planes.
 """

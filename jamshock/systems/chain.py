@@ -1,7 +1,7 @@
 """The 1D chain: equal Hertzian grains on a line, precompressed to delta0 between two walls.
 
 Used as the exact reference for the piston code: a steady front in the chain obeys the
-Rankine-Hugoniot relations of Eqs. 2 and 5 exactly (`theory`).
+Rankine-Hugoniot relations of Eqs. 2 and 5 exactly (`model.theory`).
 """
 
 import numpy as np

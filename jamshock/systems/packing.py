@@ -244,7 +244,7 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6):
     iterations = 0
     for _ in range(max_rounds):
         result = minimise(packing.positions, packing.radii, packing.width, packing.length,
-                          packing.alpha, packing.form, tolerance * reference_force, params,
+                          packing.contact_law(), tolerance * reference_force, params,
                           neighbor_list=nl)
         iterations += result.iterations
         state = mechanical_state(packing, nl)

@@ -9,8 +9,9 @@ kernel reruns everything from the packings on.  The hash covers file contents on
 project directory that is moved or copied, or a package installed elsewhere, reruns nothing.
 
 Modules are named by their dotted path below the package (`md.forces`); a package's
-`__init__` counts only where a name is imported from it (`from .. import __version__`): the
-subpackages' hold nothing but their docstrings.
+`__init__` counts only where the package itself or a name defined in it is imported
+(`from .. import __version__`, `import jamshock.md`): the subpackages' hold nothing but their
+docstrings.
 """
 
 import ast
@@ -25,25 +26,33 @@ def module_file(name, package_dir):
     return Path(package_dir, *name.split(".")).with_suffix(".py")
 
 
+def _module(parts, package_dir):
+    """The module the dotted path `parts` names: a module file, or a package's __init__
+    ([] is the top package); None if neither exists."""
+    name = ".".join(parts)
+    if parts and module_file(name, package_dir).exists():
+        return name
+    init = ".".join(parts + ["__init__"])
+    return init if module_file(init, package_dir).exists() else None
+
+
 def _resolve(parts, names, package_dir):
-    """Modules that `from <parts> import <names>` reads: each name that is a module of the
-    package `parts`, and that package's __init__ for names defined in it; or the module
-    `parts` itself."""
-    if module_file(".".join(parts), package_dir).exists():
+    """Modules that `from <parts> import <names>` reads: the module `parts`, or, for a package,
+    each name that is a module or subpackage of it and the package's __init__ for names
+    defined there."""
+    if parts and module_file(".".join(parts), package_dir).exists():
         return {".".join(parts)}
     found = set()
     for name in names:
-        module = ".".join(parts + [name])
-        found.add(module if module_file(module, package_dir).exists()
-                  else ".".join(parts + ["__init__"]))
-    return found
+        found.add(_module(parts + [name], package_dir) or _module(parts, package_dir))
+    return found - {None}
 
 
 def imported_modules(node, here, package_dir):
     """The jamshock modules an AST node of a module in package `here` ('' for the top level,
     'workflow' for jamshock/workflow) imports anywhere: `from .x import ...`,
     `from ..md import forces`, `from .. import __version__`, `from jamshock.md.forces import
-    ...`, `import jamshock.md.forces`."""
+    ...`, `from jamshock import units`, `import jamshock.md.forces`."""
     package = here.split(".") if here else []
     found = set()
     for child in ast.walk(node):
@@ -52,7 +61,7 @@ def imported_modules(node, here, package_dir):
             if child.level:
                 base = package[:len(package) - (child.level - 1)]
                 parts = base + (child.module.split(".") if child.module else [])
-            elif child.module and child.module.startswith("jamshock."):
+            elif child.module == "jamshock" or (child.module or "").startswith("jamshock."):
                 parts = child.module.split(".")[1:]
             else:
                 continue
@@ -60,8 +69,8 @@ def imported_modules(node, here, package_dir):
         elif isinstance(child, ast.Import):
             for alias in child.names:
                 if alias.name.startswith("jamshock."):
-                    found.add(alias.name.split(".", 1)[1])
-    return found
+                    found.add(_module(alias.name.split(".")[1:], package_dir))
+    return found - {None}
 
 
 def module_closure(names, package_dir):

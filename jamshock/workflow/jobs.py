@@ -431,7 +431,7 @@ def main(argv=None):
                         format="%(asctime)s %(levelname)s %(message)s")
     try:
         JOBS_BY_RULE[args.rule](json.loads(args.params), named_paths(args.input),
-                           named_paths(args.output))
+                                named_paths(args.output))
     except (DamagedInputError, FileNotFoundError) as error:
         # An unreadable input is the user's to fix, not a bug: the message, without a traceback.
         log.error("%s", error)

@@ -2,8 +2,8 @@
 
 The workflow asks a scheduler for `runtime` (minutes) and `mem_mb` before the packing exists, so
 these estimates use only N, the box's aspect ratio, delta0, the u_P ratio and the time-step
-factor, through the same front and time-step estimates the piston run uses (`piston`).  They
-are sized to be generous, not tight: a job killed by its time limit costs more than a job that
+factor, through the same front and time-step estimates the piston run uses
+(`piston.parameters`).  They are sized to be generous, not tight: a job killed by its time limit costs more than a job that
 asked for too much.
 
 Measured on the 2-core development machine (README, Performance): 51 ns per particle-step of
@@ -84,7 +84,7 @@ def chain_steps(n, delta0, up_ratio, alpha=2.5, prefactor_form="paper"):
 
 
 def fire_iterations(n, delta0):
-    """FIRE iterations to make and relax a packing (`packing.decompression_series`):
+    """FIRE iterations to make and relax a packing (`systems.packing.decompression_series`):
     7.5e4 (N / 4000)^0.64 (delta0 / 1e-4)^-0.3.  The delta0 exponent and the prefactor bound
     the slowest of 5 seeds measured at N = 4000 (delta0 = 1e-3, 1e-4, 1e-5: at most 18 000,
     75 000, 125 000); the N exponent is the earlier protocol's (N = 150 .. 4000), which
