@@ -2,9 +2,9 @@
 
 The front's position is the centre of a fitted front shape (`fitted_front`).  The u_P / 2
 crossing (`piston.online_front.front_position`) is the cheap on-line locator that stops a run,
-the fit's first guess, and a diagnostic: the most advanced noisy bin above u_P / 2 is biased forward for broad fronts, and
-a level fixed at u_P / 2 follows the rear of a front whose plateau lies below u_P (rattlers are
-left behind by weak waves).
+the fit's first guess, and a diagnostic: the most advanced noisy bin above u_P / 2 is biased
+forward for broad fronts, and a level fixed at u_P / 2 follows the rear of a front whose
+plateau lies below u_P (rattlers are left behind by weak waves).
 """
 
 import warnings

@@ -52,9 +52,12 @@ CONFIDENCE = 0.95
 
 def excess_contact_number(shocks):
     """Delta z = Z - Z_iso per packing (delta0, seed), Z_iso = 4 - N_w / N' the isostatic count of
-    the packing's box (`systems.packing.PackingState`): the walls carry N_w of the constraints, which
-    is 0.015 of Z in the default's 40 x 102 box and more than Delta z at delta0 = 1e-5."""
+    the packing's box (`systems.packing.PackingState`): the walls carry N_w of the
+    constraints, which is 0.015 of Z in the default's 40 x 102 box and more than Delta z at
+    delta0 = 1e-5."""
     return shocks.z.values - shocks.z_isostatic.values
+
+
 # the exponent of the shear-to-bulk ratio G/B ~ Delta z ~ delta0^(1/2) near jamming (O'Hern et al.,
 # PRE 68, 011306, 2003): the correction-to-scaling term of the sound speed
 CORRECTION_EXPONENT = 0.5
@@ -467,10 +470,10 @@ COVERED = {"v_s0": "exponent_v_s0", "v_s0_asymptotic": "exponent_v_s0_asymptotic
 
 def coverage(law, n_seeds, delta0, ratios, noise, replicas, weak_max=0.1, strong_min=10.0, strain_max=0.05,
              alpha=2.5, rng_seed=0, runs=None):
-    """Fraction of `replicas` sets of model data (jamshock.analysis.synthetic.model_shocks with the given
-    law c(delta0), design and noise = (seed_scatter, shared_scatter, run_noise)) whose 95 %
-    intervals contain the truth, the same estimate on the noise-free data; {name: fraction}
-    over COVERED (local exponents: the mean over the pairs).  runs: bool (delta0, up_ratio), the
+    """Fraction of `replicas` sets of model data (jamshock.analysis.synthetic.model_shocks
+    with the given law c(delta0), design and noise = (seed_scatter, shared_scatter,
+    run_noise)) whose 95 % intervals contain the truth, the same estimate on the noise-free
+    data; {name: fraction} over COVERED (local exponents: the mean over the pairs).  runs: bool (delta0, up_ratio), the
     ratios each delta0 ran (default all), so that the replicas have the data's design."""
     from .synthetic import model_shocks
 

@@ -1,1 +1,3 @@
-"""Molecular-dynamics kernels: the contact law, neighbour lists, forces and observables, the FIRE minimiser and the velocity-Verlet integrator."""
+"""Molecular-dynamics kernels: the contact law, neighbour lists, forces and observables, the
+FIRE minimiser and the velocity-Verlet integrator.
+"""

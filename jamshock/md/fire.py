@@ -32,11 +32,11 @@ class FireParameters:
     delay are the original FIRE values (alpha_start = 0.1, N_delay = 5): near jamming these
     converged in 2 to 10 times fewer iterations than FIRE 2.0's alpha_start = 0.25,
     N_delay = 20 (2000- and 4000-grain packings at delta0 = 1e-3).  dt_max = 6 dt_start: on
-    the decompression protocol (`systems.packing`), N = 4000 at delta0 = 1e-4, seed 1 took 129 000
-    iterations with dt_max = 3 dt_start, 34 000 with 6, 282 000 with 10 and 1.9 million with
-    15.  dt_start is set by the stiffest kind of contact (a wall), so 6 dt_start is about
-    half the stability limit 2 / omega_max of the bulk's grain-grain contacts; beyond it the
-    stiffest contacts are overstepped and the uphill resets dominate.
+    the decompression protocol (`systems.packing`), N = 4000 at delta0 = 1e-4, seed 1 took
+    129 000 iterations with dt_max = 3 dt_start, 34 000 with 6, 282 000 with 10 and 1.9
+    million with 15.  dt_start is set by the stiffest kind of contact (a wall), so 6 dt_start
+    is about half the stability limit 2 / omega_max of the bulk's grain-grain contacts; beyond
+    it the stiffest contacts are overstepped and the uphill resets dominate.
     """
 
     dt_start: float
@@ -142,14 +142,15 @@ def fire_loop(positions, radii, width, length, law, table, count, threads, force
     enlarge the list and call again (the positions are then a valid intermediate state).
     """
     alpha, form = law.alpha, law.form
-    (dt_start, dt_max, dt_min, n_delay, f_inc, f_dec, alpha_start, f_alpha,
-     max_step) = settings
+    dt_max, dt_min, n_delay = settings.dt_max, settings.dt_min, settings.n_delay
+    f_inc, f_dec, f_alpha = settings.f_inc, settings.f_dec, settings.f_alpha
+    alpha_start = settings.alpha_start
     pairs = table.pairs
     n = positions.shape[0]
     buffers = force_buffers(n, pairs.shape[1], threads)
     velocities = np.zeros((n, 2))
     forces = np.zeros((n, 2))
-    dt = dt_start
+    dt = settings.dt_start
     mix = alpha_start
     downhill = 0
     compute_forces(
@@ -176,7 +177,7 @@ def fire_loop(positions, radii, width, length, law, table, count, threads, force
         kicked2 = dt * dt * f2 if retreat else v2 + 2.0 * dt * power + dt * dt * f2
         scale = mix * math.sqrt(kicked2 / f2) if f2 > 0.0 else 0.0
         moved = _step(positions, velocities, forces, table.reference, width, dt, 1.0 - mix,
-                      scale, max_step, retreat, threads)
+                      scale, settings.max_step, retreat, threads)
         if moved > 0.5 * table.skin:
             count = rebuild_verlet_lists(positions, radii, width, table)
             if count < 0:

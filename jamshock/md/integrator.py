@@ -108,9 +108,11 @@ def verlet_steps(grains, width, law, walls, table, count, threads, t0, dt, steps
     the next call); the work done by the piston and the energy dissipated over these steps
     (trapezoid rule).
     """
-    positions, velocities, forces, radii, inv_masses = grains
-    alpha, form, damping = law
-    u_p, amplitude, wavenumber, wall_x = walls
+    # by name, not by position: the records' field order is free to change
+    positions, velocities, forces = grains.positions, grains.velocities, grains.forces
+    radii, inv_masses = grains.radii, grains.inv_masses
+    alpha, form, damping = law.alpha, law.form, law.damping
+    u_p, amplitude, wavenumber, wall_x = walls.u_p, walls.amplitude, walls.wavenumber, walls.wall_x
     reference, skin = table.reference, table.skin
     buffers = force_buffers(positions.shape[0], table.pairs.shape[1], threads)
     h = 0.5 * dt

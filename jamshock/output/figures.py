@@ -132,7 +132,8 @@ def animation(run, path, fps=6):
 
 def profiles(run, stem, count=6):
     """Fig. 2a: y-averaged velocity profiles at several times, each with the fitted front shape
-    u = u_b/2 [1 - tanh((x - x_f)/w)] (`analysis.locate.fitted_front`, the shape the locator fits)."""
+    u = u_b/2 [1 - tanh((x - x_f)/w)] (`analysis.locate.fitted_front`, the shape the locator
+    fits)."""
     u_p = float(run.attrs["u_p"])
     x = run.x.values
     fits = [fitted_front(x, u, xp, u_p) for u, xp in zip(run.velocity_x.values, run.piston_position.values)]

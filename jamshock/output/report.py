@@ -104,7 +104,8 @@ def curved_summary(curved):
 
 
 def validity_summary(scaling):
-    """The run checks of `analysis.validity.run_validity` (stored in the scaling file) as table rows."""
+    """The run checks of `analysis.validity.run_validity` (stored in the scaling file) as
+    table rows."""
     per_ratio = [dict(up_ratio=float(r), **{name: float(scaling[name].sel(up_ratio=r)) for name in (
         "v_s_crossing_over_v_s", "v_s_integral_over_v_s", "locator_difference_over_error",
         "front_width_median", "momentum_ratio_median", "momentum_ratio_load_bearing_median",

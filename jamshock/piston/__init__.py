@@ -1,1 +1,3 @@
-"""A piston run: its parameters and time step, the run itself, its recorded fields and its blow-up checks."""
+"""A piston run: its parameters and time step, the run itself, its recorded fields and its
+blow-up checks.
+"""

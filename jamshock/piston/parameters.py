@@ -29,7 +29,8 @@ class PistonParameters:
     t_max             hard stop in time; None: 4 x the expected time to reach stop_fraction
     damping           dashpot coefficient gamma between touching grains (0: none)
     amplitude, wavelength   sinusoidal piston face (amplitude 0: flat)
-    energy_tolerance  largest allowed |W - dK - dU - D| / W (`checks.budget_error`, `online_front.past_startup`)
+    energy_tolerance  largest allowed |W - dK - dU - D| / W (`checks.budget_error`,
+                      `online_front.past_startup`)
     snapshot_fronts   take full snapshots when the front passes these fractions of the length
     skin              Verlet skin (diameters)
     """

@@ -4,8 +4,8 @@
 A few runs of the default workflow (weak, crossover and strong u_P at its smallest and largest
 delta0) are repeated twice: with the time step divided by `dt_divisor`, and on the same packing
 relaxed to a residual `tolerance_divisor` times tighter, at the same u_P.  The changes of v_S
-and delta_S are set against their error bars (`analysis.locate.steady_speed`, sub-window spread); the
-tighter packing's mean overlap, contact number and c_M are stored beside the originals.
+and delta_S are set against their error bars (`analysis.locate.steady_speed`, sub-window
+spread); the tighter packing's mean overlap, contact number and c_M are stored beside the originals.
 """
 
 import dataclasses

@@ -4,8 +4,8 @@
 Near jamming the rigidity length l* = 1 / Delta z (Delta z = Z - Z_iso, Z over non-rattlers,
 Z_iso = 4 - N_w / N' the box's isostatic count) grows without bound, and a box narrower than l* may change the packings, the sound speed and the
 shocks.  Each case (delta0, W, seed) is a packing of a W x L box and its piston runs at a few
-u_P ratios; they are measured as the default's are (`analysis.scaling.per_packing`: v_S(0) from the weak
-runs, u_P*/u* from the master-curve fit) and set against W / l*.
+u_P ratios; they are measured as the default's are (`analysis.scaling.per_packing`: v_S(0)
+from the weak runs, u_P*/u* from the master-curve fit) and set against W / l*.
 
 A width is called free of finite-size effects when every measure's seed mean at it, and at
 every larger width, agrees with the largest width's (`free_width`: a t test per comparison,

@@ -3,8 +3,8 @@
 The workflow asks a scheduler for `runtime` (minutes) and `mem_mb` before the packing exists, so
 these estimates use only N, the box's aspect ratio, delta0, the u_P ratio and the time-step
 factor, through the same front and time-step estimates the piston run uses
-(`piston.parameters`).  They are sized to be generous, not tight: a job killed by its time limit costs more than a job that
-asked for too much.
+(`piston.parameters`).  They are sized to be generous, not tight: a job killed by its time
+limit costs more than a job that asked for too much.
 
 Measured on the 2-core development machine (README, Performance): 51 ns per particle-step of
 MD at N = 10 000 on one thread, 70 ns per particle-iteration of FIRE; peak memory of a job is
