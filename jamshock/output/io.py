@@ -9,6 +9,7 @@ Reads of a file that is truncated or not netCDF raise `DamagedInputError`, namin
 what to do.
 """
 
+import glob
 import json
 import os
 import subprocess
@@ -77,11 +78,22 @@ def new_file_mode():
     return 0o666 & ~mask
 
 
+def temporary_files(path):
+    """The temporary files of writes to `path` (`write_atomically`) in its folder."""
+    path = Path(path)
+    return sorted(path.parent.glob(f".{glob.escape(path.name)}.*.tmp"))
+
+
 def write_atomically(path, write):
     """Call write(temporary path) in the folder of `path`, give the file the umask's mode and
-    rename it to `path`; on any error the temporary file goes.  Returns path."""
+    rename it to `path`; on any error the temporary file goes.  Returns path.
+
+    A write killed by SIGKILL cannot remove its temporary file: the next write to the same
+    path does.  (Snakemake never runs two jobs for one output at once.)"""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    for leftover in temporary_files(path):
+        leftover.unlink(missing_ok=True)
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     os.close(fd)
     try:

@@ -10,9 +10,9 @@ ROOT = Path(__file__).resolve().parents[2]
 
 
 def copy_workflow(target):
-    """A runnable copy of the workflow (Snakefile, rules, config, report templates) in target;
-    the jobs import the installed jamshock package."""
-    for name in ("Snakefile", "rules", "config", "report"):
+    """A runnable copy of the workflow (Snakefile, rules, config, workflow profile, report
+    templates) in target; the jobs import the installed jamshock package."""
+    for name in ("Snakefile", "rules", "config", "profiles", "report"):
         source = ROOT / name
         if source.is_dir():
             shutil.copytree(source, target / name, ignore=shutil.ignore_patterns("__pycache__"))

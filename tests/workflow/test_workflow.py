@@ -143,14 +143,6 @@ def test_nothing_to_do_on_second_call(smoke_run):
     assert "Nothing to be done" in result.stdout + result.stderr
 
 
-def test_rerun_gives_the_same_numbers(smoke_run, tmp_path):
-    workdir = copy_workflow(tmp_path)
-    snakemake(workdir, "--configfile", "config/smoke.yaml")
-    a = xr.open_dataset(smoke_run / "results" / "shocks.nc")
-    b = xr.open_dataset(workdir / "results" / "shocks.nc")
-    xr.testing.assert_identical(a.drop_attrs(), b.drop_attrs())
-
-
 def test_changed_parameter_reruns_only_what_depends_on_it(smoke_run):
     workdir = smoke_run
     config = (workdir / "config" / "smoke.yaml").read_text()

@@ -1,0 +1,9 @@
+# The workflow profile: Snakemake reads profiles/default by itself on every run of this workflow
+# (`--workflow-profile none` turns it off; a profile named with `--workflow-profile`, such as
+# config/profiles/slurm, replaces it).
+#
+# After a crash, Snakemake's metadata marks the outputs of the jobs that were running as
+# incomplete and would refuse to go on.  Every jamshock job writes its outputs atomically (a
+# temporary file, then a rename; a killed job leaves no output and a rerun removes its
+# temporary files), so an output that exists is complete and remaking a marked one is safe.
+rerun-incomplete: true

@@ -1,0 +1,164 @@
+"""A killed run resumes: the whole workflow killed mid-run (SIGKILL to Snakemake's process
+group) and resumed as the README says, and single jobs killed by their own signal."""
+
+import base64
+import os
+import shlex
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from jamshock.output.io import read_runs
+from tests.workflow.conftest import ROOT, copy_workflow, snakemake
+
+SMOKE = ("--configfile", "config/smoke.yaml")
+# what the machine's clock gives, not the physics: a packing's FIRE wall time
+TIMINGS = {"wall_time"}
+# the packings, shock runs and fronts of the smoke config, and their collection: ~25 s
+TARGET = "results/shocks.nc"
+
+
+def readme_recovery():
+    """The recovery line of the README: the first indented line after the paragraph that
+    starts with 'If a run was killed'."""
+    lines = (ROOT / "README.md").read_text().splitlines()
+    start = next(k for k, line in enumerate(lines) if line.startswith("If a run was killed"))
+    return next(line.strip() for line in lines[start:] if line.startswith("    "))
+
+
+def _wait(condition, timeout, what):
+    end = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > end:
+            raise AssertionError(f"timed out after {timeout} s waiting for {what}")
+        time.sleep(0.05)
+
+
+def _start(workdir, *args):
+    """Snakemake in the background, in a process group of its own (as a shell starts it)."""
+    return subprocess.Popen([sys.executable, "-m", "snakemake", "--cores", "2", *args], cwd=workdir,
+                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+
+
+def _incomplete_marks(workdir):
+    """Outputs that Snakemake's metadata marks as incomplete (.snakemake/incomplete holds one
+    file per output, named by the output's path in urlsafe base64)."""
+    folder = workdir / ".snakemake" / "incomplete"
+    return {base64.urlsafe_b64decode(p.name).decode() for p in folder.iterdir()} if folder.exists() else set()
+
+
+def _outputs(workdir):
+    """{path below the workdir: mtime_ns} of every file under results/."""
+    return {str(p.relative_to(workdir)): p.stat().st_mtime_ns for p in (workdir / "results").rglob("*")
+            if p.is_file()}
+
+
+def _assert_same_data(path_a, path_b):
+    """The two netCDF files (one group per run, or none) hold the same variables to the bit,
+    timings aside."""
+    def groups(path):
+        with xr.open_datatree(path) as tree:
+            return read_runs(path) if tree.children else {None: xr.load_dataset(path)}
+    a, b = groups(path_a), groups(path_b)
+    assert sorted(a) == sorted(b), path_a
+    for key in a:
+        assert sorted(a[key].data_vars) == sorted(b[key].data_vars), (path_a, key)
+        for var in a[key].data_vars:
+            np.testing.assert_array_equal(a[key][var].values, b[key][var].values,
+                                          err_msg=f"{path_a} [{key}] {var}")
+
+
+def test_killed_workflow_resumes_with_the_readme_recovery(smoke_run, tmp_path):
+    """Killed 3 s into the first shock job and resumed by the README's recovery line: no
+    finished job runs again, no temporary file stays, and every output equals the smoke run's
+    (made in another directory) variable by variable, so the same config gives the same numbers."""
+    workdir = copy_workflow(tmp_path)
+    shock_log = workdir / "logs/shock/delta0_0.004/seed_1.log"
+    run = _start(workdir, TARGET, *SMOKE)
+    _wait(lambda: shock_log.exists() or run.poll() is not None, 120, "the first shock job")
+    time.sleep(3.0)
+    os.killpg(run.pid, signal.SIGKILL)
+    run.communicate()
+    assert not (workdir / TARGET).exists(), "the run finished before it was killed: kill it sooner"
+    before = _outputs(workdir)
+    marked = _incomplete_marks(workdir)
+    assert any(path.startswith("results/packings/") for path in before), before
+
+    # the plain rerun of the run command meets the killed run's lock
+    locked = snakemake(workdir, TARGET, *SMOKE, check=False)
+    assert locked.returncode != 0 and "LockException" in locked.stdout + locked.stderr
+
+    recovery = readme_recovery()
+    for command in recovery.split("&&"):
+        words = shlex.split(command)
+        assert words[0] == "snakemake", recovery
+        # the README's command, for the test's target and config
+        words = [w for w in words[1:] if w not in ("--cores", "all")]
+        snakemake(workdir, *words, *(SMOKE if "--unlock" in words else (TARGET, *SMOKE)))
+
+    after = _outputs(workdir)
+    temporary = [p for p in after if p.endswith(".tmp")]
+    assert temporary == [], f"temporary files left under results/: {temporary}"
+    rerun = {p for p in before if p in after and after[p] != before[p]}
+    assert rerun <= marked, f"finished jobs ran again: {sorted(rerun - marked)}"
+    for path in after:
+        if path.endswith(".nc"):
+            _assert_same_data(workdir / path, smoke_run / path)
+    assert {p for p in after if p.endswith(".nc")} == {
+        str(p.relative_to(smoke_run)) for p in (smoke_run / "results").rglob("*.nc")
+        if str(p.relative_to(smoke_run)).startswith(("results/packings/", "results/shocks", "results/fronts/"))}
+
+
+def _job_process(rule):
+    """PIDs of the running jamshock jobs of `rule` (their command line)."""
+    pids = []
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                words = (entry / "cmdline").read_bytes().split(b"\0")
+            except OSError:
+                continue
+            if b"jamshock.workflow.jobs" in words and rule.encode() in words:
+                pids.append(int(entry.name))
+    return pids
+
+
+def test_job_killed_by_its_own_signal_leaves_no_output_and_a_rerun_finishes(tmp_path):
+    workdir = copy_workflow(tmp_path)
+    config = yaml.safe_load((workdir / "config" / "smoke.yaml").read_text())
+    # one packing large enough (~10 s) to be caught half-way
+    config["packing"].update(n=2000, delta0=[0.0003], seeds=[1])
+    config["figures"]["delta0"] = 0.0003
+    (workdir / "config" / "kill.yaml").write_text(yaml.safe_dump(config))
+    target = Path("results/packings/delta0_0.0003/seed_1.nc")
+    log = workdir / "logs/packing/delta0_0.0003/seed_1.log"
+    args = (str(target), "--configfile", "config/kill.yaml")
+
+    for signum in (signal.SIGTERM, signal.SIGKILL):
+        log.unlink(missing_ok=True)
+        run = _start(workdir, *args)
+        _wait(lambda: (log.exists() and log.read_text().count("packing: phi=") >= 2) or run.poll() is not None,
+              120, "the packing job to log progress")
+        pids = _job_process("packing")
+        assert len(pids) == 1, pids
+        os.kill(pids[0], signum)
+        output, _ = run.communicate(timeout=120)
+        assert run.returncode != 0, output
+        assert not (workdir / target).exists(), f"a job killed by {signum.name} left its output"
+        leftovers = [p.name for p in (workdir / "results").rglob("*") if p.is_file()]
+        assert leftovers == [], f"files left behind after {signum.name}: {leftovers}"
+        if signum == signal.SIGTERM:
+            assert "stopped by SIGTERM" in log.read_text()
+
+    snakemake(workdir, *args)
+    with xr.open_dataset(workdir / target) as packing:
+        assert packing.sizes["grain"] > 1900
+        assert abs(float(packing.mean_overlap) / 3e-4 - 1) < 0.01
