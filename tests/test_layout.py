@@ -9,9 +9,10 @@ import jamshock
 from jamshock.workflow.code_version import imported_modules
 
 PACKAGE = Path(jamshock.__file__).parent
-# top to bottom; `bench` measures the kernels and the packings from outside the layers
+# top to bottom; `diagnostics` (checks of the physics run by hand) and `bench` (the kernels'
+# and the packings' speed) drive runs as the workflow's jobs do, from outside the layers
 LAYERS = ["units", "model", "md", "systems", "piston", "analysis", "studies", "output",
-          "workflow", "bench"]
+          "workflow", "diagnostics", "bench"]
 
 
 def _modules(package_dir):

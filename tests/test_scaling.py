@@ -2,6 +2,8 @@
 law c(delta0) that follows the paper, one with the shear modulus's delta0^(1/2) correction, and
 one that breaks the paper's law."""
 
+from functools import partial
+
 import numpy as np
 import pytest
 
@@ -16,9 +18,11 @@ from jamshock.analysis.scaling import (
     per_packing,
     scaling_dataset,
     verdict,
+    with_design,
     within_slope,
 )
 from jamshock.analysis.synthetic import DELTA0, RATIOS, corrected_law, model_shocks, pure_law, violating_law
+from jamshock.model.theory import ratios_within_strain
 
 LAWS = {"pure": pure_law, "corrected": corrected_law, "violating": violating_law}
 # Six delta0 over 2.5 decades: four over 1.5 decades cannot tell a delta0^(1/2) correction from a
@@ -190,11 +194,90 @@ def test_run_checks_on_model_data_with_rattlers():
     from jamshock.analysis.validity import run_validity
 
     kwargs = dict(run_noise=0.003, seed_scatter=0.0)
-    checks = run_validity(model_shocks(pure_law, rattler_fraction=0.04, **kwargs), weak_max=0.1)
-    plain = run_validity(model_shocks(pure_law, **kwargs), weak_max=0.1)
+    checks = run_validity(model_shocks(pure_law, rattler_fraction=0.04, **kwargs), weak_max=0.1, strain_max=0.05)
+    plain = run_validity(model_shocks(pure_law, **kwargs), weak_max=0.1, strain_max=0.05)
     assert np.allclose(checks.momentum_ratio, 0.96) and np.allclose(checks.momentum_ratio_load_bearing, 1.0)
     assert np.allclose(plain.momentum_ratio, 1.0)
     assert np.allclose(checks.rattler_speed_correction, 1 / np.sqrt(0.96))
     assert np.allclose(checks.v_s_weak_over_c_load_bearing, plain.v_s_weak_over_c_modulus)
     assert np.allclose(checks.v_s_weak_over_c_modulus, plain.v_s_weak_over_c_modulus / np.sqrt(0.96))
     assert int(checks.runs_not_steady) == 0
+
+
+# --- v_S(0) from every packing, with the default run's pattern of runs without a plateau -------
+
+DEFAULT_DELTA0 = np.array([1e-5, 3e-5, 1e-4, 3e-4, 1e-3])
+DEFAULT_RATIOS = np.array([0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0, 10000.0])
+# the default run's runs without a plateau (config/config.yaml at be0a5dc and since: the same
+# packings and runs), {(delta0, seed): u_P ratios}: 47 of its 416 runs, 5 packings with no weak
+# run left
+DEFAULT_NO_PLATEAU = {
+    (1e-05, 2): [0.3, 1.0, 100.0, 300.0], (1e-05, 6): [0.01, 0.03, 0.1, 0.3, 1.0], (1e-05, 7): [10000.0],
+    (3e-05, 2): [0.03, 0.1, 0.3, 10.0, 30.0, 100.0], (3e-05, 4): [3000.0], (3e-05, 6): [0.01, 0.03, 0.1, 0.3],
+    (3e-05, 7): [1000.0, 3000.0], (0.0001, 2): [1.0, 3.0, 10.0, 30.0], (0.0001, 3): [0.01, 0.03, 0.1],
+    (0.0001, 6): [0.01, 0.03, 0.1, 0.3], (0.0001, 7): [300.0], (0.0003, 3): [0.01], (0.0003, 4): [0.01, 0.03, 0.1],
+    (0.0003, 7): [100.0], (0.001, 2): [0.01], (0.001, 6): [0.03, 0.1, 0.3, 1.0], (0.001, 7): [10.0, 30.0],
+}
+# the issue's law: c = A delta0^(1/4) (1 + 4 delta0^(1/2))^(1/2)
+DEFAULT_LAW = partial(corrected_law, b=4.0)
+
+
+def default_design():
+    """(runs (delta0, up_ratio), steady (delta0, seed, up_ratio)) of the default run: the
+    ratios within shock.strain_max = 0.05 of each delta0, and its runs with a plateau."""
+    runs = np.array([np.isin(DEFAULT_RATIOS, ratios_within_strain(DEFAULT_RATIOS, d, 0.05)) for d in DEFAULT_DELTA0])
+    steady = np.ones((DEFAULT_DELTA0.size, 8, DEFAULT_RATIOS.size), dtype=bool)
+    for (d, seed), ratios in DEFAULT_NO_PLATEAU.items():
+        steady[list(DEFAULT_DELTA0).index(d), seed - 1, np.isin(DEFAULT_RATIOS, ratios)] = False
+    return runs, steady
+
+
+def default_like(**noise):
+    return model_shocks(DEFAULT_LAW, delta0=DEFAULT_DELTA0, ratios=DEFAULT_RATIOS, **noise)
+
+
+def test_default_design_is_the_default_run_s():
+    runs, steady = default_design()
+    assert runs.sum(axis=1).tolist() == [13, 12, 10, 9, 8] and 8 * runs.sum() == 416
+    assert (~steady & runs[:, None, :]).sum() == 47
+
+
+def test_every_packing_gets_v_s0_and_the_verdict_survives_the_default_s_failed_plateaus():
+    """The issue's check: runs obeying Eqs. 2 + 5 with the law above and 0.2 % scatter, flagged
+    as the default's runs were.  The straight line through the plateau-passing weak runs left 5
+    packings without v_S(0) and its corrections fit excluded the true 1/4 (0.2486 [0.2478,
+    0.2495], "disagrees")."""
+    runs, steady = default_design()
+    shocks = with_design(default_like(seed_scatter=0.002, run_noise=0.002, rng_seed=3), runs, steady)
+    ds = scaling_dataset(shocks)
+    assert np.isfinite(ds.v_s0_seed).all()
+    assert float(ds.exponent_v_s0_asymptotic_low) <= 0.25 <= float(ds.exponent_v_s0_asymptotic_high)
+    assert ds.exponent_v_s0.attrs["verdict"] == "agrees with corrections"
+    assert int(ds.packings_complete) == 40 - len(DEFAULT_NO_PLATEAU)
+
+
+def test_one_surviving_weak_run_gives_no_bias():
+    """The default's runs without a plateau as runs lost altogether: exact model data give
+    each packing's c from whichever weak runs are left (a line through a ratio-0.1 run alone read
+    2.6 % high)."""
+    runs, steady = default_design()
+    shocks = with_design(default_like(seed_scatter=0.0, run_noise=0.0), runs)
+    shocks = shocks.assign(v_s=shocks.v_s.where(steady))
+    p = per_packing(shocks, 0.1, 10.0, 0.05)
+    weak_left = (steady & runs[:, None, :])[:, :, DEFAULT_RATIOS <= 0.1].any(axis=2)
+    assert np.array_equal(np.isfinite(p["v_s0"]), weak_left) and (~weak_left).sum() == 5
+    truth = np.broadcast_to(DEFAULT_LAW(DEFAULT_DELTA0)[:, None], weak_left.shape)
+    np.testing.assert_allclose(p["v_s0"][weak_left], truth[weak_left], rtol=1e-6)
+
+
+def test_selection_check_leaves_out_the_packings_that_lost_runs():
+    runs, steady = default_design()
+    exact = model_shocks(pure_law, delta0=DEFAULT_DELTA0, ratios=DEFAULT_RATIOS, seed_scatter=0.0, run_noise=0.0)
+    ds = scaling_dataset(with_design(exact, runs, steady))
+    # exact data of a pure law: the same values on the 23 complete packings
+    assert float(ds.selection_v_s0) == pytest.approx(0.25, abs=1e-6)
+    assert float(ds.selection_crossover_ratio_mean) == pytest.approx(2.25, rel=1e-4)
+    noisy = scaling_dataset(with_design(default_like(seed_scatter=0.01, run_noise=0.003), runs, steady))
+    for name in ("v_s0", "u_p_star", "strong", "energy"):
+        assert noisy[f"selection_{name}_low"] < noisy[f"selection_{name}"] < noisy[f"selection_{name}_high"], name
+    assert float(noisy.selection_v_s0) != float(noisy.exponent_v_s0)

@@ -3,7 +3,12 @@
 Per packing (delta0, seed), from its runs:
   strain          u_P / v_S, the uniaxial strain behind the front.  Runs above `strain_max` are
                   outside Hertz's small-strain range: kept in the data, left out of every fit
-  v_s0            v_S(0): straight line through the weak runs (u_P ratio <= weak_max) at u_P = 0
+  v_s0            v_S(0): the mean over the weak runs (u_P ratio <= weak_max) of v_S / F(u_P/u_P*),
+                  each run taken back to u_P = 0 along the model's own curve placed at the
+                  packing's fitted u_P* (`weak_limit`), so one surviving weak run gives no bias.
+                  Every measured weak run counts, with or without a plateau: a linear front's
+                  v_S(t) wanders along its path through the disorder (README), and its mean
+                  over the window is the packing's sound speed
                   (u_P ratio: u_P over u_P*_est = 2.25 c_M delta0 / (2R - delta0), as in the config)
   master fit      v_S = V0 F(u_P / u_P*), F the model's master curve (Eqs. 2 + 5), V0 and u_P*
                   free; u_P*/u* with u* = V0 delta0 / (2R - delta0) (the model says 2.25)
@@ -69,14 +74,18 @@ ROUND_OFF = 1e-6
 
 # --- per-packing estimates -------------------------------------------------------------------
 
-def low_speed_limit(u_p, v_s):
-    """v_S(0): intercept of a straight line through (u_P, v_S); the single value if only one."""
-    ok = np.isfinite(u_p) & np.isfinite(v_s)
-    if ok.sum() == 0:
+def weak_limit(v_s, up_over_star, alpha=2.5):
+    """v_S(0) from weak runs: the mean of v_S / F(u_P/u_P*), F the model's master curve.
+
+    A straight line through the weak runs is exact only where v_S is linear in u_P; on the
+    model's curve v_S/c is 1.0028, 1.0082 and 1.0261 at u_P ratios 0.01, 0.03 and 0.1, so a
+    packing left with its ratio-0.1 run alone would read 2.6 % high.  Each run is taken back
+    along F instead, whichever runs there are.  v_s, up_over_star (runs,); NaN without a
+    finite run."""
+    ok = np.isfinite(v_s) & np.isfinite(up_over_star)
+    if not ok.any():
         return np.nan
-    if ok.sum() == 1:
-        return float(v_s[ok][0])
-    return float(np.polyfit(u_p[ok], v_s[ok], 1)[1])
+    return float(np.mean(v_s[ok] / model_ratio(up_over_star[ok], alpha)))
 
 
 @lru_cache(maxsize=8)
@@ -176,14 +185,35 @@ def corrected_power_law(delta0, c, groups=None, order=CORRECTION_EXPONENT, bound
         return np.nan, np.nan, np.nan, np.nan
     log_d, log_c, s = np.log(delta0), np.log(c), delta0**order
     free = power_law(delta0, c)[0]
+
+    def profile_on(a, g):
+        """SSE over (a, g) of log c - a log d - log(1 + g s/s_max)/2 about its group means."""
+        y = log_c[None, None, :] - a[:, None, None] * log_d - 0.5 * np.log1p(g[None, :, None] * s / s.max())
+        return np.sum(_demean(y, groups) ** 2, axis=-1)
+
     a = np.linspace(free - 1.0, free + 0.5, 601)
     g = np.concatenate([[0.0], np.geomspace(1e-3, bound, 100)])
-    # residual of log c - a log d - log(1 + g s/s_max)/2 about its group means: (a, g, point)
-    y = log_c[None, None, :] - a[:, None, None] * log_d - 0.5 * np.log1p(g[None, :, None] * s / s.max())
-    sse = np.sum(_demean(y, groups) ** 2, axis=-1)
+    sse = profile_on(a, g)
+    threshold = stats.f.ppf(confidence, 1, dof) / dof
+    coarse = sse.min(axis=1)
+    coarse_inside = np.flatnonzero(coarse - coarse.min() * (1.0 + threshold) <= 0)
+    # an interval narrower than the coarse grid's step (0.0025 in a) needs a finer one: a over
+    # the coarse interval and `margin` steps beyond each end (more if the finer profile, lower
+    # with g in 20x finer steps, still reaches an end), up to the coarse grid's own ends
+    margin = 2
+    while 0 < coarse_inside[0] and coarse_inside[-1] < a.size - 1:
+        first, last = max(coarse_inside[0] - margin, 0), min(coarse_inside[-1] + margin, a.size - 1)
+        fine_a, fine_g = np.linspace(a[first], a[last], 401), np.concatenate([[0.0], np.geomspace(1e-3, bound, 2000)])
+        fine = profile_on(fine_a, fine_g)
+        reach = np.flatnonzero(fine.min(axis=1) - fine.min() * (1.0 + threshold) <= 0)
+        ends = (reach[0] == 0 and first > 0) or (reach[-1] == fine_a.size - 1 and last < a.size - 1)
+        if not ends:
+            a, g, sse = fine_a, fine_g, fine
+            break
+        margin *= 2
     profile = sse.min(axis=1)
     k, j = np.unravel_index(np.argmin(sse), sse.shape)
-    excess = profile - profile[k] - profile[k] / dof * stats.f.ppf(confidence, 1, dof)
+    excess = profile - profile[k] * (1.0 + threshold)
     inside = np.flatnonzero(excess <= 0)
     # the estimate itself: g refined between its grid neighbours, a linear for each g
     dx = _demean(log_d, groups)
@@ -285,27 +315,37 @@ def verdict(fit, claim, claim_text, corrected=None, what="free fit"):
 
 # --- the dataset -----------------------------------------------------------------------------
 
+def weak_ratios(ratios, weak_max):
+    """Which u_P ratios are weak (<= weak_max; the smallest if none is)."""
+    weak = ratios <= weak_max
+    return weak if weak.any() else ratios == ratios.min()
+
+
 def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
     """Everything estimated from one packing's runs, as arrays over (delta0, seed[, up_ratio]).
 
     Runs whose front speed has no plateau over the steady window (`locate.steady_speed`) are
-    left out: their v_S is not a steady shock's."""
+    left out of the fits (v, NaN there): their v_S is not a steady shock's.  The weak runs'
+    v_S(0) takes every measured weak run (`weak_limit`)."""
     u = shocks.u_p.values
-    v = np.where(shocks.plateau.values == 1, shocks.v_s.values, np.nan)
+    measured = shocks.v_s.values
+    steady = shocks.plateau.values == 1
+    v = np.where(steady, measured, np.nan)
     delta0 = shocks.delta0_measured.values
     ratios = shocks.up_ratio.values
-    strain = u / v
+    strain = u / measured
     hertz = np.isfinite(strain) & (strain <= strain_max)
-    weak = ratios <= weak_max
-    if weak.sum() == 0:
-        weak = ratios == ratios.min()
+    weak = weak_ratios(ratios, weak_max)
     shape = delta0.shape
     v_s0, v0_fit, u_star_p = np.full(shape, np.nan), np.full(shape, np.nan), np.full(shape, np.nan)
     for i in range(shape[0]):
         for j in range(shape[1]):
-            v_s0[i, j] = low_speed_limit(u[i, j, weak & hertz[i, j]], v[i, j, weak & hertz[i, j]])
             use = hertz[i, j]
             v0_fit[i, j], u_star_p[i, j] = master_curve_fit(u[i, j, use], v[i, j, use], alpha)
+            # without a fitted crossover, the design's: u_P ratio = u_P / u_P*_est
+            position = u[i, j] / u_star_p[i, j] if np.isfinite(u_star_p[i, j]) else ratios
+            chosen = weak & hertz[i, j]
+            v_s0[i, j] = weak_limit(measured[i, j, chosen], position[chosen], alpha)
     crossover_ratio = u_star_p / crossover_speed(v0_fit, delta0)
     position = u / u_star_p[:, :, None]
     model_v = v0_fit[:, :, None] * model_ratio(position, alpha)
@@ -314,11 +354,11 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
     c_paper = (delta0 ** ((alpha - 2.0) / 2.0))[:, :, None]
     paper_u = position * crossover_factor(alpha) * crossover_speed(c_paper, delta0[:, :, None])
     paper_v = c_paper * model_ratio(position, alpha)
-    strong = (ratios >= strong_min)[None, None, :] & hertz
+    strong = (ratios >= strong_min)[None, None, :] & hertz & steady
     compression = shocks.delta_s.values / delta0[:, :, None]
     model_k, model_u = model_energies(compression, alpha)
     return dict(
-        u=u, v=v, delta0=delta0, strain=strain, hertz=hertz, strong=strong,
+        u=u, v=v, delta0=delta0, strain=strain, hertz=hertz, steady=steady, strong=strong,
         v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p,
         crossover_ratio=crossover_ratio, model_v=model_v, paper_u=paper_u, paper_v=paper_v,
         kinetic=shocks.kinetic_energy.values, potential=shocks.potential_energy.values,
@@ -431,6 +471,20 @@ def _like_for_like(fits):
     }
 
 
+def without_packings(p, left_out):
+    """The per-packing estimates `p` with the packings of `left_out` (bool (delta0, seed))
+    removed: NaN in every value of theirs, False in every mask."""
+    out = {}
+    for name, values in p.items():
+        drop = left_out.reshape(left_out.shape + (1,) * (np.ndim(values) - 2))
+        out[name] = np.where(drop, False, values) if values.dtype == bool else np.where(drop, np.nan, values)
+    return out
+
+
+#: the estimates set side by side with and without the packings that lost runs
+SELECTION_CHECKED = ("v_s0", "v_s0_asymptotic", "u_p_star", "crossover_ratio_mean", "strong", "energy")
+
+
 def exponent_fits(p, n_seeds):
     """{statistic: (estimate, low, high)} of every pooled estimate of `statistics`, the
     corrections fit of v_S(0) included; p from `per_packing`."""
@@ -468,25 +522,35 @@ COVERED = {"v_s0": "exponent_v_s0", "v_s0_asymptotic": "exponent_v_s0_asymptotic
            "energy": "slope_energy", "energy_minus_model": "slope_energy minus model_energy", "delta_z": "exponent_delta_z"}
 
 
+def with_design(shocks, runs=None, steady=None):
+    """Model data given a run's design: `runs` bool (delta0, up_ratio), the ratios each delta0
+    ran (the others NaN), and `steady` bool (delta0, seed, up_ratio), the runs with a plateau
+    (the others flagged as without one).  None: all."""
+    if runs is not None:
+        made = xr.DataArray(np.asarray(runs, dtype=bool), dims=("delta0", "up_ratio"))
+        shocks = shocks.assign({name: var.where(made) for name, var in shocks.data_vars.items()
+                                if var.dims == ("delta0", "seed", "up_ratio")})
+    if steady is not None:
+        shocks = shocks.assign(plateau=shocks.plateau.where(np.asarray(steady, dtype=bool), 0))
+    return shocks
+
+
 def coverage(law, n_seeds, delta0, ratios, noise, replicas, weak_max=0.1, strong_min=10.0, strain_max=0.05,
-             alpha=2.5, rng_seed=0, runs=None):
+             alpha=2.5, rng_seed=0, runs=None, steady=None):
     """Fraction of `replicas` sets of model data (jamshock.analysis.synthetic.model_shocks
     with the given law c(delta0), design and noise = (seed_scatter, shared_scatter,
     run_noise)) whose 95 % intervals contain the truth, the same estimate on the noise-free
-    data; {name: fraction} over COVERED (local exponents: the mean over the pairs).  runs: bool (delta0, up_ratio), the
-    ratios each delta0 ran (default all), so that the replicas have the data's design."""
+    data; {name: fraction} over COVERED (local exponents: the mean over the pairs).  runs and
+    steady (`with_design`): the ratios each delta0 ran and the runs with a plateau, so that
+    the replicas have the data's design and its pattern of runs left out."""
     from .synthetic import model_shocks
 
     design = dict(n_seeds=n_seeds, delta0=np.asarray(delta0, dtype=float), ratios=np.asarray(ratios, dtype=float),
                   alpha=alpha)
     seed_scatter, shared, run_noise = noise
-    made = None if runs is None else xr.DataArray(np.asarray(runs, dtype=bool), dims=("delta0", "up_ratio"))
 
     def fits(**kwargs):
-        shocks = model_shocks(law, **design, **kwargs)
-        if made is not None:
-            shocks = shocks.assign({name: var.where(made) for name, var in shocks.data_vars.items()
-                                    if var.dims == ("delta0", "seed", "up_ratio")})
+        shocks = with_design(model_shocks(law, **design, **kwargs), runs, steady)
         return exponent_fits(per_packing(shocks, weak_max, strong_min, strain_max, alpha), n_seeds)
 
     truth = fits(seed_scatter=0.0, run_noise=0.0, shared_scatter=0.0, z_scatter=0.0)
@@ -576,7 +640,11 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         b = float(fits["correction_v_s0"][0]) if np.isfinite(fits["correction_v_s0"][0]) else 0.0
         measured = coverage(partial(corrected_law, b=b), n_seeds, shocks.delta0.values, shocks.up_ratio.values,
                             noise, coverage_replicas, weak_max, strong_min, strain_max, alpha,
-                            runs=np.isfinite(shocks.u_p.values).any(axis=1))
+                            runs=np.isfinite(shocks.u_p.values).any(axis=1), steady=p["steady"])
+    # the selection check: would leaving out every packing that lost a run to the plateau test
+    # move the estimates?
+    lost = (p["hertz"] & ~p["steady"]).any(axis=2)
+    complete = exponent_fits(without_packings(p, lost), n_seeds) if lost.any() else fits
     delta0 = p["delta0"]
     c_modulus = np.nanmean(shocks.c_modulus.values, axis=1)
     # data against the model with each packing's own V0 and u_P* (the collapse), and with no
@@ -593,8 +661,10 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
     v = {  # name: (dims, values, long name, units)
         "strain": (dims3, p["strain"], "strain behind the front u_P / v_S", "1"),
         "in_hertz_range": (dims3, p["hertz"].astype(np.int8),
-                           f"run inside Hertz's range, strain <= {strain_max:g} (1) or not (0)", "1"),
-        "v_s0_seed": (dims2, p["v_s0"], "v_S(0) per packing: weak-branch extrapolation to u_P = 0", "v_g"),
+                           f"run inside Hertz's range, measured strain <= {strain_max:g} (1) or not, "
+                           "or not measured (0)", "1"),
+        "v_s0_seed": (dims2, p["v_s0"], "v_S(0) per packing: its measured weak runs taken back to u_P = 0 along the "
+                      "model's curve at its fitted u_P* (weak_limit)", "v_g"),
         "v_s0_fit_seed": (dims2, p["v0_fit"], "V0 of the master-curve fit v_S = V0 F(u_P/u_P*)", "v_g"),
         "u_p_star_seed": (dims2, p["u_p_star"], "u_P* per packing: master-curve fit", "v_g"),
         "u_p_star_over_u_star_seed": (dims2, p["crossover_ratio"], "u_P*/u* per packing (model: 2.25)", "1"),
@@ -636,6 +706,13 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         v["local_exponent_v_s0" + suffix] = ("delta0_mid", fits["local_v_s0"][bound],
                                              "local exponent of v_S(0) between neighbouring delta0"
                                              + {"": "", "_low": ", lower 95 % bound", "_high": ", upper 95 % bound"}[suffix], "1")
+    v["packings_complete"] = ((), int((~lost).sum()), "packings none of whose runs in Hertz's range failed "
+                              "the plateau test (the selection check's)", "1")
+    for name in SELECTION_CHECKED:
+        for suffix, bound in (("", 0), ("_low", 1), ("_high", 2)):
+            v[f"selection_{name}{suffix}"] = ((), float(complete[name][bound]), f"{name} on the complete packings only "
+                                              "(selection check)" + {"": "", "_low": ", lower 95 % bound",
+                                                                     "_high": ", upper 95 % bound"}[suffix], "1")
     for key, value in measured.items():
         v[f"coverage_{key}"] = ((), value, f"measured coverage of the 95 % interval of {COVERED[key]} on "
                                 f"{coverage_replicas} replicas of model data at this run's design and noise", "1")

@@ -69,7 +69,7 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
             "kinetic_energy": (dims, scale * kinetic * (1.0 + run_noise * rng.normal(size=u_p.shape))),
             "potential_energy": (dims, scale * potential * np.ones(u_p.shape)),
             "delta_s": (dims, d[:, :, None] * x * np.ones(u_p.shape)),
-            "v_s_err": (dims, run_noise * v_s), "v_s_drift": (dims, 0.0 * ones),
+            "v_s_err": (dims, run_noise * v_s), "v_s_drift": (dims, 0.0 * ones), "v_s_drift_err": (dims, 0.0 * ones),
             "v_s_crossing": (dims, v_s), "v_s_integral": (dims, v_s), "front_width_mean": (dims, ones),
             "piston_stress": (dims, piston), "energy_error_max": (dims, 0.0 * ones),
             "stress0_xx": (dims[:2], stress0), "density0": (dims[:2], DENSITY * np.ones(shape)),

@@ -12,6 +12,28 @@ at weak u_P.  `run_validity` sets these corrections beside the measured values.
 import numpy as np
 import xarray as xr
 
+from .scaling import weak_ratios
+
+#: what became of each run the config asked for (`run_status`), as CF flags
+RUN_STATUS = {
+    "not_run": "its model strain exceeds shock.strain_max: never run",
+    "no_front": "run, but no front speed measured",
+    "outside_hertz": "strain u_P/v_S above scaling.strain_max: kept, left out of every fit",
+    "no_plateau": "v_S(t) without a plateau: left out of the fits (a weak run still enters v_S(0))",
+    "used": "used by the fits",
+}
+
+
+def run_status(shocks, strain_max):
+    """The RUN_STATUS code (its index) of every run over (delta0, seed, up_ratio): each run
+    the config lists has exactly one."""
+    run = np.isfinite(shocks.u_p.values)
+    measured = run & np.isfinite(shocks.v_s.values)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        inside = measured & (shocks.u_p.values / shocks.v_s.values <= strain_max)
+    steady = shocks.plateau.values == 1
+    return np.select([~run, ~measured, ~inside, ~steady], [0, 1, 2, 3], default=4).astype(np.int8)
+
 
 def momentum_ratio(shocks, density):
     """(sigma_piston - sigma_xx,0) / (density v_S u_P) per run: 1 if the front carries
@@ -19,17 +41,17 @@ def momentum_ratio(shocks, density):
     return ((shocks.piston_stress - shocks.stress0_xx) / (density * shocks.v_s * shocks.u_p)).values
 
 
-def run_validity(shocks, weak_max):
+def run_validity(shocks, weak_max, strain_max):
     """A Dataset of the run checks over (delta0, seed, up_ratio) of a collected shocks dataset
     (the `collect` rule's), for the scaling file and the report."""
     ratios = shocks.up_ratio.values
-    weak = ratios <= weak_max
-    if not weak.any():
-        weak = ratios == ratios.min()
+    weak = weak_ratios(ratios, weak_max)
+    status = run_status(shocks, strain_max)
     steady = shocks.plateau.values == 1
     load_bearing = (shocks.density_load_bearing / shocks.density0).values
     correction = np.sqrt(1.0 / load_bearing)
-    weak_speed = np.nanmean(np.where(steady, shocks.v_s.values, np.nan)[:, :, weak], axis=2)
+    # every measured weak run, as v_S(0) takes them (analysis.scaling.weak_limit)
+    weak_speed = np.nanmean(shocks.v_s.values[:, :, weak], axis=2)
     momentum = np.where(steady, momentum_ratio(shocks, shocks.density0), np.nan)
     momentum_lb = np.where(steady, momentum_ratio(shocks, shocks.density_load_bearing), np.nan)
 
@@ -40,8 +62,10 @@ def run_validity(shocks, weak_max):
     integral = shocks.v_s_integral.values / shocks.v_s.values
     d2, d3 = ("delta0", "seed"), ("delta0", "seed", "up_ratio")
     v = {
-        "runs_not_steady": ((), int((~steady).sum()),
-                            "runs whose v_S(t) has no plateau over the steady window (left out)", "1"),
+        "run_status": (d3, status, "what became of the run (flag_meanings)", "1"),
+        "runs_not_steady": ((), int((status == list(RUN_STATUS).index("no_plateau")).sum()),
+                            "runs in Hertz's range whose v_S(t) has no plateau over the steady "
+                            "window (left out of the fits)", "1"),
         "v_s_drift_abs_median": ((), float(np.nanmedian(np.abs(shocks.v_s_drift.values))),
                                  "median |change of v_S(t) across the steady window| / v_S", "1"),
         "v_s_err_relative_median": ((), float(np.nanmedian(shocks.v_s_err.values / shocks.v_s.values)),
@@ -75,6 +99,31 @@ def run_validity(shocks, weak_max):
         "delta0_load_bearing_over_delta0": (d2, (shocks.delta0_load_bearing / shocks.delta0_measured).values,
                                             "mean overlap of load-bearing contacts over delta0", "1"),
     }
-    return xr.Dataset({name: (dims, value, {"long_name": ln, "units": units})
-                       for name, (dims, value, ln, units) in v.items()},
-                      coords={name: shocks[name] for name in ("delta0", "seed", "up_ratio")})
+    for k, (name, meaning) in enumerate(RUN_STATUS.items()):
+        flagged = status == k
+        v[f"runs_{name}"] = ((), int(flagged.sum()), f"runs: {meaning}", "1")
+        v[f"runs_{name}_per_ratio"] = ("up_ratio", flagged.sum(axis=(0, 1)), f"runs per u_P ratio: {meaning}", "1")
+        v[f"runs_{name}_per_seed"] = ("seed", flagged.sum(axis=(0, 2)), f"runs per seed: {meaning}", "1")
+    # the weak fronts' v_S(t) across packings: a systematic trend of linear waves (broadening,
+    # attenuation) would give the drifts one sign; a path through the disorder, both
+    weak_drift = np.where(np.isfinite(shocks.v_s.values), shocks.v_s_drift.values, np.nan)[:, :, weak]
+    finite = weak_drift[np.isfinite(weak_drift)]
+    v["weak_drift_mean"] = ((), float(finite.mean()) if finite.size else np.nan,
+                            "mean change of v_S(t) across the window over v_S, weak runs of every packing", "1")
+    v["weak_drift_mean_err"] = ((), float(np.std(np.nanmean(weak_drift, axis=2), ddof=1)
+                                          / np.sqrt(np.isfinite(np.nanmean(weak_drift, axis=2)).sum()))
+                                if finite.size > 1 else np.nan,
+                                "standard error of weak_drift_mean over packings", "1")
+    v["weak_drift_rms"] = ((), float(np.sqrt(np.mean(finite**2))) if finite.size else np.nan,
+                           "root mean square of the weak runs' change of v_S(t) across the window", "1")
+    v["weak_drift_error_median"] = ((), float(np.nanmedian(shocks.v_s_drift_err.values[:, :, weak])),
+                                    "median error of that change that the plateau test assumes (one run's sub-windows)", "1")
+    v["packings_with_runs_without_plateau"] = (
+        (), int((status == list(RUN_STATUS).index("no_plateau")).any(axis=2).sum()),
+        "packings with at least one run in Hertz's range and without a plateau", "1")
+    ds = xr.Dataset({name: (dims, value, {"long_name": ln, "units": units})
+                     for name, (dims, value, ln, units) in v.items()},
+                    coords={name: shocks[name] for name in ("delta0", "seed", "up_ratio")})
+    ds.run_status.attrs.update(flag_values=np.arange(len(RUN_STATUS), dtype=np.int8),
+                               flag_meanings=" ".join(RUN_STATUS))
+    return ds

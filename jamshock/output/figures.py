@@ -8,7 +8,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from matplotlib import ticker  # noqa: E402
 from matplotlib.collections import EllipseCollection  # noqa: E402
+from matplotlib.lines import Line2D  # noqa: E402
 from scipy.interpolate import griddata  # noqa: E402
 from scipy.ndimage import gaussian_filter  # noqa: E402
 
@@ -29,13 +31,46 @@ def save(fig, stem):
     return stem.with_suffix(".png")
 
 
-def _log_axes(ax, xlabel, ylabel, legend_size=8):
-    """Log-log axes with their labels and legend."""
+class PlainLogLabels(ticker.LogFormatterSciNotation):
+    """Log-axis tick labels as plain numbers from 0.001 to 1000 (2, 3, 0.2, not 2 x 10^0 or
+    2 x 10^-1), in powers of ten outside; which ticks get a label is matplotlib's choice."""
+
+    def __call__(self, x, pos=None):
+        label = super().__call__(x, pos)
+        return f"{x:g}" if label and 1e-3 <= x < 1e4 else label
+
+
+def _plain_log_ticks(ax, axis="both"):
+    """PlainLogLabels on the major and minor ticks of the log axes `axis` ('x', 'y', 'both')."""
+    for name in ("x", "y") if axis == "both" else (axis,):
+        target = getattr(ax, f"{name}axis")
+        target.set_major_formatter(PlainLogLabels())
+        target.set_minor_formatter(PlainLogLabels(labelOnlyBase=False, minor_thresholds=(2, 0.5)))
+
+
+def _log_axes(ax, xlabel, ylabel, legend_size=8, handles=()):
+    """Log-log axes with their labels and legend; `handles`: legend entries added to the
+    plotted ones (what a marker style means)."""
     ax.set_xscale("log")
     ax.set_yscale("log")
+    _plain_log_ticks(ax)
     ax.set_xlabel(xlabel)
     ax.set_ylabel(ylabel)
-    ax.legend(fontsize=legend_size)
+    plotted, labels = ax.get_legend_handles_labels()
+    ax.legend(handles=plotted + list(handles), labels=labels + [h.get_label() for h in handles],
+              fontsize=legend_size)
+
+
+def _key(marker="o", label="", line="none", filled=True, colour="0.4", ms=5, mec=None):
+    """A legend entry for a symbol style, drawn in grey: what the style means whatever its colour."""
+    return Line2D([], [], marker=marker, ls=line, color=colour, mfc=colour if filled else "none",
+                  mec=mec or colour, ms=ms, label=label)
+
+
+def _hertz_key(strain_max):
+    """Legend entries of `_hertz_markers`: filled inside Hertz's range, open outside."""
+    return (_key(label=f"strain $u_P/v_S \leq$ {strain_max:g} (fitted)"),
+            _key(filled=False, label=f"strain above {strain_max:g} (not fitted)"))
 
 
 def _colors(n):
@@ -151,7 +186,8 @@ def profiles(run, stem, count=6):
         ax.plot(x[good], front_shape(x[good], centre, width, plateau) / u_p, "-", color="tab:red", lw=1)
     ax.set_xlabel("$x$ (diameters)")
     ax.set_ylabel("$u / u_P$")
-    ax.set_title(f"$\\delta_0$ = {run.attrs['delta0']:.1e}, $u_P$ = {u_p:.2e} (red: tanh fits)")
+    ax.set_title(f"$\\delta_0$ = {run.attrs['delta0']:.1e}, $u_P$ = {u_p:.2e}")
+    ax.plot([], [], "-", color="tab:red", lw=1, label="fitted tanh front")
     ax.legend(fontsize=7, ncol=2)
     return save(fig, stem), widths
 
@@ -164,19 +200,22 @@ def _hertz_markers(ax, x, y, in_range, colour, label=None, ms=4):
 
 
 def speed_vs_piston(shocks, scaling, stem):
-    """Fig. 3a: v_S against u_P for every delta0, v_S(0) and u_P* marked; open symbols: runs
-    outside Hertz's range in some seed."""
+    """Fig. 3a: v_S against u_P for every delta0 (mean over the seeds' measured runs), v_S(0)
+    and u_P* marked; open symbols: a ratio outside Hertz's range in some seed."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
+    measured = np.isfinite(scaling.strain.values)
     for i, colour in enumerate(_colors(shocks.sizes["delta0"])):
         u = np.nanmean(shocks.u_p.values[i], axis=0)
         v, err = mean_and_error(shocks.v_s.values[i], axis=0)
         ax.errorbar(u, v, yerr=err, fmt="-", color=colour, lw=1)
-        _hertz_markers(ax, u, v, scaling.in_hertz_range.values[i].all(axis=0), colour,
-                       f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
+        inside = np.where(measured[i], scaling.in_hertz_range.values[i] == 1, True).all(axis=0)
+        _hertz_markers(ax, u, v, inside, colour, f"$\\delta_0$ = {float(shocks.delta0[i]):.1e}")
         ax.axhline(float(scaling.v_s0[i]), color=colour, ls=":", lw=0.8)
         ax.plot(float(scaling.u_p_star[i]), float(scaling.v_s0[i]), "v", color=colour, ms=9, mec="k")
-    ax.set_title(f"dotted: $v_S(0)$; triangles: $u_P^*$; open: strain above {scaling.attrs['strain_max']:g}")
-    _log_axes(ax, "$u_P$ ($v_g$)", "$v_S$ ($v_g$)")
+    strain_max = scaling.attrs["strain_max"]
+    keys = (_key(line=":", marker="", label="$v_S(0)$, each $\\delta_0$"),
+            _key(marker="v", ms=8, mec="k", label="$u_P^*$ at $v_S(0)$"), *_hertz_key(strain_max))
+    _log_axes(ax, "$u_P$ ($v_g$)", "$v_S$ ($v_g$)", legend_size=7, handles=keys)
     return save(fig, stem)
 
 
@@ -193,8 +232,7 @@ def collapse(scaling, stem):
     ax.plot(grid, grid**0.2, "k--", lw=1, label="$(u_P/u_P^*)^{1/5}$")
     ax.set_xlim(np.nanmin(scaling.data_u_p_ratio.values) / 2, np.nanmax(scaling.data_u_p_ratio.values) * 2)
     ax.set_ylim(np.nanmin(scaling.data_v_s_ratio.values) / 1.2, np.nanmax(scaling.data_v_s_ratio.values) * 1.2)
-    ax.set_title(f"open: strain $u_P/v_S$ above {scaling.attrs['strain_max']:g} (outside Hertz's range)")
-    _log_axes(ax, "$u_P / u_P^*$", "$v_S / v_S(0)$")
+    _log_axes(ax, "$u_P / u_P^*$", "$v_S / v_S(0)$", handles=_hertz_key(scaling.attrs["strain_max"]))
     return save(fig, stem)
 
 
@@ -233,10 +271,11 @@ def energies(shocks, scaling, stem):
         grid = np.logspace(np.log10(good.min()), np.log10(good.max()), 20)
         ratio = np.nanmedian((shocks.kinetic_energy.values / pe_all)[fitted])
         ax.plot(grid, ratio * grid, "k--", lw=1, label=f"K = {ratio:.2f} U")
-    ax.set_title(f"filled: the K-U fit's runs ($u_P/u_{{P,est}}^* \\geq$ {strong_min:g}, strain "
-                 f"$\\leq$ {scaling.attrs['strain_max']:g}); slope {float(scaling.slope_energy):.3f}", fontsize=8)
+    keys = (_key(label=f"fitted: $u_P/u_{{P,est}}^* \\geq$ {strong_min:g}, strain $\\leq$ "
+                       f"{scaling.attrs['strain_max']:g}; slope {float(scaling.slope_energy):.3f}"),
+            _key(filled=False, label="not fitted"))
     _log_axes(ax, "potential energy per grain behind the front ($E^*$ diameter$^2$)",
-              "kinetic energy per grain")
+              "kinetic energy per grain", legend_size=7, handles=keys)
     return save(fig, stem)
 
 
@@ -295,8 +334,8 @@ def local_exponents(scaling, stem):
     if ok.any():
         anchor = np.exp(np.mean(np.log(dz[ok]) - 0.5 * np.log(d[ok])))
         ax.plot(d, anchor * d**0.5, "k-", lw=1, label="$\\delta_0^{1/2}$ (jamming)")
-    ax.set_title(f"exponent {float(scaling.exponent_delta_z):.3f} [{float(scaling.exponent_delta_z_low):.3f}, "
-                 f"{float(scaling.exponent_delta_z_high):.3f}]", fontsize=9)
+    ax.plot([], [], " ", label=f"fit: exponent {float(scaling.exponent_delta_z):.3f} "
+            f"[{float(scaling.exponent_delta_z_low):.3f}, {float(scaling.exponent_delta_z_high):.3f}]")
     _log_axes(ax, "$\\delta_0$ (diameters)", "$\\Delta z$", legend_size=7)
     fig.tight_layout()
     return save(fig, stem)
@@ -401,6 +440,7 @@ def finite_size(study, stem):
     axes[2].axhline(2.25, color="k", lw=0.8, ls="--", label="model 2.25")
     for ax, ylabel in zip(axes, ("$v_S(0) / c_M$", "$v_S / c_M$", "$u_P^* / u^*$")):
         ax.set_xscale("log")
+        _plain_log_ticks(ax, "x")
         ax.set_xlabel("$W / \\ell^*$,  $\\ell^* = 1/\\Delta z$")
         ax.set_ylabel(ylabel)
         ax.legend(fontsize=6)

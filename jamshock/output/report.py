@@ -12,7 +12,7 @@ import numpy as np
 import yaml
 
 from ..analysis.scaling import format_interval
-from .io import provenance
+from .io import provenance, write_atomically
 
 def _interval(scaling, name):
     return format_interval(*(float(scaling[name + suffix]) for suffix in ("", "_low", "_high")))
@@ -123,7 +123,37 @@ def validity_summary(scaling):
     return dict(per_ratio=per_ratio, per_delta0=per_delta0, per_seed=per_seed,
                 not_steady=int(scaling.runs_not_steady),
                 drift=float(scaling.v_s_drift_abs_median),
+                **{name: float(scaling[name]) for name in ("weak_drift_mean", "weak_drift_mean_err", "weak_drift_rms",
+                                                           "weak_drift_error_median")},
                 v_s_err=float(scaling.v_s_err_relative_median))
+
+
+def run_accounting(scaling):
+    """What became of every run the config listed (`analysis.validity.RUN_STATUS`): totals,
+    per u_P ratio and per seed, each row adding up to the runs listed; and the selection check,
+    the estimates with and without the packings that lost runs to the plateau test."""
+    from ..analysis.scaling import SELECTION_CHECKED
+    from ..analysis.validity import RUN_STATUS
+
+    def counts(suffix, coordinate):
+        return [dict(key=float(k) if coordinate == "up_ratio" else int(k),
+                     counts=[int(scaling[f"runs_{name}_{suffix}"].sel({coordinate: k})) for name in RUN_STATUS])
+                for k in scaling[coordinate].values]
+
+    names = {"v_s0": "exponent of v_S(0), free fit", "v_s0_asymptotic": "exponent of v_S(0), corrections fit",
+             "u_p_star": "exponent of u_P*", "crossover_ratio_mean": "u_P*/u*, mean",
+             "strong": "strong slope", "energy": "slope of log K on log U"}
+    keys = {"v_s0": "exponent_v_s0", "v_s0_asymptotic": "exponent_v_s0_asymptotic", "u_p_star": "exponent_u_p_star",
+            "crossover_ratio_mean": "crossover_ratio_mean", "strong": "exponent_strong", "energy": "slope_energy"}
+    selection = [dict(name=names[n], all=_interval(scaling, keys[n]), complete=_interval(scaling, f"selection_{n}"))
+                 for n in SELECTION_CHECKED]
+    return dict(statuses=[dict(name=name.replace("_", " "), meaning=meaning, total=int(scaling[f"runs_{name}"]))
+                          for name, meaning in RUN_STATUS.items()],
+                listed=int(scaling.run_status.size), per_ratio=counts("per_ratio", "up_ratio"),
+                per_seed=counts("per_seed", "seed"), selection=selection,
+                packings=int(scaling.sizes["delta0"] * scaling.sizes["seed"]),
+                complete=int(scaling.packings_complete),
+                v_s0_packings=int(np.isfinite(scaling.v_s0_seed).sum()))
 
 
 def convergence_summary(convergence, shocks, strain_max):
@@ -201,6 +231,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, fi
         momentum=scaling.momentum_ratio_median.values.tolist(),
         energy_error=float(np.nanmax(shocks.energy_error_max)),
         validity=validity_summary(scaling),
+        accounting=run_accounting(scaling),
         convergence=convergence_summary(convergence, shocks, scaling.attrs["strain_max"]),
         finite_size=finite_size_summary(finite_size),
         front_widths=widths,
@@ -240,10 +271,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, fi
         curved=curved_summary(curved),
     )
     html = env.get_template("index.html.j2").render(**context)
-    output.parent.mkdir(parents=True, exist_ok=True)
-    tmp = output.with_suffix(".tmp")
-    tmp.write_text(html)
-    os.replace(tmp, output)
-    (out_dir / "summary.json").write_text(json.dumps(
-        {"exponents": context["exponents"], "deviations": context["deviations"]}, indent=1))
+    write_atomically(output, lambda tmp: Path(tmp).write_text(html))
+    summary = json.dumps({"exponents": context["exponents"], "deviations": context["deviations"]}, indent=1)
+    write_atomically(out_dir / "summary.json", lambda tmp: Path(tmp).write_text(summary))
     return output

@@ -253,7 +253,7 @@ def scaling_job(params, inputs, outputs):
     shocks = read_dataset(inputs["shocks"])
     ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["strain_max"],
                          alpha=params["alpha"], coverage_replicas=params["coverage_replicas"])
-    ds = ds.merge(run_validity(shocks, params["weak_max"]))
+    ds = ds.merge(run_validity(shocks, params["weak_max"], params["strain_max"]))
     for name, var in ds.data_vars.items():
         if "verdict" in var.attrs:
             log.info("%s = %.4f [%.4f, %.4f] (paper %s): %s: %s", name, float(var),
