@@ -49,6 +49,10 @@ def test_estimators_recover_exact_model_data(law):
     assert 0.18 < float(ds.model_slope_strong) < 0.195
     # the 1D model's energies at the same delta_S/delta0 are what the data carry
     assert float(ds.slope_energy) == pytest.approx(float(ds.model_energy), abs=1e-9)
+    # each half of the model alone: Eq. 2 (kappa = 1, a chain's overlap rise) and Eq. 5
+    for name in ("overlap_rise_ratio", "eq5_speed_ratio"):
+        used = np.isfinite(ds.model_deviation.values)
+        np.testing.assert_allclose(ds[name].values[used], 1.0, rtol=1e-6, err_msg=name)
     # v_S(0) from the weak branch is the packing's c
     truth = LAWS[law](DELTA0)
     np.testing.assert_allclose(ds.v_s0, truth, rtol=1e-3)

@@ -605,6 +605,21 @@ def verdicts(fits, alpha=2.5):
     return out
 
 
+def model_halves(delta_s, v_s, strain, delta0, v_s0, alpha=2.5, diameter=1.0):
+    """Each half of the model tested on its own, per run (arrays over (delta0, seed, up_ratio);
+    delta0 and v_s0 per packing):
+      overlap_rise_ratio  Eq. 2, strain to overlap: kappa = (delta_S - delta0) / (strain
+                          (2R - delta0)), the rise of the mean overlap over a chain's (kappa = 1)
+      eq5_speed_ratio     Eq. 5, overlap to speed: v_S / (v_S(0) f(delta_S/delta0)), 1 where the
+                          measured compression gives the measured speed
+    Runs without a v_S (NaN in v_s) are NaN."""
+    d = delta0[:, :, None]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        kappa = np.where(np.isfinite(v_s), (delta_s - d) / (strain * (diameter - d)), np.nan)
+        eq5 = v_s / (v_s0[:, :, None] * front_speed_ratio(delta_s / d, alpha))
+    return {"overlap_rise_ratio": kappa, "eq5_speed_ratio": eq5}
+
+
 def _deviation_summaries(up_ratio, hertz, deviations):
     """Median and worst data/model per range of u_P/u_P*, runs in Hertz's range only."""
     out = {}
@@ -657,6 +672,8 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
             p["u"] / (crossover_factor(alpha) * crossover_speed(c_m, delta0[:, :, None])), alpha)),
     }
     delta_s_eq2 = mass_balance(delta0[:, :, None], u_p=p["u"], v_s=p["v"])
+    halves = model_halves(shocks.delta_s.values, p["v"], p["strain"], delta0, p["v_s0"], alpha)
+    deviations |= halves
     dims2, dims3 = ("delta0", "seed"), ("delta0", "seed", "up_ratio")
     v = {  # name: (dims, values, long name, units)
         "strain": (dims3, p["strain"], "strain behind the front u_P / v_S", "1"),
@@ -678,6 +695,10 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
                                      "parameter: v_S / (c_M F(u_P / (2.25 c_M delta0 / (2R - delta0))))", "1"),
         "delta_s_eq2": (dims3, delta_s_eq2, "delta_S predicted by Eq. 2 from the measured v_S and u_P", "diameter"),
         "delta_s_over_eq2": (dims3, shocks.delta_s.values / delta_s_eq2, "measured delta_S over Eq. 2's prediction", "1"),
+        "overlap_rise_ratio": (dims3, halves["overlap_rise_ratio"], "Eq. 2 alone, kappa = (delta_S - delta0) / "
+                               "(strain (2R - delta0)), strain u_P/v_S measured (a chain: 1)", "1"),
+        "eq5_speed_ratio": (dims3, halves["eq5_speed_ratio"], "Eq. 5 alone: v_S / (v_S(0) f(delta_S/delta0)), "
+                            "f = v_S/c of Eq. 5 at the measured compression", "1"),
         "exponent_strong_per_delta0": ("delta0", fits["strong_per_delta0"][0],
                                        "slope of log v_S on log u_P over the strong runs of each delta0, an intercept per seed", "1"),
         "exponent_strong_per_delta0_low": ("delta0", fits["strong_per_delta0"][1], "strong slope per delta0, lower 95 % bound", "1"),

@@ -62,12 +62,14 @@ def _reason(attrs):
     return attrs["verdict_reason"]
 
 
-def deviation_table(scaling):
+def deviation_table(scaling, name="deviation"):
+    """Median and worst data/model of `name` (a per-run ratio of `analysis.scaling`'s
+    summaries) per range of u_P/u_P*."""
     rows = []
     for label in ("weak", "crossover", "strong"):
         rows.append(dict(range=label, runs=int(scaling[f"runs_{label}"]),
-                         median=float(scaling[f"deviation_median_{label}"]),
-                         worst=float(scaling[f"deviation_worst_{label}"])))
+                         median=float(scaling[f"{name}_median_{label}"]),
+                         worst=float(scaling[f"{name}_worst_{label}"])))
     return rows
 
 
@@ -221,6 +223,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, fi
     context = dict(
         exponents=exponent_table(scaling),
         deviations=deviation_table(scaling),
+        halves=dict(eq2=deviation_table(scaling, "overlap_rise_ratio"), eq5=deviation_table(scaling, "eq5_speed_ratio")),
         delta0=[float(d) for d in scaling.delta0.values],
         v_s0=scaling.v_s0.values.tolist(), v_s0_err=scaling.v_s0_err.values.tolist(),
         u_p_star=scaling.u_p_star.values.tolist(), u_p_star_err=scaling.u_p_star_err.values.tolist(),
