@@ -9,6 +9,8 @@ rattlers' mass fraction), not rho0, and
 at weak u_P.  `run_validity` sets these corrections beside the measured values.
 """
 
+import warnings
+
 import numpy as np
 import xarray as xr
 
@@ -22,6 +24,7 @@ RUN_STATUS = {
     "no_plateau": "v_S(t) without a plateau: left out of the fits (a weak run still enters v_S(0))",
     "used": "used by the fits",
 }
+NO_PLATEAU = list(RUN_STATUS).index("no_plateau")
 
 
 def run_status(shocks, strain_max):
@@ -63,7 +66,7 @@ def run_validity(shocks, weak_max, strain_max):
     d2, d3 = ("delta0", "seed"), ("delta0", "seed", "up_ratio")
     v = {
         "run_status": (d3, status, "what became of the run (flag_meanings)", "1"),
-        "runs_not_steady": ((), int((status == list(RUN_STATUS).index("no_plateau")).sum()),
+        "runs_not_steady": ((), int((status == NO_PLATEAU).sum()),
                             "runs in Hertz's range whose v_S(t) has no plateau over the steady "
                             "window (left out of the fits)", "1"),
         "v_s_drift_abs_median": ((), float(np.nanmedian(np.abs(shocks.v_s_drift.values))),
@@ -108,19 +111,18 @@ def run_validity(shocks, weak_max, strain_max):
     # attenuation) would give the drifts one sign; a path through the disorder, both
     weak_drift = np.where(np.isfinite(shocks.v_s.values), shocks.v_s_drift.values, np.nan)[:, :, weak]
     finite = weak_drift[np.isfinite(weak_drift)]
-    v["weak_drift_mean"] = ((), float(finite.mean()) if finite.size else np.nan,
-                            "mean change of v_S(t) across the window over v_S, weak runs of every packing", "1")
-    v["weak_drift_mean_err"] = ((), float(np.std(np.nanmean(weak_drift, axis=2), ddof=1)
-                                          / np.sqrt(np.isfinite(np.nanmean(weak_drift, axis=2)).sum()))
-                                if finite.size > 1 else np.nan,
-                                "standard error of weak_drift_mean over packings", "1")
+    with np.errstate(invalid="ignore"), warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        per_packing = np.nanmean(weak_drift, axis=2)
+    per_packing = per_packing[np.isfinite(per_packing)]
+    v["weak_drift_mean"] = ((), float(per_packing.mean()) if per_packing.size else np.nan,
+                            "change of v_S(t) across the window over v_S, weak runs, mean over packings", "1")
+    v["weak_drift_mean_err"] = ((), float(per_packing.std(ddof=1) / np.sqrt(per_packing.size))
+                                if per_packing.size > 1 else np.nan, "standard error of weak_drift_mean", "1")
     v["weak_drift_rms"] = ((), float(np.sqrt(np.mean(finite**2))) if finite.size else np.nan,
                            "root mean square of the weak runs' change of v_S(t) across the window", "1")
     v["weak_drift_error_median"] = ((), float(np.nanmedian(shocks.v_s_drift_err.values[:, :, weak])),
                                     "median error of that change that the plateau test assumes (one run's sub-windows)", "1")
-    v["packings_with_runs_without_plateau"] = (
-        (), int((status == list(RUN_STATUS).index("no_plateau")).any(axis=2).sum()),
-        "packings with at least one run in Hertz's range and without a plateau", "1")
     ds = xr.Dataset({name: (dims, value, {"long_name": ln, "units": units})
                      for name, (dims, value, ln, units) in v.items()},
                     coords={name: shocks[name] for name in ("delta0", "seed", "up_ratio")})

@@ -2,9 +2,11 @@ import os
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -19,6 +21,27 @@ def copy_workflow(target):
         elif source.exists():
             shutil.copy(source, target / name)
     return target
+
+
+def one_packing_workflow(target, n):
+    """A copy of the workflow in target whose config, config/kill.yaml, is the smoke config
+    with one packing of n grains at delta0 = 3e-4: a job long enough to be killed half-way.
+    Returns (workdir, the packing's path below it, its log)."""
+    workdir = copy_workflow(target)
+    config = yaml.safe_load((workdir / "config" / "smoke.yaml").read_text())
+    config["packing"].update(n=n, delta0=[0.0003], seeds=[1])
+    config["figures"]["delta0"] = 0.0003
+    (workdir / "config" / "kill.yaml").write_text(yaml.safe_dump(config))
+    return workdir, Path("results/packings/delta0_0.0003/seed_1.nc"), workdir / "logs/packing/delta0_0.0003/seed_1.log"
+
+
+def wait_for(condition, timeout, what):
+    """Poll condition() until it holds; fail after timeout seconds."""
+    deadline = time.monotonic() + timeout
+    while not condition():
+        if time.monotonic() > deadline:
+            raise TimeoutError(f"timed out after {timeout} s waiting for {what}")
+        time.sleep(0.2)
 
 
 def snakemake(workdir, *args, check=True, env=None):

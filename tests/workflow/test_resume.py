@@ -11,12 +11,10 @@ import time
 from pathlib import Path
 
 import numpy as np
-import pytest
 import xarray as xr
-import yaml
 
 from jamshock.output.io import read_runs
-from tests.workflow.conftest import ROOT, copy_workflow, snakemake
+from tests.workflow.conftest import ROOT, copy_workflow, one_packing_workflow, snakemake, wait_for
 
 SMOKE = ("--configfile", "config/smoke.yaml")
 # what the machine's clock gives, not the physics: a packing's FIRE wall time
@@ -31,14 +29,6 @@ def readme_recovery():
     lines = (ROOT / "README.md").read_text().splitlines()
     start = next(k for k, line in enumerate(lines) if line.startswith("If a run was killed"))
     return next(line.strip() for line in lines[start:] if line.startswith("    "))
-
-
-def _wait(condition, timeout, what):
-    end = time.monotonic() + timeout
-    while not condition():
-        if time.monotonic() > end:
-            raise AssertionError(f"timed out after {timeout} s waiting for {what}")
-        time.sleep(0.05)
 
 
 def _start(workdir, *args):
@@ -83,7 +73,7 @@ def test_killed_workflow_resumes_with_the_readme_recovery(smoke_run, tmp_path):
     workdir = copy_workflow(tmp_path)
     shock_log = workdir / "logs/shock/delta0_0.004/seed_1.log"
     run = _start(workdir, TARGET, *SMOKE)
-    _wait(lambda: shock_log.exists() or run.poll() is not None, 120, "the first shock job")
+    wait_for(lambda: shock_log.exists() or run.poll() is not None, 120, "the first shock job")
     time.sleep(3.0)
     os.killpg(run.pid, signal.SIGKILL)
     run.communicate()
@@ -132,20 +122,14 @@ def _job_process(rule):
 
 
 def test_job_killed_by_its_own_signal_leaves_no_output_and_a_rerun_finishes(tmp_path):
-    workdir = copy_workflow(tmp_path)
-    config = yaml.safe_load((workdir / "config" / "smoke.yaml").read_text())
     # one packing large enough (~10 s) to be caught half-way
-    config["packing"].update(n=2000, delta0=[0.0003], seeds=[1])
-    config["figures"]["delta0"] = 0.0003
-    (workdir / "config" / "kill.yaml").write_text(yaml.safe_dump(config))
-    target = Path("results/packings/delta0_0.0003/seed_1.nc")
-    log = workdir / "logs/packing/delta0_0.0003/seed_1.log"
+    workdir, target, log = one_packing_workflow(tmp_path, 2000)
     args = (str(target), "--configfile", "config/kill.yaml")
 
     for signum in (signal.SIGTERM, signal.SIGKILL):
         log.unlink(missing_ok=True)
         run = _start(workdir, *args)
-        _wait(lambda: (log.exists() and log.read_text().count("packing: phi=") >= 2) or run.poll() is not None,
+        wait_for(lambda: (log.exists() and log.read_text().count("packing: phi=") >= 2) or run.poll() is not None,
               120, "the packing job to log progress")
         pids = _job_process("packing")
         assert len(pids) == 1, pids

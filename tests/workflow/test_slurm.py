@@ -19,9 +19,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 import xarray as xr
-import yaml
 
-from .conftest import copy_workflow
+from .conftest import copy_workflow, one_packing_workflow, wait_for
 
 pytestmark = pytest.mark.slurm
 
@@ -90,15 +89,6 @@ PartitionName=test Nodes={node} Default=YES MaxTime=INFINITE State=UP
 """
 
 
-def _wait(condition, timeout, what):
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        if condition():
-            return
-        time.sleep(0.5)
-    raise TimeoutError(f"timed out after {timeout} s waiting for {what}")
-
-
 @pytest.fixture(scope="module")
 def slurm_cluster(tmp_path_factory):
     """A running one-node cluster; yields its working directory."""
@@ -122,7 +112,7 @@ def slurm_cluster(tmp_path_factory):
     daemons = [subprocess.Popen([d, "-D"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
                for d in ("slurmctld", "slurmd")]
     try:
-        _wait(lambda: "idle" in subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True,
+        wait_for(lambda: "idle" in subprocess.run(["sinfo", "-h", "-o", "%T"], capture_output=True,
                                                text=True).stdout, 60, "the node to come up idle")
         yield root
     finally:
@@ -179,14 +169,8 @@ def test_smoke_on_slurm_gives_the_local_numbers(slurm_cluster, smoke_run, tmp_pa
 
 
 def test_cancelled_job_leaves_no_output_and_a_rerun_finishes(slurm_cluster, tmp_path):
-    workdir = copy_workflow(tmp_path)
-    config = yaml.safe_load((workdir / "config" / "smoke.yaml").read_text())
     # one packing large enough (~20 s) to be caught half-way
-    config["packing"].update(n=3000, delta0=[0.0003], seeds=[1])
-    config["figures"]["delta0"] = 0.0003
-    (workdir / "config" / "kill.yaml").write_text(yaml.safe_dump(config))
-    target = Path("results/packings/delta0_0.0003/seed_1.nc")
-    log = workdir / "logs/packing/delta0_0.0003/seed_1.log"
+    workdir, target, log = one_packing_workflow(tmp_path, 3000)
     args = (str(target), "--retries", "0", "--configfile", "config/kill.yaml")
 
     run = slurm_snakemake(workdir, *args, background=True)
@@ -198,7 +182,7 @@ def test_cancelled_job_leaves_no_output_and_a_rerun_finishes(slurm_cluster, tmp_
     def half_way():
         return running_packing() and log.exists() and log.read_text().count("packing: phi=") >= 2
 
-    _wait(half_way, 300, "the packing job to run and log progress")
+    wait_for(half_way, 300, "the packing job to run and log progress")
     subprocess.run(["scancel", *running_packing()], check=True)
     output, _ = run.communicate(timeout=600)
     assert run.returncode != 0, output
