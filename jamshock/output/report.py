@@ -55,6 +55,24 @@ def exponent_table(scaling):
             for name, law, paper, local, like in rows]
 
 
+#: how far from 1 a half of the model's median ratio may be and still be said to hold
+HALF_TOLERANCE = 0.05
+
+
+def findings(exponents, halves):
+    """The report's opening: the claims that reproduce, those that do not, and what the two
+    halves of the model say about why (rows of `exponent_table` and `deviation_table`)."""
+    def claims(test):
+        return [dict(law=r["law"], paper=r["paper"], value=format_interval(r["value"], r["low"], r["high"]),
+                     verdict=r["verdict"]) for r in exponents if test(r["verdict"])]
+    return dict(reproduced=claims(lambda v: v.startswith("agrees")), failed=claims(lambda v: v == "disagrees"),
+                undecided=claims(lambda v: v == "undecided"),
+                **{name: {row["range"]: row["median"] for row in rows} for name, rows in halves.items()},
+                # a half holds where its median ratio is within HALF_TOLERANCE of 1 in every range
+                **{f"{name}_holds": all(abs(row["median"] - 1.0) <= HALF_TOLERANCE for row in rows)
+                   for name, rows in halves.items()})
+
+
 def _reason(attrs):
     if "verdict_asymptotic" in attrs:
         return (f"{attrs['verdict_reason']}. Against the asymptotic value alone: "
@@ -220,10 +238,11 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, fi
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_dir), autoescape=True,
                              undefined=jinja2.StrictUndefined)
     env.filters["g"] = lambda v, digits=3: "n/a" if v is None or not np.isfinite(v) else f"{v:.{digits}g}"
+    exponents = exponent_table(scaling)
+    halves = dict(eq2=deviation_table(scaling, "overlap_rise_ratio"), eq5=deviation_table(scaling, "eq5_speed_ratio"))
     context = dict(
-        exponents=exponent_table(scaling),
+        exponents=exponents, halves=halves, findings=findings(exponents, halves),
         deviations=deviation_table(scaling),
-        halves=dict(eq2=deviation_table(scaling, "overlap_rise_ratio"), eq5=deviation_table(scaling, "eq5_speed_ratio")),
         delta0=[float(d) for d in scaling.delta0.values],
         v_s0=scaling.v_s0.values.tolist(), v_s0_err=scaling.v_s0_err.values.tolist(),
         u_p_star=scaling.u_p_star.values.tolist(), u_p_star_err=scaling.u_p_star_err.values.tolist(),
@@ -244,7 +263,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, fi
         config_yaml=yaml.safe_dump(config, sort_keys=False),
         provenance=provenance(),
         rule_times=rule_times(benchmark_dir) if benchmark_dir and Path(benchmark_dir).exists() else [],
-        runs=int(np.isfinite(shocks.v_s.values).sum()), runs_total=int(shocks.v_s.size),
+        runs=int(np.isfinite(shocks.v_s.values).sum()), runs_total=int(np.isfinite(shocks.u_p.values).sum()),
         weak_max=scaling.attrs["weak_max"], strong_min=scaling.attrs["strong_min"],
         strain_max=scaling.attrs["strain_max"], interval_method=scaling.attrs["interval_method"],
         coverage=[dict(name=name[len("coverage_"):], value=float(scaling[name]))
