@@ -16,10 +16,12 @@ VOID = {"meta", "img", "br", "hr", "link", "input"}
 class _Checker(html.parser.HTMLParser):
     def __init__(self):
         super().__init__()
-        self.stack, self.errors, self.images, self.links = [], [], [], []
+        self.stack, self.errors, self.images, self.links, self.ids = [], [], [], [], set()
 
     def handle_starttag(self, tag, attrs):
         attrs = dict(attrs)
+        if "id" in attrs:
+            self.ids.add(attrs["id"])
         if tag == "img":
             self.images.append(attrs.get("src"))
             if not attrs.get("alt"):
@@ -49,8 +51,10 @@ def test_html_is_valid_and_complete(smoke_run):
     assert all(src.startswith(prefix) for src in checker.images)
     assert sorted(base64.b64decode(src[len(prefix):]) for src in checker.images) == figures
     assert len(figures) == 13
+    # links within the page name an id on it; the others, a file beside it
     for src in checker.links:
-        assert (page.parent / src).exists(), src
+        assert src[1:] in checker.ids if src.startswith("#") else (page.parent / src).exists(), src
+    assert {"findings", "runs"} <= checker.ids
     assert "http://" not in text and "https://" not in text  # works offline
     for word in ("exponent", "1/4", "5/4", "1/5", "Provenance", "git_commit", "undecided", "jackknife",
                  "Corrections to scaling", "Hertz's small-strain range"):
