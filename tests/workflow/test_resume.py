@@ -61,7 +61,7 @@ def _assert_same_data(path_a, path_b):
     assert sorted(a) == sorted(b), path_a
     for key in a:
         assert sorted(a[key].data_vars) == sorted(b[key].data_vars), (path_a, key)
-        for var in a[key].data_vars:
+        for var in sorted(set(a[key].data_vars) - TIMINGS):
             np.testing.assert_array_equal(a[key][var].values, b[key][var].values,
                                           err_msg=f"{path_a} [{key}] {var}")
 
