@@ -186,10 +186,15 @@ def corrected_power_law(delta0, c, groups=None, order=CORRECTION_EXPONENT, bound
     log_d, log_c, s = np.log(delta0), np.log(c), delta0**order
     free = power_law(delta0, c)[0]
 
+    dx = _demean(log_d, groups)
+
     def profile_on(a, g):
-        """SSE over (a, g) of log c - a log d - log(1 + g s/s_max)/2 about its group means."""
-        y = log_c[None, None, :] - a[:, None, None] * log_d - 0.5 * np.log1p(g[None, :, None] * s / s.max())
-        return np.sum(_demean(y, groups) ** 2, axis=-1)
+        """SSE over (a, g) of log c - a log d - log(1 + g s/s_max)/2 about its group means:
+        quadratic in a at each g, so from three sums per g (clipped at 0: on exact data the
+        sums cancel to round-off)."""
+        dy = _demean(log_c[None, :] - 0.5 * np.log1p(g[:, None] * s / s.max()), groups)
+        sxy, syy = dy @ dx, np.sum(dy * dy, axis=-1)
+        return np.maximum(syy[None, :] - 2.0 * a[:, None] * sxy[None, :] + (a[:, None] ** 2) * np.sum(dx * dx), 0.0)
 
     a = np.linspace(free - 1.0, free + 0.5, 601)
     g = np.concatenate([[0.0], np.geomspace(1e-3, bound, 100)])
@@ -216,7 +221,6 @@ def corrected_power_law(delta0, c, groups=None, order=CORRECTION_EXPONENT, bound
     excess = profile - profile[k] * (1.0 + threshold)
     inside = np.flatnonzero(excess <= 0)
     # the estimate itself: g refined between its grid neighbours, a linear for each g
-    dx = _demean(log_d, groups)
 
     def fit(g_value):
         dy = _demean(log_c - 0.5 * np.log1p(g_value * s / s.max()), groups)
