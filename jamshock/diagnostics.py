@@ -18,6 +18,7 @@ the packing, and their correlation.
 """
 
 import argparse
+from pathlib import Path
 
 import numpy as np
 
@@ -74,7 +75,7 @@ def main(argv=None):
     parser.add_argument("--up-ratio", type=float, default=0.01)
     parser.add_argument("--config", default="config/config.yaml", help="its `shock` section drives the runs")
     args = parser.parse_args(argv)
-    shock = yaml.safe_load(open(args.config))["shock"]
+    shock = yaml.safe_load(Path(args.config).read_text())["shock"]
     result = compare(read_dataset(args.packing), shock, args.up_ratio)
     for name in ("original", "mirrored"):
         r = result[name]

@@ -69,7 +69,7 @@ def _key(marker="o", label="", line="none", filled=True, colour="0.4", ms=5, mec
 
 def _hertz_key(strain_max):
     """Legend entries of `_hertz_markers`: filled inside Hertz's range, open outside."""
-    return (_key(label=f"strain $u_P/v_S \leq$ {strain_max:g} (fitted)"),
+    return (_key(label=f"strain $u_P/v_S \\leq$ {strain_max:g} (fitted)"),
             _key(filled=False, label=f"strain above {strain_max:g} (not fitted)"))
 
 

@@ -152,7 +152,7 @@ def run_accounting(scaling):
     """What became of every run the config listed (`analysis.validity.RUN_STATUS`): totals,
     per u_P ratio and per seed, each row adding up to the runs listed; and the selection check,
     the estimates with and without the packings that lost runs to the plateau test."""
-    from ..analysis.scaling import SELECTION_CHECKED
+    from ..analysis.scaling import EXPONENTS, SELECTION_CHECKED
     from ..analysis.validity import RUN_STATUS
 
     def counts(suffix, coordinate):
@@ -163,8 +163,8 @@ def run_accounting(scaling):
     names = {"v_s0": "exponent of v_S(0), free fit", "v_s0_asymptotic": "exponent of v_S(0), corrections fit",
              "u_p_star": "exponent of u_P*", "crossover_ratio_mean": "u_P*/u*, mean",
              "strong": "strong slope", "energy": "slope of log K on log U"}
-    keys = {"v_s0": "exponent_v_s0", "v_s0_asymptotic": "exponent_v_s0_asymptotic", "u_p_star": "exponent_u_p_star",
-            "crossover_ratio_mean": "crossover_ratio_mean", "strong": "exponent_strong", "energy": "slope_energy"}
+    # each statistic's name in scaling.nc
+    keys = {statistic: name for name, (statistic, *_) in EXPONENTS.items()} | {"crossover_ratio_mean": "crossover_ratio_mean"}
     selection = [dict(name=names[n], all=_interval(scaling, keys[n]), complete=_interval(scaling, f"selection_{n}"))
                  for n in SELECTION_CHECKED]
     return dict(statuses=[dict(name=name.replace("_", " "), meaning=meaning, total=int(scaling[f"runs_{name}"]))
