@@ -2,7 +2,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 description: Configuration of the jamshock workflow (reduced units, see README).
 type: object
 additionalProperties: false
-required: [model, packing, shock, fronts, convergence, finite_size, scaling, figures, chain, ordered, curved, resources]
+required: [model, packing, shock, fronts, hugoniot, convergence, finite_size, scaling, figures, chain, ordered, curved, resources]
 properties:
   model:
     description: The contact law, Eq. 1 of the paper.
@@ -116,6 +116,28 @@ properties:
         description: Front widths (of the fitted front shape) kept between the averaged material and the front's centre when averaging behind it.
         type: number
         minimum: 0
+  hugoniot:
+    description: >-
+      Each packing's quasi-static uniaxial path (results/hugoniot.nc) and the shock speeds it predicts through the
+      Rayleigh line, with no parameter fitted to any shock.
+    type: object
+    additionalProperties: false
+    required: [per_decade, strain_margin]
+    properties:
+      per_decade:
+        description: >-
+          Strains per decade of the path (the points 10^(k / per_decade)), from 0.1 delta0 up past the largest strain
+          of that delta0's runs.
+        type: integer
+        minimum: 1
+        maximum: 12
+      strain_margin:
+        description: >-
+          The path reaches at least this times the model strain u_P / v_S of the delta0's strongest run (measured
+          strains came out up to 8 % above the model's in the default run).
+        type: number
+        minimum: 1
+        maximum: 3
   convergence:
     description: Repeats of a few runs with a shorter time step and a tighter packing (results/convergence.nc).
     type: object

@@ -20,6 +20,9 @@ shock:
 fronts:
   window: [0.3, 0.75]
   margin: 2.0
+hugoniot:
+  per_decade: 3
+  strain_margin: 1.1
 convergence:
   seed: 1
   up_ratios: [0.03, 1.0, 20.0]

@@ -7,6 +7,7 @@ from pathlib import Path
 from snakemake.utils import validate
 
 from jamshock.model.theory import model_strain, ratios_within_strain
+from jamshock.studies import hugoniot
 from jamshock.systems.lattice import PLANE_SPACING
 from jamshock.units import MEAN_RADIUS, grains_in_box
 from jamshock.workflow import sizing
@@ -274,6 +275,8 @@ FIGURES = [
     "exponents",
     "steady",
     "finite_size",
+    "crossover",
+    "overlap_rise",
 ]
 
 
@@ -381,6 +384,58 @@ def convergence_runtime(wildcards):
                 steps, N, THREADS
             )
     return sizing.minutes(seconds)
+
+
+def hugoniot_strains(delta0):
+    """Strains of the quasi-static path at delta0 (a label): up past the model strain of the
+    strongest run there (jamshock.studies.hugoniot.hugoniot_strains)."""
+    h = config["hugoniot"]
+    largest = model_strain(
+        max(run_ratios(delta0)), DELTA0[delta0], config["model"]["alpha"]
+    )
+    return hugoniot.hugoniot_strains(
+        DELTA0[delta0], largest, h["per_decade"], h["strain_margin"]
+    )
+
+
+def hugoniot_case_params(wildcards):
+    delta0 = DELTA0[wildcards.delta0]
+    return to_json(
+        dict(
+            config["hugoniot"],
+            delta0=delta0,
+            largest_strain=model_strain(
+                max(run_ratios(wildcards.delta0)), delta0, config["model"]["alpha"]
+            ),
+            tolerance=config["packing"]["tolerance"],
+        )
+    )
+
+
+def hugoniot_case_file(delta0, seed):
+    return f"results/hugoniot/delta0_{delta0}/seed_{seed}.nc"
+
+
+def hugoniot_files(wildcards=None):
+    return [hugoniot_case_file(d, s) for d in DELTA0 for s in SEEDS]
+
+
+def hugoniot_params(wildcards):
+    return to_json(
+        dict(
+            cases=[
+                (DELTA0[d], SEEDS[s], hugoniot_case_file(d, s))
+                for d in DELTA0
+                for s in SEEDS
+            ]
+        )
+    )
+
+
+def hugoniot_runtime(wildcards):
+    """Minutes for the relaxations of one packing's path."""
+    strains = hugoniot_strains(wildcards.delta0).size
+    return sizing.minutes(sizing.path_seconds(N, strains, THREADS))
 
 
 def scaling_params(wildcards):

@@ -8,6 +8,7 @@ rule figures:
         ordered="results/ordered.nc",
         curved="results/curved.nc",
         finite_size="results/finite_size.nc",
+        hugoniot="results/hugoniot.nc",
         steady=steady_front_files,
     output:
         **{
@@ -46,6 +47,7 @@ rule figures:
                 "ordered",
                 "curved",
                 "finite_size",
+                "hugoniot",
                 "steady",
             ],
             ["figures=results/figures"],

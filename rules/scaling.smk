@@ -1,6 +1,7 @@
 rule scaling:
     input:
         shocks="results/shocks.nc",
+        hugoniot="results/hugoniot.nc",
     output:
         scaling="results/scaling.nc",
     log:
@@ -17,4 +18,4 @@ rule scaling:
         args=scaling_params,
         code=code_version("scaling"),
     shell:
-        job_command("scaling", ["shocks"], ["scaling"])
+        job_command("scaling", ["shocks", "hugoniot"], ["scaling"])

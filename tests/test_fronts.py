@@ -34,6 +34,8 @@ def _synthetic_run(v_s=0.3, u_p=0.01, width=2.0, length=200.0, delta0=1e-3, stra
     return xr.Dataset(
         {"velocity_x": (dims, velocity), "overlap": (dims, overlap),
          "kinetic_energy": (dims, 0.5 * velocity**2), "potential_energy": (dims, overlap**2.5),
+         "stress_xx": (dims, 0.01 + 0.04 * shape), "kinetic_stress_xx": (dims, 0.002 * shape),
+         "fluctuation_kinetic_energy": (dims, 1e-6 * shape),
          "piston_position": ("time", piston), "piston_force": ("time", np.full(t.size, 0.05)),
          "energy_error": ("time", np.zeros(t.size)), "front_position_online": ("time", front)},
         coords={"time": ("time", t, {"units": "diameter / v_g", "long_name": "time"}), "x": x},
@@ -52,6 +54,10 @@ def test_front_speed_and_overlap_of_a_known_front():
     assert float(ds.front_width_mean) == pytest.approx(2.0, rel=1e-3)
     assert float(ds.delta_s) == pytest.approx(1e-3 + 5e-4, rel=1e-3)
     assert float(ds.piston_stress) == pytest.approx(0.005)
+    # the behind-front means of the stress split, where the front shape is 1 to e^-8
+    assert float(ds.contact_stress) == pytest.approx(0.05, rel=1e-3)
+    assert float(ds.kinetic_stress) == pytest.approx(0.002, rel=1e-3)
+    assert float(ds.fluctuation_kinetic_energy) == pytest.approx(1e-6, rel=1e-3)
     assert int(ds.steady_frames) > 30
 
 

@@ -16,6 +16,11 @@ From the fields u(x, t), delta(x, t), sigma_xx(x, t) and energies per grain reco
   piston_stress               mean piston force / W over the steady window
   kinetic_energy, potential_energy  per grain, same material (the potential energy as its rise
                               over the same material's value at t = 0)
+  contact_stress, kinetic_stress  sigma_xx of the same material split into the contacts' virial
+                              and the velocity fluctuations' rho <dv_x^2>: their sum is the
+                              momentum flux the Rankine-Hugoniot balance holds
+  fluctuation_kinetic_energy  per grain, about each bin's mass-weighted mean velocity: the part
+                              of the piston's work that went into random motion
 """
 
 import numpy as np
@@ -61,6 +66,11 @@ def shocked_in_window(x, t, steady, centre, width, u_p, margin):
     return mask
 
 
+#: behind-front means of recorded fields, by the name they get
+STRESS_SPLIT = {"contact_stress": "stress_xx", "kinetic_stress": "kinetic_stress_xx",
+                "fluctuation_kinetic_energy": "fluctuation_kinetic_energy"}
+
+
 def _window_mean(values, mask, frames):
     """Mean of values[mask] pooled over `frames`, and its error from contiguous blocks."""
     def pooled(part):
@@ -104,9 +114,11 @@ def measure_front(run, window=(0.3, 0.75), margin=2.0):
         rise, rise_err = _window_mean(_rise(run.overlap.values, x, t, u_p, v_s), behind, frames)
         kinetic = _window_mean(run.kinetic_energy.values, behind, frames)
         potential = _window_mean(_rise(run.potential_energy.values, x, t, u_p, v_s), behind, frames)
+        split = {name: _window_mean(run[field].values, behind, frames) for name, field in STRESS_SPLIT.items()}
     else:
         rise, rise_err = np.nan, np.nan
         kinetic = potential = (np.nan, np.nan)
+        split = {name: (np.nan, np.nan) for name in STRESS_SPLIT}
     stress = (float(np.mean(run.piston_force.values[steady]) / width) if steady.any() else np.nan,
               block_error([np.mean(run.piston_force.values[b]) / width for b in blocks_of(frames)])
               if frames.size else np.nan)
@@ -140,6 +152,15 @@ def measure_front(run, window=(0.3, 0.75), margin=2.0):
                              "E* diameter^2"),
         "potential_energy_err": (potential[1], "standard error of potential_energy (sub-windows)",
                                  "E* diameter^2"),
+        "contact_stress": (split["contact_stress"][0], "contact (virial) stress sigma_xx behind the front", "E*"),
+        "contact_stress_err": (split["contact_stress"][1], "standard error of contact_stress (sub-windows)", "E*"),
+        "kinetic_stress": (split["kinetic_stress"][0], "kinetic stress rho <dv_x^2> of the velocity fluctuations "
+                           "behind the front", "E*"),
+        "kinetic_stress_err": (split["kinetic_stress"][1], "standard error of kinetic_stress (sub-windows)", "E*"),
+        "fluctuation_kinetic_energy": (split["fluctuation_kinetic_energy"][0], "kinetic energy per grain of the "
+                                       "velocity fluctuations behind the front", "E* diameter^2"),
+        "fluctuation_kinetic_energy_err": (split["fluctuation_kinetic_energy"][1],
+                                           "standard error of fluctuation_kinetic_energy (sub-windows)", "E* diameter^2"),
         "averaged_bins": (int(behind.sum()), "(frame, bin) samples averaged for delta_s and the "
                           "energies", "1"),
         "steady_frames": (int(steady.sum()), "frames in the steady window", "1"),

@@ -13,7 +13,9 @@ scatter of v_S and K (the front-speed and energy errors).
 import numpy as np
 import xarray as xr
 
+from ..model.hugoniot import rayleigh_line
 from ..model.theory import compression_ratio, crossover_factor, front_speed_ratio, model_energies
+from ..systems.compression import strain_grid
 
 DELTA0 = np.array([1e-4, 3e-4, 1e-3, 3e-3])
 RATIOS = np.array([0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0])
@@ -72,6 +74,9 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
             "v_s_err": (dims, run_noise * v_s), "v_s_drift": (dims, 0.0 * ones), "v_s_drift_err": (dims, 0.0 * ones),
             "v_s_crossing": (dims, v_s), "v_s_integral": (dims, v_s), "front_width_mean": (dims, ones),
             "piston_stress": (dims, piston), "energy_error_max": (dims, 0.0 * ones),
+            # a chain's shocked state: all the stress in the contacts, no random motion
+            "contact_stress": (dims, piston), "kinetic_stress": (dims, 0.0 * ones),
+            "fluctuation_kinetic_energy": (dims, 0.0 * ones),
             "stress0_xx": (dims[:2], stress0), "density0": (dims[:2], DENSITY * np.ones(shape)),
             "density_load_bearing": (dims[:2], load_bearing),
             "rattler_fraction": (dims[:2], rattler_fraction * np.ones(shape)),
@@ -85,4 +90,37 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
             "seed": ("seed", np.arange(1, n_seeds + 1), {"long_name": "packing seed", "units": "1"}),
             "up_ratio": ("up_ratio", ratios, {"long_name": "u_P over u_P*_est", "units": "1"}),
         },
+    )
+
+
+def hertz_stress(strain, stress0, delta0, density, c, alpha=2.5):
+    """sigma_xx(eps) of a chain-like material: overlap delta0 + eps (1 - delta0) (Eq. 2 with
+    kappa = 1) and force ~ delta^(alpha-1), scaled so that d sigma / d eps = rho0 c^2 at eps = 0."""
+    scale = density * c**2 / ((alpha - 1.0) * delta0 ** (alpha - 2.0) * (1.0 - delta0))
+    return stress0 + scale * ((delta0 + strain * (1.0 - delta0)) ** (alpha - 1.0) - delta0 ** (alpha - 1.0))
+
+
+def model_hugoniot(shocks, per_decade=12, alpha=2.5, largest=0.06):
+    """hugoniot.nc of the model packings of `shocks` (`model_shocks`): each packing's path is
+    the chain-like `hertz_stress` with its own c, delta0, rho0 and sigma_xx,0 (the relaxed and
+    the affine path alike, kappa = 1), on the shared strain grid up to `largest`.  With
+    alpha = 2.5 its Rayleigh line is the model's master curve, so the data's prediction is the
+    data."""
+    strains = strain_grid(float(shocks.delta0.min()), largest, per_decade)
+    d = shocks.delta0.values[:, None, None]
+    c, density, stress0 = (shocks[name].values[:, :, None] for name in ("c_modulus", "density0", "stress0_xx"))
+    stress = hertz_stress(strains, stress0, d, density, c, alpha)
+    # each delta0 from its own first strain, as the workflow's paths
+    first = np.array([strain_grid(delta0, largest, per_decade)[0] for delta0 in shocks.delta0.values])
+    stress = np.where(strains >= first[:, None, None], stress, np.nan)
+    u_p, v_s = rayleigh_line(strains, stress, stress0, density)
+    dims = ("delta0", "seed", "strain")
+    shape = stress.shape
+    return xr.Dataset(
+        {f"{name}_{kind}": (dims, value) for kind in ("quasistatic", "affine")
+         for name, value in (("stress_xx", stress), ("v_s", v_s), ("u_p", u_p))}
+        | {"overlap_rise_quasistatic": (dims, np.where(np.isfinite(stress), 1.0, np.nan)),
+           "c_modulus": (dims[:2], c[:, :, 0]), "stress_xx_initial": (dims[:2], stress0[:, :, 0]),
+           "density": (dims[:2], density[:, :, 0]), "delta0_measured": (dims[:2], d[:, :, 0] * np.ones(shape[:2]))},
+        coords={"delta0": shocks.delta0, "seed": shocks.seed, "strain": ("strain", strains)},
     )

@@ -256,6 +256,91 @@ def pressure_scaling(scaling, stem):
     return save(fig, stem)
 
 
+def _delta0_panels(n):
+    """One panel per delta0 in rows of three, shared axes; the unused panels hidden."""
+    rows = -(-n // 3)
+    fig, axes = plt.subplots(rows, 3, figsize=(11, 3.4 * rows), sharex=True, sharey=True, squeeze=False)
+    for ax in axes.ravel()[n:]:
+        ax.set_visible(False)
+    return fig, axes.ravel()
+
+
+def crossover_prediction(shocks, scaling, hugoniot, stem):
+    """Why the crossover is late: per delta0, v_S/c_M against u_P/u* (u* = c_M delta0/(2R -
+    delta0), both scales each packing's own c_M, nothing fitted) for the runs, the 1D model
+    (Eqs. 2 + 5) and each packing's Hugoniot from its quasi-static path, relaxed and affine;
+    ticks on the top axis mark u_P*/u* of the data's master-curve fit and of the model."""
+    fig, axes = _delta0_panels(shocks.sizes["delta0"])
+    factor = float(scaling.crossover_ratio_mean.attrs["paper"])  # the model's u_P*/u*
+    theory_x = factor * scaling.theory_u_p_ratio.values
+    for i, ax in enumerate(axes[: shocks.sizes["delta0"]]):
+        d = float(shocks.delta0[i])
+        c = shocks.c_modulus.values[i][:, None]
+        u_star = c * shocks.delta0_measured.values[i][:, None] / (1.0 - shocks.delta0_measured.values[i][:, None])
+        _hertz_markers(ax, shocks.u_p.values[i] / u_star, shocks.v_s.values[i] / c,
+                       scaling.in_hertz_range.values[i].astype(bool), "tab:blue", "runs", ms=3)
+        path = hugoniot.sel(delta0=d)
+        for j in range(path.sizes["seed"]):
+            one = path.isel(seed=j)
+            cj, uj = float(one.c_modulus), float(u_star[j, 0])
+            for kind, style, colour in (("quasistatic", "-", "tab:red"), ("affine", "--", "tab:orange")):
+                ax.plot(one[f"u_p_{kind}"] / uj, one[f"v_s_{kind}"] / cj, style, color=colour, lw=0.8, alpha=0.6)
+        ax.plot(theory_x, scaling.theory_v_s_ratio, "k-", lw=1.5)
+        runs = shocks.u_p.values[i] / u_star
+        paths = path.u_p_quasistatic.values / u_star
+        ax.set_xlim(np.nanmin(runs) / 3, max(np.nanmax(runs), np.nanmax(paths)) * 3)
+        ax.axvline(float(scaling.u_p_star_over_u_star[i]), color="tab:blue", ls=":", lw=1)
+        ax.axvline(factor, color="k", ls=":", lw=1)
+        ax.text(0.04, 0.92, f"$\\delta_0$ = {d:.0e}", transform=ax.transAxes)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
+        _plain_log_ticks(ax)
+    handles = (_key(colour="tab:blue", ms=3, label="runs (open: strain above the fits' limit)"),
+               _key(marker="", line="-", colour="tab:red", label="relaxed quasi-static path, Rayleigh line (one per seed)"),
+               _key(marker="", line="--", colour="tab:orange", label="affine path, Rayleigh line"),
+               _key(marker="", line="-", colour="k", label="1D model, Eqs. 2 + 5"),
+               _key(marker="", line=":", colour="tab:blue", label="$u_P^*/u^*$, master-curve fit to the runs"),
+               _key(marker="", line=":", colour="k", label=f"$u_P^*/u^*$ = {factor:.3g}, 1D model"))
+    for ax in axes[-3:]:
+        if ax.get_visible():
+            ax.set_xlabel("$u_P / u^*$,  $u^* = c_M \\delta_0 / (2R - \\delta_0)$")
+    for ax in axes[::3]:
+        ax.set_ylabel("$v_S / c_M$")
+    fig.legend(handles=handles, loc="lower right", fontsize=8, bbox_to_anchor=(0.98, 0.05))
+    return save(fig, stem)
+
+
+def overlap_rise(scaling, hugoniot, stem):
+    """Eq. 2 tested on its own: the rise of the mean overlap over a chain's, kappa = (delta -
+    delta0)/(strain (2R - delta0)), against strain, behind the shock fronts (points, runs the
+    fits use) and along each delta0's quasi-static paths (mean over seeds: relaxed solid,
+    affine dashed)."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    used = scaling.in_hertz_range.values.astype(bool) & np.isfinite(scaling.overlap_rise_ratio.values)
+    for i, colour in enumerate(_colors(scaling.sizes["delta0"])):
+        d = float(scaling.delta0[i])
+        ax.plot(scaling.strain.values[i][used[i]], scaling.overlap_rise_ratio.values[i][used[i]], "o", ms=3,
+                color=colour, label=f"$\\delta_0$ = {d:.0e}")
+        path = hugoniot.sel(delta0=d)
+        d0 = path.delta0_measured.values[:, None]
+        affine = (path.overlap_affine.values - d0) / (path.strain.values * (1.0 - d0))
+        ax.plot(path.strain, np.nanmean(path.overlap_rise_quasistatic.values, axis=0), "-", color=colour, lw=1.2)
+        ax.plot(path.strain, np.nanmean(affine, axis=0), "--", color=colour, lw=1)
+    ax.axhline(1.0, color="k", lw=1)
+    ax.set_xscale("log")
+    _plain_log_ticks(ax, "x")
+    ax.set_ylim(0, 1.1)
+    ax.set_xlabel("strain $u_P / v_S$ (shocks), $1 - L/L_0$ (paths)")
+    ax.set_ylabel("$\\kappa = (\\delta - \\delta_0) / (\\epsilon\\, (2R - \\delta_0))$")
+    keys = (_key(ms=3, label="behind the shock fronts"),
+            _key(marker="", line="-", label="relaxed quasi-static path, mean over seeds"),
+            _key(marker="", line="--", label="affine path"),
+            _key(marker="", line="-", colour="k", label="chain and 1D model, Eq. 2"))
+    plotted, labels = ax.get_legend_handles_labels()
+    ax.legend(handles=plotted + list(keys), labels=labels + [k.get_label() for k in keys], fontsize=7, ncol=2)
+    return save(fig, stem)
+
+
 def energies(shocks, scaling, stem):
     """Fig. 3d: kinetic against potential energy per grain behind the front; filled: the runs of
     the K-U fit (strong and inside Hertz's range)."""

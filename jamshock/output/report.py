@@ -228,8 +228,68 @@ def finite_size_summary(study):
                 up_ratios=[float(r) for r in study.up_ratio.values])
 
 
-def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, figures, animation, widths, config,
-           output, benchmark_dir, data_files, template_dir):
+def _admits(low, high, value):
+    return bool(low <= value <= high)
+
+
+def prediction_summary(scaling, hugoniot):
+    """The shocks against each packing's own Hugoniot (`analysis.prediction`, in scaling.nc)
+    and what its quasi-static paths show (hugoniot.nc): range medians, per delta0, the data's
+    estimators on data, predictions and model, and which of them the data's intervals admit."""
+    ranges = [str(r) for r in scaling.u_p_range.values]
+    kinds = ("model_deviation_unfitted", "data_over_quasistatic", "data_over_affine")
+    rows = [dict(range=r, runs=int(scaling.data_over_quasistatic_runs.sel(u_p_range=r)),
+                 **{k: float(scaling[f"{k}_median"].sel(u_p_range=r)) for k in kinds},
+                 kappa_shock=float(scaling[f"overlap_rise_ratio_median_{r}"]),
+                 kappa_path=float(scaling.overlap_rise_quasistatic_median.sel(u_p_range=r))) for r in ranges]
+    per_delta0 = [dict(delta0=float(d), **{f"{k}_{r}": float(scaling[f"{k}_median_per_delta0"].sel(delta0=d, u_p_range=r))
+                                           for k in kinds for r in ranges}) for d in scaling.delta0.values]
+    model = {"u_p_star_over_u_star": float(scaling.crossover_ratio_mean.attrs["paper"]),
+             "exponent_strong": float(scaling.model_slope_strong)}
+    data_names = {"u_p_star_over_u_star": "crossover_ratio_mean", "exponent_strong": "exponent_strong"}
+    estimates = []
+    for stem, label in (("u_p_star_over_u_star", "u<sub>P</sub>*/u*, mean over packings"),
+                        ("exponent_strong", "strong slope of log v<sub>S</sub> on log u<sub>P</sub>")):
+        data = [float(scaling[data_names[stem] + suffix]) for suffix in ("", "_low", "_high")]
+        row = dict(label=label, data=format_interval(*data), model=model[stem],
+                   model_admitted=_admits(data[1], data[2], model[stem]))
+        for kind in ("quasistatic", "affine"):
+            row[kind] = _interval(scaling, f"{kind}_{stem}")
+            row[f"{kind}_difference"] = _interval(scaling, f"data_minus_{kind}_{stem}")
+            row[f"{kind}_admitted"] = _admits(float(scaling[f"data_minus_{kind}_{stem}_low"]),
+                                              float(scaling[f"data_minus_{kind}_{stem}_high"]), 0.0)
+        estimates.append(row)
+    residual = hugoniot.residual_quasistatic.values
+    return dict(rows=rows, per_delta0=per_delta0, estimates=estimates, ranges=ranges, paths=path_summary(hugoniot),
+                states=int(np.isfinite(residual).sum()), packings=int(np.isfinite(hugoniot.stress_xx_initial.values).sum()),
+                residual_max=float(np.nanmax(residual)), tolerance=float(hugoniot.attrs["tolerance"]))
+
+
+def path_summary(hugoniot):
+    """Per delta0, medians over seeds along the quasi-static paths: the relaxed path's stress
+    rise and energy over the affine path's at its first and last strain, and the contacts
+    made plus broken in the first step and along the whole path."""
+    rows = []
+    for d in hugoniot.delta0.values:
+        path = hugoniot.sel(delta0=d)
+        strains = path.strain.values[np.isfinite(path.stress_xx_quasistatic.values).any(axis=0)]
+        path = path.sel(strain=strains)
+        stress = (path.stress_xx_quasistatic - path.stress_xx_initial) / (path.stress_xx_affine - path.stress_xx_initial)
+        energy = (path.energy_quasistatic - path.energy_initial) / (path.energy_affine - path.energy_initial)
+        changes = path.contacts_made + path.contacts_broken
+        rows.append(dict(
+            delta0=float(d), first=float(strains[0]), last=float(strains[-1]), states=int(strains.size),
+            stress_first=float(stress.isel(strain=0).median()), stress_last=float(stress.isel(strain=-1).median()),
+            energy_first=float(energy.isel(strain=0).median()), energy_last=float(energy.isel(strain=-1).median()),
+            changes_first=float(changes.isel(strain=0).median()), changes_total=float(changes.sum("strain").median()),
+            contact_number=float(path.contact_number_initial.median()),
+            contact_number_last=float(path.contact_number_quasistatic.isel(strain=-1).median()),
+        ))
+    return rows
+
+
+def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hugoniot, figures, animation, widths,
+           config, output, benchmark_dir, data_files, template_dir):
     """Write the report to `output` (index.html), the figures embedded; data paths are made
     relative."""
     output = Path(output)
@@ -239,9 +299,10 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, fi
                              undefined=jinja2.StrictUndefined)
     env.filters["g"] = lambda v, digits=3: "n/a" if v is None or not np.isfinite(v) else f"{v:.{digits}g}"
     exponents = exponent_table(scaling)
+    prediction = prediction_summary(scaling, hugoniot)
     halves = dict(eq2=deviation_table(scaling, "overlap_rise_ratio"), eq5=deviation_table(scaling, "eq5_speed_ratio"))
     context = dict(
-        exponents=exponents, halves=halves, findings=findings(exponents, halves),
+        exponents=exponents, halves=halves, findings=findings(exponents, halves), prediction=prediction,
         deviations=deviation_table(scaling),
         delta0=[float(d) for d in scaling.delta0.values],
         v_s0=scaling.v_s0.values.tolist(), v_s0_err=scaling.v_s0_err.values.tolist(),
@@ -294,6 +355,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, fi
     )
     html = env.get_template("index.html.j2").render(**context)
     write_atomically(output, lambda tmp: Path(tmp).write_text(html))
-    summary = json.dumps({"exponents": context["exponents"], "deviations": context["deviations"]}, indent=1)
+    summary = json.dumps({"exponents": context["exponents"], "deviations": context["deviations"],
+                          "prediction": {k: prediction[k] for k in ("rows", "per_delta0", "estimates", "paths")}}, indent=1)
     write_atomically(out_dir / "summary.json", lambda tmp: Path(tmp).write_text(summary))
     return output

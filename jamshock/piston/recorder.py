@@ -3,7 +3,9 @@ energies, the on-line front), each grain's arrival time, and full snapshots, wit
 names and units.
 
 A bin's field is a mean over the grains whose centre lies in the bin (the overlap: over their
-contact ends; the stress: the bin's virial over its area).  Reduced units as in the netCDF
+contact ends; the stress: the bin's virial over its area; the kinetic stress and the
+fluctuation energy: about the bin's mass-weighted mean velocity, so that the bin's momentum
+flux is contact stress plus kinetic stress plus the mean flow's).  Reduced units as in the netCDF
 files (`jamshock.units`).
 """
 
@@ -18,6 +20,10 @@ FIELD_ATTRS = {
     "overlap": ("mean grain-grain contact overlap delta(x, t)", "diameter"),
     "stress_xx": ("contact (virial) stress sigma_xx, positive in compression", "E*"),
     "kinetic_energy": ("kinetic energy per grain", "E* diameter^2"),
+    "kinetic_stress_xx": ("kinetic stress of the velocity fluctuations, sum m (v_x - <v_x>)^2 over the bin's "
+                          "area (<v_x>: the bin's mass-weighted mean)", "E*"),
+    "fluctuation_kinetic_energy": ("kinetic energy per grain of the velocity fluctuations about the bin's "
+                                   "mass-weighted mean velocity", "E* diameter^2"),
     "potential_energy": ("contact potential energy per grain", "E* diameter^2"),
     "grains": ("number of grains with centre in the bin", "1"),
     "contacts": ("number of grain-grain contact ends in the bin", "1"),
@@ -59,11 +65,20 @@ class Recorder:
             per_grain = lambda w: np.bincount(which, weights=w, minlength=nbins) / grains  # noqa: E731
             ends = np.bincount(which, weights=contacts, minlength=nbins)
             velocity = per_grain(velocities[:, 0])
+            summed = lambda w: np.bincount(which, weights=w, minlength=nbins)  # noqa: E731
+            mass = summed(masses)
+            momentum_x, momentum_y = summed(masses * velocities[:, 0]), summed(masses * velocities[:, 1])
+            flux_x = summed(masses * velocities[:, 0] ** 2)
+            flux_y = summed(masses * velocities[:, 1] ** 2)
+            kinetic_stress = (flux_x - momentum_x**2 / mass) / self.area
+            fluctuation = 0.5 * (flux_x + flux_y - (momentum_x**2 + momentum_y**2) / mass) / grains
             values = {
                 "velocity_x": velocity,
                 "overlap": np.bincount(which, weights=overlap_sum, minlength=nbins) / ends,
                 "stress_xx": np.bincount(which, weights=virial[:, 0], minlength=nbins) / self.area,
                 "kinetic_energy": per_grain(0.5 * masses * (velocities**2).sum(axis=1)),
+                "kinetic_stress_xx": kinetic_stress,
+                "fluctuation_kinetic_energy": fluctuation,
                 "potential_energy": per_grain(energy),
                 "grains": grains,
                 "contacts": ends,

@@ -11,7 +11,9 @@ Inputs and outputs go by the names the rule gives them (`shock`: --input packing
     shock        inputs packing; outputs runs (every run on the packing, one group each)
     fronts       inputs runs; outputs fronts (one group each)
     collect      outputs shocks (the runs' paths come with their parameters in params)
-    scaling      inputs shocks; outputs scaling
+    hugoniot_case  inputs packing; outputs path (the packing's quasi-static path)
+    hugoniot     outputs hugoniot (the paths' paths in params, as for collect)
+    scaling      inputs shocks, hugoniot; outputs scaling
     convergence  outputs convergence (paths in params, as for collect)
     figures      inputs shocks, scaling, snapshot, profile, chain, ordered, curved, steady;
                  outputs figures (a folder)
@@ -135,7 +137,7 @@ def fronts_job(params, inputs, outputs):
 SHOCK_VARIABLES = ("u_p", "v_s", "v_s_err", "v_s_drift", "v_s_drift_err", "plateau",
                    "v_s_crossing", "v_s_integral", "front_width_mean", "delta_s", "delta_s_err",
                    "piston_stress", "piston_stress_err", "kinetic_energy", "potential_energy",
-                   "energy_error_max")
+                   "contact_stress", "kinetic_stress", "fluctuation_kinetic_energy", "energy_error_max")
 PACKING_VARIABLES = {
     "delta0_measured": (lambda ds: ds.mean_overlap, "measured mean contact overlap delta0", "diameter"),
     "phi": (lambda ds: ds.packing_fraction, "packing fraction phi", "1"),
@@ -201,6 +203,27 @@ def collect_job(params, inputs, outputs):
     write_dataset(shocks_dataset(fronts, packings), outputs["shocks"], params)
 
 
+def hugoniot_case_job(params, inputs, outputs):
+    """One packing's quasi-static path: params hold "delta0", "largest_strain" (the model
+    strain of the delta0's strongest run), "per_decade", "strain_margin" and "tolerance" (the
+    packing's); inputs: packing; outputs: path."""
+    from ..studies.hugoniot import hugoniot_strains, path_dataset
+
+    strains = hugoniot_strains(params["delta0"], params["largest_strain"], params["per_decade"],
+                               params["strain_margin"])
+    log.info("hugoniot: %d strains from %.3g to %.3g", strains.size, strains[0], strains[-1])
+    ds = path_dataset(read_dataset(inputs["packing"]), strains, params["tolerance"], log=log.info)
+    write_dataset(ds, outputs["path"], params)
+
+
+def hugoniot_job(params, inputs, outputs):
+    """params: "cases" lists (delta0, seed, path file); outputs: hugoniot."""
+    from ..studies.hugoniot import hugoniot_dataset
+
+    cases = [(delta0, seed, read_dataset(path)) for delta0, seed, path in params["cases"]]
+    write_dataset(hugoniot_dataset(cases), outputs["hugoniot"], params)
+
+
 def finite_size_case_job(params, inputs, outputs):
     """One case of the finite-size study: params hold the packing's ("n", "aspect", "delta0",
     "seed", "tolerance", the model), "width" (nominal), "up_ratios", and the config's "shock"
@@ -247,6 +270,7 @@ def finite_size_job(params, inputs, outputs):
 
 
 def scaling_job(params, inputs, outputs):
+    from ..analysis.prediction import prediction_dataset
     from ..analysis.scaling import scaling_dataset
     from ..analysis.validity import run_validity
 
@@ -254,6 +278,9 @@ def scaling_job(params, inputs, outputs):
     ds = scaling_dataset(shocks, params["weak_max"], params["strong_min"], params["strain_max"],
                          alpha=params["alpha"], coverage_replicas=params["coverage_replicas"])
     ds = ds.merge(run_validity(shocks, params["weak_max"], params["strain_max"]))
+    ds = ds.merge(prediction_dataset(shocks, read_dataset(inputs["hugoniot"]), params["weak_max"],
+                                     params["strong_min"], params["strain_max"], params["alpha"],
+                                     ds.model_deviation_unfitted.values))
     for name, var in ds.data_vars.items():
         if "verdict" in var.attrs:
             log.info("%s = %.4f [%.4f, %.4f] (paper %s): %s: %s", name, float(var),
@@ -285,13 +312,13 @@ def convergence_job(params, inputs, outputs):
 
 def figures_job(params, inputs, outputs):
     """inputs: shocks, scaling, snapshot and profile (files of runs), chain, ordered, curved,
-    finite_size, and steady (files of fronts, one or more); params: "snapshot_up_ratio" and
+    finite_size, hugoniot, and steady (files of fronts, one or more); params: "snapshot_up_ratio" and
     "profile_up_ratio" (the runs of Fig. 1 and Fig. 2a), "steady": [(fronts path, up_ratio), ...];
     outputs: figures (the folder)."""
     from ..output import figures
 
     data = {name: read_dataset(inputs[name]) for name in (
-        "shocks", "scaling", "chain", "ordered", "curved", "finite_size")}
+        "shocks", "scaling", "chain", "ordered", "curved", "finite_size", "hugoniot")}
     for name in ("snapshot", "profile"):
         data[name] = read_dataset(inputs[name], run_group(params[f"{name}_up_ratio"]))
     shocks, scaling, chain = data["shocks"], data["scaling"], data["chain"]
@@ -308,6 +335,8 @@ def figures_job(params, inputs, outputs):
     figures.ordered_profile(data["ordered"], out / "fig2b")
     figures.curved_fronts(data["curved"], out / "fig2c")
     figures.finite_size(data["finite_size"], out / "finite_size")
+    figures.crossover_prediction(shocks, scaling, data["hugoniot"], out / "crossover")
+    figures.overlap_rise(scaling, data["hugoniot"], out / "overlap_rise")
     figures.chain_profiles(chain, out / "fig4a")
     figures.effective_particle(chain, out / "fig4b")
     (out / "fig2a_widths.json").write_text(json.dumps([float(w) for w in widths]))
@@ -315,17 +344,17 @@ def figures_job(params, inputs, outputs):
 
 
 def report_job(params, inputs, outputs):
-    """inputs: shocks, scaling, chain, ordered, curved, convergence, finite_size, figures (the
-    folder); outputs: html."""
+    """inputs: shocks, scaling, chain, ordered, curved, convergence, finite_size, hugoniot,
+    figures (the folder); outputs: html."""
     from ..output.report import render
 
     figure_dir = Path(inputs["figures"])
     figs = {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}
     widths = json.loads((figure_dir / "fig2a_widths.json").read_text())
-    names = ("shocks", "scaling", "chain", "ordered", "curved", "convergence", "finite_size")
+    names = ("shocks", "scaling", "chain", "ordered", "curved", "convergence", "finite_size", "hugoniot")
     data = {name: read_dataset(inputs[name]) for name in names}
     render(data["scaling"], data["shocks"], data["chain"], data["ordered"], data["curved"],
-           data["convergence"], data["finite_size"], figs, figure_dir / "fig1_animation.webm", widths, params["config"],
+           data["convergence"], data["finite_size"], data["hugoniot"], figs, figure_dir / "fig1_animation.webm", widths, params["config"],
            outputs["html"],
            params["benchmarks"], [inputs[name] for name in names], params["templates"])
     log.info("report written to %s", outputs["html"])
@@ -392,6 +421,7 @@ JOBS_BY_RULE = {
     "report": report_job, "chain": chain_job, "ordered": ordered_job,
     "curved": curved_job, "convergence": convergence_job, "trajectories": trajectories_job,
     "finite_size_case": finite_size_case_job, "finite_size": finite_size_job,
+    "hugoniot_case": hugoniot_case_job, "hugoniot": hugoniot_job,
 }
 
 

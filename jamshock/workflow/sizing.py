@@ -108,6 +108,16 @@ def packing_seconds(n, delta0, threads):
     return fire_iterations(n, delta0) * FIRE_SECONDS * n / threads
 
 
+#: FIRE iterations per state of a quasi-static path (`systems.compression`): 5000 to 12 400
+#: measured at N = 4400, delta0 = 1e-4, strains 1e-5 to 0.04, to residual 1e-6
+PATH_ITERATIONS = 12_000
+
+
+def path_seconds(n, strains, threads):
+    """Seconds of computing for a quasi-static path of n grains through `strains` states."""
+    return strains * PATH_ITERATIONS * FIRE_SECONDS * n / threads
+
+
 def memory_mb(n, frames=0, bins=0):
     """MB for a job holding n grains and frames x bins recorded field values, twice over."""
     return int(BASE_MB + 2 * (GRAIN_BYTES * n + FIELD_BYTES * frames * bins) / 1e6)

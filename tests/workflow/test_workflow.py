@@ -9,7 +9,8 @@ import xarray as xr
 from jamshock.output.io import read_runs
 from tests.workflow.conftest import ROOT, copy_workflow, snakemake
 
-SHOCK_VARS = ["u_p", "v_s", "v_s_err", "delta_s", "piston_stress", "kinetic_energy", "potential_energy"]
+SHOCK_VARS = ["u_p", "v_s", "v_s_err", "delta_s", "piston_stress", "kinetic_energy", "potential_energy",
+              "contact_stress", "kinetic_stress", "fluctuation_kinetic_energy"]
 PACKING_VARS = ["delta0_measured", "phi", "z", "stress0", "stress0_xx", "density0", "c_modulus"]
 
 
@@ -42,6 +43,32 @@ def test_smoke_contract(smoke_run):
     jump = strong.piston_stress - strong.stress0_xx
     np.testing.assert_allclose(jump, strong.density0 * strong.v_s * strong.u_p, rtol=0.35)
     assert "git_commit" in ds.attrs and "jamshock_version" in ds.attrs
+
+
+def test_hugoniot_contract(smoke_run):
+    """Every packing's quasi-static path: relaxed to the packing tolerance, in equilibrium with
+    the walls (bulk stress = wall force per width; to 1e-3 at the smoke's residual 1e-5), a
+    stress that rises with strain, and a Rayleigh line that starts at the linear sound speed
+    (the first strain is 0.1 delta0 or less: v_S within 2 % of c_M).  The scaling file sets
+    every run against it."""
+    ds = xr.open_dataset(smoke_run / "results" / "hugoniot.nc")
+    assert ds.stress_xx_quasistatic.dims == ("delta0", "seed", "strain")
+    reached = np.isfinite(ds.stress_xx_quasistatic)
+    assert reached.any("strain").all()
+    assert float(ds.residual_quasistatic.max()) <= 1e-5
+    np.testing.assert_allclose(ds.wall_stress_quasistatic.values[reached], ds.stress_xx_quasistatic.values[reached], rtol=1e-3)
+    rise = ds.stress_xx_quasistatic.diff("strain").values
+    assert (rise[np.isfinite(rise)] > 0).all()
+    for d in ds.delta0.values:
+        path = ds.sel(delta0=d).dropna("strain", how="all")
+        assert float(path.strain[0]) <= 0.1 * d
+        np.testing.assert_allclose(path.v_s_quasistatic.isel(strain=0), path.c_modulus, rtol=0.02)
+    for name in ("stress_xx_quasistatic", "v_s_quasistatic", "u_p_quasistatic", "overlap_quasistatic"):
+        assert {"units", "long_name"} <= set(ds[name].attrs), name
+    scaling = xr.open_dataset(smoke_run / "results" / "scaling.nc")
+    measured = np.isfinite(scaling.model_deviation.values)
+    assert np.isfinite(scaling.v_s_quasistatic_run.values[measured]).all()
+    assert scaling.data_over_quasistatic_median.dims == ("u_p_range",)
 
 
 def test_chain_lattice_and_curved_contract(smoke_run):
@@ -203,6 +230,11 @@ def _check_front(path):
         assert float(ds.v_s) > 10 * float(ds.u_p) and float(ds.v_s_err) < 0.25 * float(ds.v_s)
 
 
+def _check_path(path):
+    ds = xr.open_dataset(path)
+    assert (ds.residual_quasistatic <= 1e-5).all() and np.isfinite(ds.v_s_quasistatic).all()
+
+
 def _check_collect(path):
     ds = xr.open_dataset(path)
     assert np.isfinite(ds.v_s).all()
@@ -231,6 +263,7 @@ RULE_TARGETS = {
     "shock": ("results/shocks/delta0_0.004/seed_2.nc", _check_shock),
     "fronts": ("results/fronts/delta0_0.004/seed_2.nc", _check_front),
     "collect": ("results/shocks.nc", _check_collect),
+    "hugoniot_case": ("results/hugoniot/delta0_0.004/seed_2.nc", _check_path),
     "scaling": ("results/scaling.nc", _check_scaling),
     "figures": ("results/figures/fig3b.png", _check_figure),
     "report": ("results/report/index.html", _check_report),
@@ -335,19 +368,23 @@ def test_scaling_rule_on_model_data(smoke_run, tmp_path, law, verdict):
     place of results/shocks.nc: the verdict on v_S(0) ~ delta0^(1/4) comes out by the rules."""
     import shutil
 
-    from jamshock.analysis.synthetic import corrected_law, model_shocks, pure_law, violating_law
+    from jamshock.analysis.synthetic import corrected_law, model_hugoniot, model_shocks, pure_law, violating_law
 
     laws = {"pure": pure_law, "corrected": corrected_law, "violating": violating_law}
     workdir = tmp_path / "w"
     shutil.copytree(smoke_run, workdir, symlinks=True)
     delta0 = np.array([1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3])
-    model_shocks(laws[law], delta0=delta0).to_netcdf(workdir / "results" / "shocks.nc")
+    shocks = model_shocks(laws[law], delta0=delta0)
+    shocks.to_netcdf(workdir / "results" / "shocks.nc")
+    model_hugoniot(shocks).to_netcdf(workdir / "results" / "hugoniot.nc")
     snakemake(workdir, "results/scaling.nc", "--allowed-rules", "scaling", "--configfile", "config/smoke.yaml")
     ds = xr.open_dataset(workdir / "results" / "scaling.nc")
     assert ds.exponent_v_s0.attrs["verdict"] == verdict
     np.testing.assert_allclose(ds.u_p_star_over_u_star, 2.25, rtol=0.01)
     assert ds.exponent_strong.attrs["verdict"] == "agrees"
     assert abs(float(ds.exponent_strong) - float(ds.model_slope_strong)) < 0.005
+    # the packings' own Hugoniot is the model's here: the data's intervals admit it
+    assert float(ds.data_minus_quasistatic_u_p_star_over_u_star_low) <= 0 <= float(ds.data_minus_quasistatic_u_p_star_over_u_star_high)
     log = (workdir / "logs" / "scaling.log").read_text()
     assert f"exponent_v_s0 = {float(ds.exponent_v_s0):.4f}" in log and verdict in log
 

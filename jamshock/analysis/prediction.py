@@ -1,0 +1,176 @@
+"""The shocks against each packing's own Hugoniot, with no parameter fitted to any shock.
+
+`results/hugoniot.nc` holds every packing's quasi-static path and the front speeds of its
+Rayleigh line (`studies.hugoniot`).  Here each run's v_S is set against that prediction at the
+run's own u_P, next to the 1D model (Eqs. 2 + 5); and the data's own estimators (u_P*/u*, the
+strong slope) are run on the prediction, so that data, prediction and model sit side by side
+with intervals from the same jackknife over seeds.  Two paths: relaxed (quasi-static) and
+affine (the initial packing compressed uniformly, the chain-like reference).
+"""
+
+from functools import partial
+
+import numpy as np
+import xarray as xr
+
+from ..model.hugoniot import speed_at, speed_at_strain
+from ..units import MEAN_GRAIN_AREA
+from .scaling import RANGES, jackknife, per_packing, statistics
+
+KINDS = {"quasistatic": "relaxed quasi-static path", "affine": "affine path (no relaxation)"}
+#: the data's estimators set against the prediction's
+COMPARED = {
+    "crossover_ratio_mean": ("u_p_star_over_u_star", "u_P*/u*, mean over packings (master-curve fit)"),
+    "strong": ("exponent_strong", "slope of log v_S on log u_P over the strong runs in Hertz's range"),
+}
+
+
+def _packing_paths(shocks, hugoniot):
+    """Yield (i, j, path Dataset) for every (delta0, seed) of `shocks`."""
+    for i, d in enumerate(shocks.delta0.values):
+        for j, s in enumerate(shocks.seed.values):
+            yield i, j, hugoniot.sel(delta0=d, seed=s)
+
+
+def predicted_speeds(shocks, hugoniot, kind):
+    """v_S of each packing's Hugoniot (`kind` path) at each run's measured u_P, shape
+    (delta0, seed, up_ratio), v_g; NaN where the run has no u_P or lies beyond the path."""
+    u_p = shocks.u_p.values
+    out = np.full(u_p.shape, np.nan)
+    for i, j, path in _packing_paths(shocks, hugoniot):
+        out[i, j] = speed_at(u_p[i, j], path.strain.values, path[f"v_s_{kind}"].values, float(path.c_modulus))
+    return out
+
+
+def path_value_at(shocks, hugoniot, name, strain):
+    """The relaxed path's `name` (a variable over strain) at each run's measured strain
+    (delta0, seed, up_ratio), interpolated in log strain; NaN outside the path's strains."""
+    out = np.full(strain.shape, np.nan)
+    for i, j, path in _packing_paths(shocks, hugoniot):
+        keep = np.isfinite(path[name].values)
+        with np.errstate(invalid="ignore", divide="ignore"):
+            out[i, j] = np.interp(np.log(strain[i, j]), np.log(path.strain.values[keep]), path[name].values[keep],
+                                  left=np.nan, right=np.nan)
+    return out
+
+
+def path_speed_at_strain(shocks, hugoniot, strain):
+    """The relaxed path's Rayleigh-line v_S at each run's measured strain (`speed_at_strain`),
+    so that rho0 strain v_S^2 is the path's stress rise there (delta0, seed, up_ratio)."""
+    out = np.full(strain.shape, np.nan)
+    for i, j, path in _packing_paths(shocks, hugoniot):
+        out[i, j] = speed_at_strain(strain[i, j], path.strain.values, path.v_s_quasistatic.values,
+                                    float(path.c_modulus))
+    return out
+
+
+def shocked_state(shocks, hugoniot, strain):
+    """The state behind each front taken apart (arrays over (delta0, seed, up_ratio)):
+      kinetic_stress_share   rho <dv_x^2> over the stress rise, contact plus kinetic minus sigma_xx,0
+      contact_over_quasistatic  the contact stress rise over the relaxed path's at the same strain
+                             (rho0 strain v_S^2 of its Rayleigh line, continued to c_M below it)
+      stress_balance         (contact + kinetic - sigma_xx,0) / (rho0 v_S u_P): 1 where the two
+                             parts carry the momentum the front brings (Rankine-Hugoniot)
+      fluctuation_share      fluctuation kinetic energy per grain over the mean flow's, 1/2 m u_P^2
+                             (m the mean grain's mass): the disorder's "effective viscosity"
+    """
+    sigma0 = shocks.stress0_xx.values[:, :, None]
+    contact = shocks.contact_stress.values - sigma0
+    total = contact + shocks.kinetic_stress.values
+    density = shocks.density0.values[:, :, None]
+    static = density * strain * path_speed_at_strain(shocks, hugoniot, strain) ** 2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return {
+            "kinetic_stress_share": shocks.kinetic_stress.values / total,
+            "contact_over_quasistatic": contact / static,
+            "stress_balance": total / (density * shocks.v_s.values * shocks.u_p.values),
+            "fluctuation_share": shocks.fluctuation_kinetic_energy.values / (0.5 * MEAN_GRAIN_AREA * shocks.u_p.values**2),
+        }
+
+
+SHOCKED_STATE = {
+    "kinetic_stress_share": "kinetic stress of the velocity fluctuations over the stress rise behind the front",
+    "contact_over_quasistatic": "contact stress rise behind the front over the relaxed path's at the same strain",
+    "stress_balance": "(contact + kinetic stress - sigma_xx,0) / (rho0 v_S u_P), the momentum balance of the split",
+    "fluctuation_share": "fluctuation kinetic energy per grain over the mean flow's 1/2 m u_P^2",
+}
+
+
+def as_data(shocks, v_s):
+    """`shocks` with v_S replaced by `v_s` (delta0, seed, up_ratio), every other field and the
+    plateau flags kept, so that the data's estimators run on the same runs."""
+    return shocks.assign(v_s=(shocks.v_s.dims, v_s))
+
+
+def _side_by_side(p, q, seeds):
+    """The compared estimates on the prediction q, and data p minus prediction (the jackknife's
+    statistic: the difference gets its own interval, as data and prediction share each seed)."""
+    data, predicted = statistics(p, seeds), statistics(q, seeds)
+    return {name: predicted[name] for name in COMPARED} | {
+        f"{name}_difference": data[name] - predicted[name] for name in COMPARED}
+
+
+def range_medians(values, up_ratio, used):
+    """Medians of `values` (delta0, seed, up_ratio) over the used runs of each range of
+    u_P/u_P* (`scaling.RANGES`): (all delta0 (R,), per delta0 (delta0, R), run counts (R,))."""
+    pooled, per_delta0, counts = [], [], []
+    for lo, hi in RANGES.values():
+        sel = used & (up_ratio >= lo) & (up_ratio < hi) & np.isfinite(values)
+        pooled.append(np.median(values[sel]) if sel.any() else np.nan)
+        per_delta0.append([np.median(values[i][sel[i]]) if sel[i].any() else np.nan for i in range(values.shape[0])])
+        counts.append(int(sel.sum()))
+    return np.array(pooled), np.array(per_delta0).T, np.array(counts)
+
+
+def _medians(name, up_ratio, used, values, long_name):
+    pooled, per_delta0, counts = range_medians(values, up_ratio, used)
+    where = "u_P/u_P* range (u_p_range), runs in Hertz's range with a v_S"
+    return {
+        f"{name}_median": (("u_p_range",), pooled, f"median {long_name} per {where}", "1"),
+        f"{name}_median_per_delta0": (("delta0", "u_p_range"), per_delta0, f"median {long_name} per delta0 and {where}", "1"),
+        f"{name}_runs": (("u_p_range",), counts, f"runs behind {name}_median", "1"),
+    }
+
+
+def prediction_dataset(shocks, hugoniot, weak_max=0.1, strong_min=10.0, strain_max=0.05, alpha=2.5,
+                       model_deviation=None):
+    """Everything `scaling.nc` holds about the prediction, as a Dataset over (delta0, seed,
+    up_ratio), u_p_range and scalars (see the variables' long names).  model_deviation (delta0,
+    seed, up_ratio), the data over the 1D model with no fitted parameter, gets the same range
+    medians beside it."""
+    dims3 = ("delta0", "seed", "up_ratio")
+    p = per_packing(shocks, weak_max, strong_min, strain_max, alpha)
+    used = p["hertz"] & np.isfinite(p["v"])
+    up_ratio = p["u"] / p["u_p_star"][:, :, None]
+    n_seeds = shocks.sizes["seed"]
+    v = {}
+    for kind, what in KINDS.items():
+        predicted = predicted_speeds(shocks, hugoniot, kind)
+        v[f"v_s_{kind}_run"] = (dims3, predicted, f"v_S of the packing's Hugoniot ({what}) at the run's u_P", "v_g")
+        ratio = p["v"] / predicted
+        v[f"data_over_{kind}"] = (dims3, ratio, f"measured v_S over the {what}'s prediction", "1")
+        v |= _medians(f"data_over_{kind}", up_ratio, used, ratio, f"v_S over the {what}'s prediction")
+        q = per_packing(as_data(shocks, np.where(np.isfinite(p["v"]), predicted, np.nan)),
+                        weak_max, strong_min, strain_max, alpha)
+        v[f"{kind}_u_p_star_over_u_star_seed"] = (("delta0", "seed"), q["crossover_ratio"],
+                                                  f"u_P*/u* of the {what}'s prediction at the runs' u_P", "1")
+        fits = jackknife(partial(_side_by_side, p, q), n_seeds)
+        for name, (stem, long_name) in COMPARED.items():
+            for prefix, key, whose in ((f"{kind}_", name, f"{what}'s prediction"),
+                                       (f"data_minus_{kind}_", f"{name}_difference", f"data minus the {what}'s prediction")):
+                for suffix, value, bound in zip(("", "_low", "_high"), fits[key], ("", ", lower 95 % bound", ", upper 95 % bound")):
+                    v[f"{prefix}{stem}{suffix}"] = ((), float(value), f"{long_name}, {whose}{bound}", "1")
+    for name, value in shocked_state(shocks, hugoniot, p["strain"]).items():
+        v[name] = (dims3, value, SHOCKED_STATE[name], "1")
+        v |= _medians(name, up_ratio, used, value, SHOCKED_STATE[name])
+    kappa = path_value_at(shocks, hugoniot, "overlap_rise_quasistatic", p["strain"])
+    v["overlap_rise_quasistatic_run"] = (dims3, kappa, "kappa of the relaxed path at the run's strain", "1")
+    v |= _medians("overlap_rise_quasistatic", up_ratio, used, kappa, "kappa of the relaxed path")
+    if model_deviation is not None:
+        v |= _medians("model_deviation_unfitted", up_ratio, used, model_deviation,
+                      "v_S over the 1D model with no fitted parameter")
+    coords = {name: shocks[name] for name in dims3} | {
+        "u_p_range": ("u_p_range", list(RANGES), {"long_name": "range of u_P/u_P*: " + ", ".join(
+            f"{k} [{lo:g}, {hi:g})" for k, (lo, hi) in RANGES.items()), "units": "1"})}
+    return xr.Dataset({name: (dims, value, {"long_name": ln, "units": units})
+                       for name, (dims, value, ln, units) in v.items()}, coords=coords)

@@ -1,0 +1,70 @@
+"""A material's shock speed from its static stress-strain response: the Rayleigh line.
+
+Across a steady front moving at v_S into material at rest (density rho0, stress sigma_0), mass
+and momentum are conserved exactly, whatever the material:
+
+    u_P = eps v_S                                    (mass; eps the strain behind the front)
+    rho0 v_S u_P = sigma_S - sigma_0                 (momentum)
+
+so v_S = sqrt((sigma_S - sigma_0) / (rho0 eps)).  Given sigma_S(eps), the stress of the
+compressed state, this is the material's Hugoniot v_S(u_P).  For the chain, sigma_S(eps) of
+Hertzian contacts at overlap delta0 + eps (2R - delta0) makes it Eqs. 2 + 5
+(`model.theory`); for a packing, its quasi-static path (`systems.compression`) gives its own.
+Stress in E*, density in mass / diameter^2 (2D), speeds in v_g.
+"""
+
+import numpy as np
+
+
+def rayleigh_line(strain, stress, stress0, density):
+    """(u_P, v_S) of steady fronts to the states (strain, stress) (arrays, same shape) from
+    the state at rest at stress0 with density rho0.  NaN where the stress has not risen."""
+    strain, jump = np.asarray(strain, dtype=float), np.asarray(stress, dtype=float) - stress0
+    with np.errstate(invalid="ignore", divide="ignore"):
+        v_s = np.where(jump > 0, np.sqrt(np.abs(jump) / (density * strain)), np.nan)
+    return strain * v_s, v_s
+
+
+def linear_extension(strain, v_s, c, points=12, decades=4.0):
+    """The path below its first strain: sigma - sigma_0 = M eps + b eps^2 with M = rho0 c^2 (the
+    linear modulus) and b from the first point, i.e. v_S^2 = c^2 + (v_1^2 - c^2) eps / eps_1.
+    Returns (strain, v_S) of `points` strains from eps_1 10^-decades up to (not including)
+    eps_1, then the path itself."""
+    low = strain[0] * np.logspace(-decades, 0.0, points, endpoint=False)
+    extended = np.sqrt(c * c + (v_s[0] ** 2 - c * c) * low / strain[0])
+    return np.concatenate([low, strain]), np.concatenate([extended, v_s])
+
+
+def speed_at_strain(strains, strain, v_s, c):
+    """v_S of the Rayleigh line at `strains` (any shape) along one Hugoniot given at increasing
+    strains (strain, v_S (S,)), interpolated in log-log and continued below its first strain by
+    `linear_extension`; NaN beyond its last strain."""
+    strains = np.asarray(strains, dtype=float)
+    keep = np.isfinite(v_s)
+    if keep.sum() < 2:
+        return np.full(strains.shape, np.nan)
+    strain, v_s = linear_extension(np.asarray(strain)[keep], np.asarray(v_s)[keep], c)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        log_e = np.log(strains)
+        v = np.exp(np.interp(log_e, np.log(strain), np.log(v_s), left=np.log(c), right=np.nan))
+    return np.where(np.isfinite(log_e), v, np.nan)
+
+
+def speed_at(u_p, strain, v_s, c):
+    """v_S at piston speeds u_p (any shape) along one Hugoniot given at increasing strains
+    (strain, v_S (S,)), continued below its first strain by `linear_extension` to the linear
+    sound speed c (v_S -> c as u_P -> 0).  NaN above the path's largest u_P, where it has no
+    data, and everywhere if u_P = eps v_S does not increase along the path (a Hugoniot that
+    folds back has no single v_S(u_P))."""
+    u_p = np.asarray(u_p, dtype=float)
+    keep = np.isfinite(v_s)
+    if keep.sum() < 2:
+        return np.full(u_p.shape, np.nan)
+    strain, v_s = linear_extension(np.asarray(strain)[keep], np.asarray(v_s)[keep], c)
+    path_u = strain * v_s
+    if np.any(np.diff(path_u) <= 0):
+        return np.full(u_p.shape, np.nan)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        log_u = np.log(u_p)
+        v = np.exp(np.interp(log_u, np.log(path_u), np.log(v_s), left=np.log(c), right=np.nan))
+    return np.where(np.isfinite(log_u), v, np.nan)
