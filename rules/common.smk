@@ -277,6 +277,7 @@ FIGURES = [
     "finite_size",
     "crossover",
     "overlap_rise",
+    "shocked_state",
 ]
 
 

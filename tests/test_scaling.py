@@ -285,3 +285,42 @@ def test_selection_check_leaves_out_the_packings_that_lost_runs():
     for name in ("v_s0", "u_p_star", "strong", "energy"):
         assert noisy[f"selection_{name}_low"] < noisy[f"selection_{name}"] < noisy[f"selection_{name}_high"], name
     assert float(noisy.selection_v_s0) != float(noisy.exponent_v_s0)
+
+
+def _bent(shocks, exponent):
+    """Model data whose strong branch is steeper than F's: v_S multiplied by (1 + u_P/u_P*)^e,
+    a strong slope of 1/5 + e, the weak branch and c untouched."""
+    u_star_p = 2.25 * shocks.c_modulus * shocks.delta0 / (1 - shocks.delta0)
+    return shocks.assign(v_s=shocks.v_s * (1 + shocks.u_p / u_star_p) ** exponent)
+
+
+@pytest.mark.parametrize("shift", [1.0, 1.7, 0.6])
+def test_level_crossover_is_exact_on_the_model_wherever_the_runs_sit(shift):
+    """On Eqs. 2 + 5 exactly the level crossing is u_P* = 2.25 u* to 1e-5 whether or not a run
+    sits at the crossover: each bracketing run places it through F's inverse."""
+    shocks = model_shocks(pure_law, seed_scatter=0.0, run_noise=0.0, shared_scatter=0.0, z_scatter=0.0,
+                          ratios=RATIOS * shift)
+    p = per_packing(shocks, 0.1 * shift, 10.0, 0.05)
+    np.testing.assert_allclose(p["crossover_level"], 2.25, rtol=1e-5)
+
+
+@pytest.mark.parametrize("exponent", [0.01, 0.05])
+def test_level_crossover_does_not_move_with_the_runs_range(exponent):
+    """Data whose curve is not F (strong slope 0.21 and 0.25): the level crossing is the same to
+    1e-9 whether the runs stop at ratio 30 (the finite-size study's) or go on to 1e4 (the
+    default's), and within 3 % of the true crossing of v_S/v_S(0) through F(1) (interpolated
+    between runs a factor 3 apart); the master-curve fit's u_P*/u* moves with the range."""
+    from scipy.optimize import brentq
+
+    delta0 = np.array([1e-5, 1e-4])
+    found = {}
+    for top in (30.0, 1e4):
+        ratios = np.array([0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0, 1e3, 1e4])
+        shocks = _bent(model_shocks(pure_law, seed_scatter=0.0, run_noise=0.0, shared_scatter=0.0, z_scatter=0.0,
+                                    ratios=ratios[ratios <= top], delta0=delta0), exponent)
+        p = per_packing(shocks, 0.1, 10.0, 0.05)
+        found[top] = (p["crossover_level"], p["crossover_ratio"])
+    np.testing.assert_allclose(found[30.0][0], found[1e4][0], rtol=1e-9)
+    truth = brentq(lambda x: model_ratio(x / 2.25) * (1 + x / 2.25) ** exponent - model_ratio(1.0), 0.1, 10.0)
+    np.testing.assert_allclose(found[1e4][0], truth, rtol=0.03)
+    assert np.all(np.abs(found[1e4][1] / found[30.0][1] - 1) > 0.01)

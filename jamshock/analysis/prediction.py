@@ -21,6 +21,8 @@ KINDS = {"quasistatic": "relaxed quasi-static path", "affine": "affine path (no 
 #: the data's estimators set against the prediction's
 COMPARED = {
     "crossover_ratio_mean": ("u_p_star_over_u_star", "u_P*/u*, mean over packings (master-curve fit)"),
+    "crossover_level_mean": ("u_p_star_level_over_u_star", "u_P*/u*, mean over packings (level crossing, "
+                             "scaling.level_crossover)"),
     "strong": ("exponent_strong", "slope of log v_S on log u_P over the strong runs in Hertz's range"),
 }
 

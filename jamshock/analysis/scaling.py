@@ -128,6 +128,58 @@ def master_curve_fit(u_p, v_s, alpha=2.5):
     return v0, float(np.exp(log_star))
 
 
+def model_position(v_ratio, alpha=2.5):
+    """u_P/u_P* at which the model's v_S/v_S(0) is v_ratio (> 1): the inverse of `model_ratio`."""
+    grid_u, grid_v = master_curve(alpha, 4000)
+    return np.exp(np.interp(np.log(v_ratio), np.log(grid_v), np.log(grid_u)))
+
+
+def _first_crossing(u, ratio, level, alpha=2.5):
+    """u_P* where v_S/v_S(0) (`ratio`, runs sorted by u) first reaches `level` = F(1).  Each of
+    the two bracketing runs alone places u_P* at u / F^-1(ratio) (`model_position`); the two are
+    interpolated in log u_P* against log(ratio - 1) to the level, where the estimate is the
+    crossing u itself.  On the model's curve both runs give u_P* exactly, however far apart
+    they are.  NaN if no neighbouring runs bracket the level."""
+    for k in range(u.size - 1):
+        if ratio[k] < level <= ratio[k + 1]:
+            if ratio[k] <= 1.0:
+                return float(u[k + 1] / model_position(ratio[k + 1], alpha))
+            rise = np.log(ratio[k : k + 2] - 1.0)
+            star = np.log(u[k : k + 2] / model_position(ratio[k : k + 2], alpha))
+            return float(np.exp(np.interp(np.log(level - 1.0), rise, star)))
+    return np.nan
+
+
+def level_crossover(u_p, v_s, weak_u, weak_v, alpha=2.5, start=None, iterations=50):
+    """(u_P*, v_S(0)) with u_P* the piston speed at which v_S / v_S(0) first reaches F(1), the
+    model's value at its own crossover (1.176 for Hertz), from the two runs that bracket
+    that level (`_first_crossing`), and v_S(0) the weak runs (weak_u, weak_v) taken back to
+    u_P = 0 along F at that same u_P* (`weak_limit`), the two solved together.
+
+    Only the weak runs and the two bracketing runs enter, so the estimate does not move with
+    how far the runs extend beyond the crossover, whatever shape the data's curve has there
+    (a master-curve fit of F does: its u_P* follows the strong runs).  On the model's own
+    curve it is u_P*.  u_p, v_s (runs,), NaN runs skipped; start: a first u_P* (default: the
+    largest weak run's u_P); NaN if no pair of neighbouring runs brackets the level."""
+    ok = np.isfinite(u_p) & np.isfinite(v_s) & (u_p > 0)
+    weak = np.isfinite(weak_u) & np.isfinite(weak_v)
+    if ok.sum() < 2 or not weak.any():
+        return np.nan, np.nan
+    order = np.argsort(u_p[ok])
+    u, v = u_p[ok][order], v_s[ok][order]
+    level = float(model_ratio(1.0, alpha))
+    star = float(start) if start is not None and np.isfinite(start) else float(weak_u[weak].max())
+    for _ in range(iterations):
+        v0 = weak_limit(weak_v[weak], weak_u[weak] / star, alpha)
+        new = _first_crossing(u, v / v0, level, alpha)
+        if not np.isfinite(new):
+            return np.nan, v0
+        if abs(new - star) <= 1e-10 * star:
+            break
+        star = new
+    return new, v0
+
+
 # --- estimators over many packings -----------------------------------------------------------
 
 def power_law(x, y):
@@ -341,7 +393,7 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
     hertz = np.isfinite(strain) & (strain <= strain_max)
     weak = weak_ratios(ratios, weak_max)
     shape = delta0.shape
-    v_s0, v0_fit, u_star_p = np.full(shape, np.nan), np.full(shape, np.nan), np.full(shape, np.nan)
+    v_s0, v0_fit, u_star_p, u_level, v0_level = (np.full(shape, np.nan) for _ in range(5))
     for i in range(shape[0]):
         for j in range(shape[1]):
             use = hertz[i, j]
@@ -350,7 +402,10 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
             position = u[i, j] / u_star_p[i, j] if np.isfinite(u_star_p[i, j]) else ratios
             chosen = weak & hertz[i, j]
             v_s0[i, j] = weak_limit(measured[i, j, chosen], position[chosen], alpha)
+            u_level[i, j], v0_level[i, j] = level_crossover(
+                u[i, j, use], v[i, j, use], u[i, j, chosen], measured[i, j, chosen], alpha, u_star_p[i, j])
     crossover_ratio = u_star_p / crossover_speed(v0_fit, delta0)
+    crossover_level = u_level / crossover_speed(v0_level, delta0)
     position = u / u_star_p[:, :, None]
     model_v = v0_fit[:, :, None] * model_ratio(position, alpha)
     # the model at the same positions u_P/u_P* with the paper's c ~ delta0^((alpha-2)/2) instead of
@@ -363,8 +418,8 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
     model_k, model_u = model_energies(compression, alpha)
     return dict(
         u=u, v=v, delta0=delta0, strain=strain, hertz=hertz, steady=steady, strong=strong,
-        v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p,
-        crossover_ratio=crossover_ratio, model_v=model_v, paper_u=paper_u, paper_v=paper_v,
+        v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p, u_p_star_level=u_level,
+        crossover_ratio=crossover_ratio, crossover_level=crossover_level, model_v=model_v, paper_u=paper_u, paper_v=paper_v,
         kinetic=shocks.kinetic_energy.values, potential=shocks.potential_energy.values,
         model_kinetic=model_k, model_potential=model_u,
         delta_z=excess_contact_number(shocks) if "z" in shocks else np.full(shape, np.nan),
@@ -408,6 +463,7 @@ def statistics(p, seeds):
         "u_p_star": power_law(d.ravel(), p["u_p_star"][:, seeds].ravel())[0],
         "crossover_ratio": power_law(d.ravel(), p["crossover_ratio"][:, seeds].ravel())[0],
         "crossover_ratio_mean": np.nanmean(p["crossover_ratio"][:, seeds]),
+        "crossover_level_mean": np.nanmean(p["crossover_level"][:, seeds]),
         "strong": slope,
         "model_strong": model_slope,
         # data and model share each packing's fitted u_P*: their difference gets its own interval
@@ -606,6 +662,8 @@ def verdicts(fits, alpha=2.5):
     factor = crossover_factor(alpha)
     out["crossover_ratio_mean"] = (*verdict(tuple(float(x) for x in fits["crossover_ratio_mean"]), factor,
                                             f"the model's {factor:.3g}"), factor, None)
+    out["crossover_level_mean"] = (*verdict(tuple(float(x) for x in fits["crossover_level_mean"]), factor,
+                                            f"the model's {factor:.3g}"), factor, None)
     return out
 
 
@@ -689,6 +747,8 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         "v_s0_fit_seed": (dims2, p["v0_fit"], "V0 of the master-curve fit v_S = V0 F(u_P/u_P*)", "v_g"),
         "u_p_star_seed": (dims2, p["u_p_star"], "u_P* per packing: master-curve fit", "v_g"),
         "u_p_star_over_u_star_seed": (dims2, p["crossover_ratio"], "u_P*/u* per packing (model: 2.25)", "1"),
+        "u_p_star_level_over_u_star_seed": (dims2, p["crossover_level"], "u_P*/u* per packing where v_S/v_S(0) reaches "
+                                            "F(1), u* = v_S(0) delta0 / (2R - delta0) (level_crossover; model: 2.25)", "1"),
         "delta_z_seed": (dims2, p["delta_z"], "Delta z = Z - Z_iso of the load-bearing grains (Z_iso = "
                          "4 - N_w / N', the box's isostatic count)", "1"),
         "c_modulus_mean": ("delta0", c_modulus, "c_M from the uniaxial modulus, mean over seeds", "v_g"),
@@ -721,6 +781,8 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
     }
     for name, per_seed, long, units in (("v_s0", p["v_s0"], "v_S(0)", "v_g"), ("u_p_star", p["u_p_star"], "crossover speed u_P*", "v_g"),
                                         ("u_p_star_over_u_star", p["crossover_ratio"], "u_P*/u* (model: 2.25)", "1"),
+                                        ("u_p_star_level_over_u_star", p["crossover_level"],
+                                         "u_P*/u* where v_S/v_S(0) reaches F(1) (level_crossover)", "1"),
                                         ("delta_z", p["delta_z"], "Delta z = Z - Z_iso", "1")):
         mean, err = mean_and_error(per_seed)
         v[name] = ("delta0", mean, f"{long}, mean over seeds", units)
@@ -742,8 +804,12 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         v[f"coverage_{key}"] = ((), value, f"measured coverage of the 95 % interval of {COVERED[key]} on "
                                 f"{coverage_replicas} replicas of model data at this run's design and noise", "1")
     judged = verdicts(fits, alpha)
-    longs = {name: long for name, (_, long, _, _) in EXPONENTS.items()} | {"crossover_ratio_mean": "u_P*/u*, mean over all packings"}
-    keys = {name: key for name, (key, _, _, _) in EXPONENTS.items()} | {"crossover_ratio_mean": "crossover_ratio_mean"}
+    longs = {name: long for name, (_, long, _, _) in EXPONENTS.items()} | {
+        "crossover_ratio_mean": "u_P*/u*, mean over all packings",
+        "crossover_level_mean": "u_P*/u* where v_S/v_S(0) reaches F(1) (level_crossover), u* = v_S(0) delta0 / (2R - delta0), "
+                                "mean over all packings"}
+    keys = {name: key for name, (key, _, _, _) in EXPONENTS.items()} | {
+        "crossover_ratio_mean": "crossover_ratio_mean", "crossover_level_mean": "crossover_level_mean"}
     attrs = {}
     for name, (outcome, reason, claim, asymptotic) in judged.items():
         value, low, high = (float(x) for x in fits[keys[name]])

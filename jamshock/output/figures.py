@@ -341,6 +341,37 @@ def overlap_rise(scaling, hugoniot, stem):
     return save(fig, stem)
 
 
+def shocked_state(scaling, stem):
+    """The state behind each front taken apart, against u_P/u_P* (each packing's own u_P*) per
+    delta0, the runs the fits use: the contact stress rise over the relaxed path's at the same
+    strain; the kinetic stress's share of the stress rise; the momentum balance of contact
+    plus kinetic stress; the fluctuation kinetic energy over the mean flow's."""
+    fig, axes = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
+    used = scaling.in_hertz_range.values.astype(bool) & np.isfinite(scaling.model_deviation.values)
+    panels = (("contact_over_quasistatic", "contact stress rise / relaxed path's", False, 1.0),
+              ("kinetic_stress_share", "kinetic stress / stress rise", True, None),
+              ("stress_balance", "(contact + kinetic $- \\sigma_0$) / ($\\rho_0 v_S u_P$)", False, 1.0),
+              ("fluctuation_share", "fluctuation KE / ($\\frac{1}{2} m u_P^2$)", True, None))
+    x = scaling.data_u_p_ratio.values
+    for ax, (name, label, log_y, line) in zip(axes.ravel(), panels):
+        values = scaling[name].values
+        for i, colour in enumerate(_colors(scaling.sizes["delta0"])):
+            keep = used[i] & np.isfinite(values[i]) & ((values[i] > 0) if log_y else True)
+            ax.plot(x[i][keep], values[i][keep], "o", ms=3, color=colour,
+                    label=f"$\\delta_0$ = {float(scaling.delta0[i]):.0e}")
+        if line is not None:
+            ax.axhline(line, color="k", lw=1)
+        ax.set_xscale("log")
+        if log_y:
+            ax.set_yscale("log")
+        _plain_log_ticks(ax, "both" if log_y else "x")
+        ax.set_ylabel(label)
+    for ax in axes[1]:
+        ax.set_xlabel("$u_P / u_P^*$")
+    axes[0, 0].legend(fontsize=7)
+    return save(fig, stem)
+
+
 def energies(shocks, scaling, stem):
     """Fig. 3d: kinetic against potential energy per grain behind the front; filled: the runs of
     the K-U fit (strong and inside Hertz's range)."""

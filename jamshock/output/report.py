@@ -8,10 +8,12 @@ import os
 from pathlib import Path
 
 import jinja2
+import markupsafe
 import numpy as np
 import yaml
 
-from ..analysis.scaling import format_interval
+from ..analysis.scaling import format_interval, model_ratio
+from ..units import MEAN_GRAIN_AREA
 from .io import provenance, write_atomically
 
 def _interval(scaling, name):
@@ -211,6 +213,30 @@ def embedded(path, kind="image/png"):
     return f"data:{kind};base64," + base64.b64encode(Path(path).read_bytes()).decode("ascii")
 
 
+def crossover_agreement(scaling, study, default_width):
+    """The default's u_P*/u* against the finite-size study's at each delta0 they share, at the
+    study's width nearest the default's box (`default_width`, diameters) and at its largest:
+    the master-curve fit, which moves with the runs' range, and the level crossing, which does
+    not (`analysis.scaling.level_crossover`).  z is the difference over the combined standard
+    error; the two are said to agree when |z| <= 2."""
+    widths = study.width.values
+    near = float(widths[np.argmin(np.abs(widths - default_width))])
+    rows = []
+    for d in study.delta0.values:
+        if d not in scaling.delta0.values:
+            continue
+        for what, ours, theirs in (("master-curve fit", "u_p_star_over_u_star", "crossover_ratio"),
+                                   ("level crossing", "u_p_star_level_over_u_star", "crossover_level")):
+            a, ea = float(scaling[ours].sel(delta0=d)), float(scaling[ours + "_err"].sel(delta0=d))
+            for w in sorted({near, float(widths.max())}):
+                b = float(study[theirs + "_mean"].sel(delta0=d, width=w))
+                eb = float(study[theirs + "_err"].sel(delta0=d, width=w))
+                z = (a - b) / np.hypot(ea, eb)
+                rows.append(dict(delta0=float(d), what=what, default=(a, ea), width=w, study=(b, eb), z=z,
+                                 agree=bool(abs(z) <= 2.0)))
+    return rows
+
+
 def finite_size_summary(study):
     """Rows of the finite-size table (delta0, width) and each delta0's free width."""
     rows = []
@@ -219,7 +245,7 @@ def finite_size_summary(study):
             case = study.sel(delta0=d, width=w)
             rows.append(dict(delta0=float(d), width=float(w), **{
                 name: (float(case[name + "_mean"]), float(case[name + "_err"]))
-                for name in ("width_over_rigidity", "v_s0_over_c", "crossover_ratio", "delta_z",
+                for name in ("width_over_rigidity", "v_s0_over_c", "crossover_ratio", "crossover_level", "delta_z",
                              "c_modulus")}))
     free = [dict(delta0=float(d), width=float(study.free_width.sel(delta0=d)),
                  largest=float(study.width.max())) for d in study.delta0.values]
@@ -229,6 +255,9 @@ def finite_size_summary(study):
 
 
 def _admits(low, high, value):
+    """Whether [low, high] holds value; None where the interval is not known (too few seeds)."""
+    if not (np.isfinite(low) and np.isfinite(high)):
+        return None
     return bool(low <= value <= high)
 
 
@@ -244,14 +273,18 @@ def prediction_summary(scaling, hugoniot):
                  kappa_path=float(scaling.overlap_rise_quasistatic_median.sel(u_p_range=r))) for r in ranges]
     per_delta0 = [dict(delta0=float(d), **{f"{k}_{r}": float(scaling[f"{k}_median_per_delta0"].sel(delta0=d, u_p_range=r))
                                            for k in kinds for r in ranges}) for d in scaling.delta0.values]
-    model = {"u_p_star_over_u_star": float(scaling.crossover_ratio_mean.attrs["paper"]),
+    factor = float(scaling.crossover_ratio_mean.attrs["paper"])
+    model = {"u_p_star_over_u_star": factor, "u_p_star_level_over_u_star": factor,
              "exponent_strong": float(scaling.model_slope_strong)}
-    data_names = {"u_p_star_over_u_star": "crossover_ratio_mean", "exponent_strong": "exponent_strong"}
+    data_names = {"u_p_star_over_u_star": "crossover_ratio_mean", "u_p_star_level_over_u_star": "crossover_level_mean",
+                  "exponent_strong": "exponent_strong"}
     estimates = []
-    for stem, label in (("u_p_star_over_u_star", "u<sub>P</sub>*/u*, mean over packings"),
+    for stem, label in (("u_p_star_over_u_star", "u<sub>P</sub>*/u*, master-curve fit, mean over packings"),
+                        ("u_p_star_level_over_u_star", "u<sub>P</sub>*/u*, level crossing, mean over packings"),
                         ("exponent_strong", "strong slope of log v<sub>S</sub> on log u<sub>P</sub>")):
+        label = markupsafe.Markup(label)
         data = [float(scaling[data_names[stem] + suffix]) for suffix in ("", "_low", "_high")]
-        row = dict(label=label, data=format_interval(*data), model=model[stem],
+        row = dict(stem=stem, label=label, data=format_interval(*data), model=model[stem],
                    model_admitted=_admits(data[1], data[2], model[stem]))
         for kind in ("quasistatic", "affine"):
             row[kind] = _interval(scaling, f"{kind}_{stem}")
@@ -261,6 +294,10 @@ def prediction_summary(scaling, hugoniot):
         estimates.append(row)
     residual = hugoniot.residual_quasistatic.values
     return dict(rows=rows, per_delta0=per_delta0, estimates=estimates, ranges=ranges, paths=path_summary(hugoniot),
+                estimate={row["stem"]: row for row in estimates},
+                state=[dict(range=r, **{name: float(scaling[f"{name}_median"].sel(u_p_range=r)) for name in (
+                    "contact_over_quasistatic", "kinetic_stress_share", "stress_balance", "fluctuation_share")})
+                       for r in ranges],
                 states=int(np.isfinite(residual).sum()), packings=int(np.isfinite(hugoniot.stress_xx_initial.values).sum()),
                 residual_max=float(np.nanmax(residual)), tolerance=float(hugoniot.attrs["tolerance"]))
 
@@ -300,6 +337,9 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hu
     env.filters["g"] = lambda v, digits=3: "n/a" if v is None or not np.isfinite(v) else f"{v:.{digits}g}"
     exponents = exponent_table(scaling)
     prediction = prediction_summary(scaling, hugoniot)
+    # the default's box: N grains at the packings' mean phi, L / W = aspect
+    default_width = float(np.sqrt(config["packing"]["n"] * MEAN_GRAIN_AREA / np.nanmean(shocks.phi.values)
+                                  / config["packing"]["aspect"]))
     halves = dict(eq2=deviation_table(scaling, "overlap_rise_ratio"), eq5=deviation_table(scaling, "eq5_speed_ratio"))
     context = dict(
         exponents=exponents, halves=halves, findings=findings(exponents, halves), prediction=prediction,
@@ -317,6 +357,8 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hu
         accounting=run_accounting(scaling),
         convergence=convergence_summary(convergence, shocks, scaling.attrs["strain_max"]),
         finite_size=finite_size_summary(finite_size),
+        crossover_agreement=crossover_agreement(scaling, finite_size, default_width),
+        default_width=default_width, level=float(model_ratio(1.0, config["model"]["alpha"])),
         front_widths=widths,
         figures={k: embedded(v) for k, v in figures.items()},
         animation=embedded(animation, "video/webm"),
@@ -356,6 +398,8 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hu
     html = env.get_template("index.html.j2").render(**context)
     write_atomically(output, lambda tmp: Path(tmp).write_text(html))
     summary = json.dumps({"exponents": context["exponents"], "deviations": context["deviations"],
-                          "prediction": {k: prediction[k] for k in ("rows", "per_delta0", "estimates", "paths")}}, indent=1)
+                          "prediction": {k: prediction[k] for k in ("rows", "per_delta0", "paths")} | {
+                              "estimates": [{k: str(v) if k == "label" else v for k, v in row.items()}
+                                            for row in prediction["estimates"]]}}, indent=1)
     write_atomically(out_dir / "summary.json", lambda tmp: Path(tmp).write_text(summary))
     return output

@@ -31,6 +31,12 @@ MEASURES = {
     "c_modulus": ("linear sound speed c_M", "v_g"),
 }
 
+#: measured and stored beside MEASURES, but not part of the free-width family (it came after)
+ALSO_MEASURED = {
+    "crossover_level": ("u_P*/u* where v_S/v_S(0) reaches F(1), u* = v_S(0) delta0 / (2R - delta0) "
+                        "(analysis.scaling.level_crossover; model: 2.25)", "1"),
+}
+
 
 def case_measures(shocks, weak_max, strain_max, alpha=2.5):
     """The MEASURES and v_S / c_M per u_P ratio of the cases of one width, from a Dataset laid
@@ -40,6 +46,7 @@ def case_measures(shocks, weak_max, strain_max, alpha=2.5):
     return {
         "v_s0_over_c": p["v_s0"] / c,
         "crossover_ratio": p["crossover_ratio"],
+        "crossover_level": p["crossover_level"],
         "delta_z": excess_contact_number(shocks),
         "c_modulus": c,
         "v_s_over_c": p["v"] / c[:, :, None],
@@ -85,7 +92,7 @@ def finite_size_dataset(cases, box_length, weak_max, strain_max, alpha=2.5):
     first = cases[widths[0]]
     delta0, seeds, ratios = first.delta0.values, first.seed.values, first.up_ratio.values
     shape = (delta0.size, len(widths), seeds.size)
-    values = {name: np.full(shape, np.nan) for name in MEASURES}
+    values = {name: np.full(shape, np.nan) for name in MEASURES | ALSO_MEASURED}
     values["v_s_over_c"] = np.full(shape + (ratios.size,), np.nan)
     box_width = np.full(shape, np.nan)
     for k, width in enumerate(widths):
@@ -96,7 +103,7 @@ def finite_size_dataset(cases, box_length, weak_max, strain_max, alpha=2.5):
     rigidity = 1.0 / values["delta_z"]
     dims = ("delta0", "width", "seed")
     data = {name: (dims, values[name], {"long_name": long, "units": units})
-            for name, (long, units) in MEASURES.items()}
+            for name, (long, units) in (MEASURES | ALSO_MEASURED).items()}
     data["v_s_over_c"] = (dims + ("up_ratio",), values["v_s_over_c"],
                           {"long_name": "front speed over c_M, v_S / c_M", "units": "1"})
     data["box_width"] = (dims, box_width, {"long_name": "measured box width W", "units": "diameter"})
@@ -105,7 +112,7 @@ def finite_size_dataset(cases, box_length, weak_max, strain_max, alpha=2.5):
     values["width_over_rigidity"] = box_width / rigidity
     data["width_over_rigidity"] = (dims, values["width_over_rigidity"],
                                    {"long_name": "box width over rigidity length W / l*", "units": "1"})
-    for name in list(MEASURES) + ["width_over_rigidity", "v_s_over_c"]:
+    for name in list(MEASURES) + list(ALSO_MEASURED) + ["width_over_rigidity", "v_s_over_c"]:
         mean, err = mean_and_error(values[name], axis=2)
         kept = ("delta0", "width") + (("up_ratio",) if name == "v_s_over_c" else ())
         units = data[name][2]["units"]

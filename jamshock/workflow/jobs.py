@@ -337,6 +337,7 @@ def figures_job(params, inputs, outputs):
     figures.finite_size(data["finite_size"], out / "finite_size")
     figures.crossover_prediction(shocks, scaling, data["hugoniot"], out / "crossover")
     figures.overlap_rise(scaling, data["hugoniot"], out / "overlap_rise")
+    figures.shocked_state(scaling, out / "shocked_state")
     figures.chain_profiles(chain, out / "fig4a")
     figures.effective_particle(chain, out / "fig4b")
     (out / "fig2a_widths.json").write_text(json.dumps([float(w) for w in widths]))
