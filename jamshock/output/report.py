@@ -305,7 +305,8 @@ def prediction_summary(scaling, hugoniot):
 def path_summary(hugoniot):
     """Per delta0, medians over seeds along the quasi-static paths: the relaxed path's stress
     rise and energy over the affine path's at its first and last strain, and the contacts
-    made plus broken in the first step and along the whole path."""
+    made plus broken in the first step and along the whole path, and the steps at which the
+    relaxed stress fell (a rearrangement that gives way)."""
     rows = []
     for d in hugoniot.delta0.values:
         path = hugoniot.sel(delta0=d)
@@ -314,7 +315,9 @@ def path_summary(hugoniot):
         stress = (path.stress_xx_quasistatic - path.stress_xx_initial) / (path.stress_xx_affine - path.stress_xx_initial)
         energy = (path.energy_quasistatic - path.energy_initial) / (path.energy_affine - path.energy_initial)
         changes = path.contacts_made + path.contacts_broken
+        drops = path.stress_xx_quasistatic.diff("strain") <= 0
         rows.append(dict(
+            stress_drops=int(drops.sum()), steps=int(np.isfinite(path.stress_xx_quasistatic.values).sum()),
             delta0=float(d), first=float(strains[0]), last=float(strains[-1]), states=int(strains.size),
             stress_first=float(stress.isel(strain=0).median()), stress_last=float(stress.isel(strain=-1).median()),
             energy_first=float(energy.isel(strain=0).median()), energy_last=float(energy.isel(strain=-1).median()),
