@@ -9,10 +9,10 @@ from jamshock.analysis.prediction import prediction_dataset
 from jamshock.analysis.scaling import master_curve, model_ratio
 from jamshock.analysis.synthetic import hertz_stress, model_hugoniot, model_shocks, pure_law
 from jamshock.md.contact import mean_pair_prefactor, prefactor_form_code
-from jamshock.model.hugoniot import rayleigh_line, speed_at
+from jamshock.model.hugoniot import rayleigh_line, speed_at, strain_grid
 from jamshock.model.theory import chain_sound_speed, crossover_factor, crossover_speed, front_speed_ratio
 from jamshock.systems.chain import precompressed_chain
-from jamshock.systems.compression import energy_per_grain, strain_grid, uniaxial_path
+from jamshock.systems.compression import energy_per_grain, uniaxial_path
 from jamshock.units import MEAN_GRAIN_MASS
 
 

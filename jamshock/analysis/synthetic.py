@@ -13,9 +13,8 @@ scatter of v_S and K (the front-speed and energy errors).
 import numpy as np
 import xarray as xr
 
-from ..model.hugoniot import rayleigh_line
+from ..model.hugoniot import rayleigh_line, strain_grid
 from ..model.theory import compression_ratio, crossover_factor, front_speed_ratio, model_energies
-from ..systems.compression import strain_grid
 
 DELTA0 = np.array([1e-4, 3e-4, 1e-3, 3e-3])
 RATIOS = np.array([0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0])

@@ -16,6 +16,17 @@ Stress in E*, density in mass / diameter^2 (2D), speeds in v_g.
 import numpy as np
 
 
+def strain_grid(delta0, largest, per_decade=3):
+    """The strains of a path: the points 10^(k / per_decade) from the largest at or below
+    0.1 delta0 to the smallest at or above `largest`, shape (S,).  Every delta0 shares the grid,
+    so paths at different delta0 line up on one strain coordinate."""
+    low = np.floor(per_decade * np.log10(0.1 * delta0) + 1e-9)
+    high = np.ceil(per_decade * np.log10(largest) - 1e-9)
+    if high < low:
+        raise ValueError(f"largest={largest!r} lies below 0.1 delta0 = {0.1 * delta0!r}: no strain to cover")
+    return 10.0 ** (np.arange(low, high + 1) / per_decade)
+
+
 def rayleigh_line(strain, stress, stress0, density):
     """(u_P, v_S) of steady fronts to the states (strain, stress) (arrays, same shape) from
     the state at rest at stress0 with density rho0.  NaN where the stress has not risen."""

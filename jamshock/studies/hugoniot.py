@@ -10,8 +10,8 @@ its linear sound speed c_M.
 import numpy as np
 import xarray as xr
 
-from ..model.hugoniot import rayleigh_line
-from ..systems.compression import strain_grid, uniaxial_path
+from ..model.hugoniot import rayleigh_line, strain_grid
+from ..systems.compression import uniaxial_path
 from ..systems.packing import packing_from_dataset
 from ..units import cf_attrs
 

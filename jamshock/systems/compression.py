@@ -78,17 +78,6 @@ def contact_set(packing, nl):
     return set((low.astype(np.int64) * packing.n + high).tolist())
 
 
-def strain_grid(delta0, largest, per_decade=3):
-    """The strains of a path: the points 10^(k / per_decade) from the largest at or below
-    0.1 delta0 to the smallest at or above `largest`, shape (S,).  Every delta0 shares the grid,
-    so paths at different delta0 line up on one strain coordinate."""
-    low = np.floor(per_decade * np.log10(0.1 * delta0) + 1e-9)
-    high = np.ceil(per_decade * np.log10(largest) - 1e-9)
-    if high < low:
-        raise ValueError(f"largest={largest!r} lies below 0.1 delta0 = {0.1 * delta0!r}: no strain to cover")
-    return 10.0 ** (np.arange(low, high + 1) / per_decade)
-
-
 def uniaxial_path(packing, strains, tolerance, log=None):
     """The quasi-static path of `packing` through increasing `strains` (S,), each state
     relaxed to residual `tolerance`.  The packing itself is left as it was.  Returns

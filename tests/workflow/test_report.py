@@ -50,11 +50,11 @@ def test_html_is_valid_and_complete(smoke_run):
     prefix = "data:image/png;base64,"
     assert all(src.startswith(prefix) for src in checker.images)
     assert sorted(base64.b64decode(src[len(prefix):]) for src in checker.images) == figures
-    assert len(figures) == 13
+    assert len(figures) == 16
     # links within the page name an id on it; the others, a file beside it
     for src in checker.links:
         assert src[1:] in checker.ids if src.startswith("#") else (page.parent / src).exists(), src
-    assert {"findings", "runs"} <= checker.ids
+    assert {"findings", "runs", "why-the-crossover-is-late"} <= checker.ids
     assert "http://" not in text and "https://" not in text  # works offline
     for word in ("exponent", "1/4", "5/4", "1/5", "Provenance", "git_commit", "undecided", "jackknife",
                  "Corrections to scaling", "Hertz's small-strain range"):
@@ -100,6 +100,6 @@ def test_page_in_headless_chromium(smoke_run, tmp_path):
         driver.quit()
     duration, advanced, video_width = video
     assert np.isfinite(duration) and duration > 0 and advanced > 0 and video_width > 0, video
-    assert len(sizes) == 13
+    assert len(sizes) == 16
     assert all(done and w > 0 and h > 0 for done, w, h in sizes), sizes
     assert not errors, errors
