@@ -152,7 +152,9 @@ def prediction_dataset(shocks, hugoniot, weak_max=0.1, strong_min=10.0, strain_m
         ratio = p["v"] / predicted
         v[f"data_over_{kind}"] = (dims3, ratio, f"measured v_S over the {what}'s prediction", "1")
         v |= _medians(f"data_over_{kind}", up_ratio, used, ratio, f"v_S over the {what}'s prediction")
-        q = per_packing(as_data(shocks, np.where(np.isfinite(p["v"]), predicted, np.nan)),
+        # the runs the data's estimators use: measured (steady or not, as the plateau flags say)
+        # and inside Hertz's range by their measured strain
+        q = per_packing(as_data(shocks, np.where(np.isfinite(shocks.v_s.values) & p["hertz"], predicted, np.nan)),
                         weak_max, strong_min, strain_max, alpha)
         v[f"{kind}_u_p_star_over_u_star_seed"] = (("delta0", "seed"), q["crossover_ratio"],
                                                   f"u_P*/u* of the {what}'s prediction at the runs' u_P", "1")

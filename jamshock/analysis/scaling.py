@@ -160,7 +160,8 @@ def level_crossover(u_p, v_s, weak_u, weak_v, alpha=2.5, start=None, iterations=
     how far the runs extend beyond the crossover, whatever shape the data's curve has there
     (a master-curve fit of F does: its u_P* follows the strong runs).  On the model's own
     curve it is u_P*.  u_p, v_s (runs,), NaN runs skipped; start: a first u_P* (default: the
-    largest weak run's u_P); NaN if no pair of neighbouring runs brackets the level."""
+    largest weak run's u_P); NaN if no pair of neighbouring runs brackets the level, or if the
+    two are not solved within `iterations`."""
     ok = np.isfinite(u_p) & np.isfinite(v_s) & (u_p > 0)
     weak = np.isfinite(weak_u) & np.isfinite(weak_v)
     if ok.sum() < 2 or not weak.any():
@@ -175,9 +176,9 @@ def level_crossover(u_p, v_s, weak_u, weak_v, alpha=2.5, start=None, iterations=
         if not np.isfinite(new):
             return np.nan, v0
         if abs(new - star) <= 1e-10 * star:
-            break
+            return new, v0
         star = new
-    return new, v0
+    return np.nan, v0  # not converged: the bracketing runs kept changing
 
 
 # --- estimators over many packings -----------------------------------------------------------
