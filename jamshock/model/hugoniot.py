@@ -46,19 +46,33 @@ def linear_extension(strain, v_s, c, points=12, decades=4.0):
     return np.concatenate([low, strain]), np.concatenate([extended, v_s])
 
 
+def _extended_path(strain, v_s, c):
+    """The finite points of one Hugoniot (strain, v_S (S,)) with `linear_extension` below them;
+    None with fewer than two."""
+    keep = np.isfinite(v_s)
+    if keep.sum() < 2:
+        return None
+    return linear_extension(np.asarray(strain)[keep], np.asarray(v_s)[keep], c)
+
+
+def _along(x, grid, v_s, c):
+    """v_S at x (any shape) by log-log interpolation over increasing `grid`: c below it, NaN
+    above it and where x is not positive."""
+    x = np.asarray(x, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        log_x = np.log(x)
+        v = np.exp(np.interp(log_x, np.log(grid), np.log(v_s), left=np.log(c), right=np.nan))
+    return np.where(np.isfinite(log_x), v, np.nan)
+
+
 def speed_at_strain(strains, strain, v_s, c):
     """v_S of the Rayleigh line at `strains` (any shape) along one Hugoniot given at increasing
     strains (strain, v_S (S,)), interpolated in log-log and continued below its first strain by
     `linear_extension`; NaN beyond its last strain."""
-    strains = np.asarray(strains, dtype=float)
-    keep = np.isfinite(v_s)
-    if keep.sum() < 2:
-        return np.full(strains.shape, np.nan)
-    strain, v_s = linear_extension(np.asarray(strain)[keep], np.asarray(v_s)[keep], c)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        log_e = np.log(strains)
-        v = np.exp(np.interp(log_e, np.log(strain), np.log(v_s), left=np.log(c), right=np.nan))
-    return np.where(np.isfinite(log_e), v, np.nan)
+    path = _extended_path(strain, v_s, c)
+    if path is None:
+        return np.full(np.shape(strains), np.nan)
+    return _along(strains, *path, c)
 
 
 def speed_at(u_p, strain, v_s, c):
@@ -67,15 +81,10 @@ def speed_at(u_p, strain, v_s, c):
     sound speed c (v_S -> c as u_P -> 0).  NaN above the path's largest u_P, where it has no
     data, and everywhere if u_P = eps v_S does not increase along the path (a Hugoniot that
     folds back has no single v_S(u_P))."""
-    u_p = np.asarray(u_p, dtype=float)
-    keep = np.isfinite(v_s)
-    if keep.sum() < 2:
-        return np.full(u_p.shape, np.nan)
-    strain, v_s = linear_extension(np.asarray(strain)[keep], np.asarray(v_s)[keep], c)
-    path_u = strain * v_s
+    path = _extended_path(strain, v_s, c)
+    if path is None:
+        return np.full(np.shape(u_p), np.nan)
+    path_u = path[0] * path[1]
     if np.any(np.diff(path_u) <= 0):
-        return np.full(u_p.shape, np.nan)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        log_u = np.log(u_p)
-        v = np.exp(np.interp(log_u, np.log(path_u), np.log(v_s), left=np.log(c), right=np.nan))
-    return np.where(np.isfinite(log_u), v, np.nan)
+        return np.full(np.shape(u_p), np.nan)
+    return _along(u_p, path_u, path[1], c)
