@@ -11,18 +11,30 @@ include: "rules/fronts.smk"
 include: "rules/collect.smk"
 include: "rules/hugoniot.smk"
 include: "rules/scaling.smk"
-include: "rules/convergence.smk"
-include: "rules/finite_size.smk"
-include: "rules/figures.smk"
-include: "rules/chain.smk"
-include: "rules/ordered.smk"
-include: "rules/curved.smk"
-include: "rules/trajectories.smk"
-include: "rules/report.smk"
 
 
-rule all:
-    default_target: True
-    input:
-        report="results/report/index.html",
-        trajectories=rules.trajectories.output,
+if ALPHA_STUDY:
+
+    include: "rules/alpha.smk"
+
+    rule all:
+        default_target: True
+        input:
+            report="results/alpha/index.html",
+
+else:
+
+    include: "rules/convergence.smk"
+    include: "rules/finite_size.smk"
+    include: "rules/figures.smk"
+    include: "rules/chain.smk"
+    include: "rules/ordered.smk"
+    include: "rules/curved.smk"
+    include: "rules/trajectories.smk"
+    include: "rules/report.smk"
+
+    rule all:
+        default_target: True
+        input:
+            report="results/report/index.html",
+            trajectories=rules.trajectories.output,

@@ -11,10 +11,21 @@ properties:
     required: [alpha, prefactor_form]
     properties:
       alpha:
-        description: Contact exponent alpha of V = eps/alpha delta^alpha (Hertz 2.5).
-        type: number
-        minimum: 2
-        maximum: 4
+        description: >-
+          Contact exponent alpha of V = eps/alpha delta^alpha (Hertz 2.5), each in [2, 4]. A
+          number runs the reproduction in results/; a list runs the alpha study, each alpha in
+          results/alpha_<alpha>/ and the report across them in results/alpha/.
+        anyOf:
+          - type: number
+            minimum: 2
+            maximum: 4
+          - type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 2
+              maximum: 4
       prefactor_form:
         description: Stiffness prefactor eps_ij, "paper" (4/3 R_iR_j/(R_i+R_j)) or "textbook" (its square root).
         type: string

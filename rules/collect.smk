@@ -3,11 +3,11 @@ rule collect:
         fronts=front_files,
         packings=packing_files,
     output:
-        shocks="results/shocks.nc",
+        shocks=study_path("shocks.nc"),
     log:
-        "logs/collect.log",
+        log_path("collect.log"),
     benchmark:
-        "results/benchmarks/collect/collect.tsv"
+        study_path("benchmarks/collect/collect.tsv")
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -2,6 +2,7 @@
 
 import json
 import os
+import re
 from pathlib import Path
 
 from snakemake.utils import validate
@@ -33,29 +34,74 @@ DELTA0 = {label(d): d for d in config["packing"]["delta0"]}
 SEEDS = {str(s): s for s in config["packing"]["seeds"]}
 UP_RATIOS = {label(r): r for r in config["shock"]["up_ratios"]}
 
+# model.alpha a number: one contact law in today's layout (results/, logs/), with every study.
+# A list: the alpha study, each alpha's packings, runs, paths and scaling under
+# results/alpha_<alpha>/ (logs/alpha_<alpha>/), judged against the claims at that alpha
+# (jamshock.model.claims), and the report across alpha (rules/alpha.smk); the studies that
+# are Hertz's alone (chain, lattice, curved piston, finite size, convergence) are not run.
+ALPHA_STUDY = isinstance(config["model"]["alpha"], list)
+ALPHAS = {
+    label(a): float(a)
+    for a in (config["model"]["alpha"] if ALPHA_STUDY else [config["model"]["alpha"]])
+}
+RESULTS = "results/alpha_{alpha}" if ALPHA_STUDY else "results"
+LOGS = "logs/alpha_{alpha}" if ALPHA_STUDY else "logs"
 
-def hertz_ratios(delta0):
-    """Labels of the u_P ratios run at delta0: those whose model strain u_P / v_S
-    (jamshock.model.theory.model_strain) is at most shock.strain_max, so every run stays inside
-    Hertz's small-strain range and packings nearer jamming reach stronger shocks."""
+
+def study_path(path, alpha=None, **values):
+    """results/<path> of one alpha's part of the workflow (results/alpha_{alpha}/<path> in the
+    alpha study): a pattern for a rule, or, given the alpha label and the values of the other
+    wildcards, one file."""
+    pattern = f"{RESULTS}/{path}"
+    return pattern if alpha is None else pattern.format(alpha=alpha, **values)
+
+
+def log_path(path):
+    """logs/<path>, with the alpha study's alpha in it."""
+    return f"{LOGS}/{path}"
+
+
+def alpha_label(wildcards):
+    """The label of the job's alpha: its wildcard in the alpha study, else the one alpha."""
+    return wildcards.alpha if ALPHA_STUDY else next(iter(ALPHAS))
+
+
+def model_of(wildcards):
+    """The contact law of the job's alpha (the config's model section at that alpha)."""
+    return dict(
+        alpha=ALPHAS[alpha_label(wildcards)],
+        prefactor_form=config["model"]["prefactor_form"],
+    )
+
+
+def hertz_ratios(delta0, alpha):
+    """Labels of the u_P ratios run at delta0 and contact exponent alpha: those whose model
+    strain u_P / v_S (jamshock.model.theory.model_strain) is at most shock.strain_max, so every
+    run stays inside Hertz's small-strain range and packings nearer jamming reach stronger
+    shocks."""
     limit = config["shock"]["strain_max"]
-    alpha = config["model"]["alpha"]
     kept = ratios_within_strain(UP_RATIOS.values(), delta0, limit, alpha)
     if not kept:
+        at = f"delta0={delta0!r}" + (f" and alpha={alpha!r}" if ALPHA_STUDY else "")
         raise ValueError(
-            f"config shock.strain_max={limit!r} leaves no u_P ratio at delta0={delta0!r}: the "
+            f"config shock.strain_max={limit!r} leaves no u_P ratio at {at}: the "
             f"smallest of shock.up_ratios has model strain "
             f"{model_strain(min(UP_RATIOS.values()), delta0, alpha):.3g}; raise it or add smaller ratios"
         )
     return sorted((label(r) for r in kept), key=float)
 
 
-RUN_RATIOS = {d: hertz_ratios(value) for d, value in DELTA0.items()}
+# alpha label -> delta0 label -> labels of the u_P ratios run there
+RUN_RATIOS = {
+    a: {d: hertz_ratios(value, alpha) for d, value in DELTA0.items()}
+    for a, alpha in ALPHAS.items()
+}
 
 
 wildcard_constraints:
     delta0="|".join(DELTA0),
     seed="|".join(SEEDS),
+    alpha="|".join(re.escape(a) for a in ALPHAS),
 
 
 def to_json(params):
@@ -71,23 +117,25 @@ def packing_params(wildcards):
             delta0=DELTA0[wildcards.delta0],
             seed=SEEDS[wildcards.seed],
             tolerance=p["tolerance"],
-            **config["model"],
+            **model_of(wildcards),
         )
     )
 
 
 def shock_params(wildcards):
-    params = dict(config["shock"], up_ratios=run_ratios(wildcards.delta0))
-    if (wildcards.delta0, wildcards.seed) == (FIG_DELTA0, FIG_SEED):
+    params = dict(
+        config["shock"], up_ratios=run_ratios(wildcards.delta0, alpha_label(wildcards))
+    )
+    if not ALPHA_STUDY and (wildcards.delta0, wildcards.seed) == (FIG_DELTA0, FIG_SEED):
         params["snapshot"] = dict(
             up_ratio=UP_RATIOS[FIG_SNAPSHOT], fronts=animation_fronts()
         )
     return to_json(params)
 
 
-def run_ratios(delta0):
-    """The u_P ratios (values) run at delta0 (a label)."""
-    return [UP_RATIOS[r] for r in RUN_RATIOS[delta0]]
+def run_ratios(delta0, alpha):
+    """The u_P ratios (values) run at delta0 and alpha (labels)."""
+    return [UP_RATIOS[r] for r in RUN_RATIOS[alpha][delta0]]
 
 
 def animation_fronts():
@@ -103,46 +151,50 @@ def fronts_params(wildcards):
     return to_json(config["fronts"])
 
 
-def runs_file(delta0, seed):
-    return f"results/shocks/delta0_{delta0}/seed_{seed}.nc"
+PACKING = "packings/delta0_{delta0}/seed_{seed}.nc"
+RUNS = "shocks/delta0_{delta0}/seed_{seed}.nc"
+FRONTS = "fronts/delta0_{delta0}/seed_{seed}.nc"
 
 
-def fronts_file(delta0, seed):
-    return f"results/fronts/delta0_{delta0}/seed_{seed}.nc"
+def per_packing_files(path, wildcards):
+    """(delta0, seed, file) of every packing of the job's alpha, `path` one packing's pattern."""
+    alpha = alpha_label(wildcards)
+    return [
+        (DELTA0[d], SEEDS[s], study_path(path, alpha, delta0=d, seed=s))
+        for d in DELTA0
+        for s in SEEDS
+    ]
 
 
-def front_files(wildcards=None):
-    return [fronts_file(d, s) for d in DELTA0 for s in SEEDS]
+def front_files(wildcards):
+    return [f for _, _, f in per_packing_files(FRONTS, wildcards)]
 
 
-def packing_files(wildcards=None):
-    return [f"results/packings/delta0_{d}/seed_{s}.nc" for d in DELTA0 for s in SEEDS]
+def packing_files(wildcards):
+    return [f for _, _, f in per_packing_files(PACKING, wildcards)]
 
 
 def collect_params(wildcards):
     return to_json(
         dict(
-            fronts=[
-                (DELTA0[d], SEEDS[s], fronts_file(d, s)) for d in DELTA0 for s in SEEDS
-            ],
-            packings=[
-                (DELTA0[d], SEEDS[s], f"results/packings/delta0_{d}/seed_{s}.nc")
-                for d in DELTA0
-                for s in SEEDS
-            ],
+            fronts=per_packing_files(FRONTS, wildcards),
+            packings=per_packing_files(PACKING, wildcards),
         )
     )
 
 
 THREADS = config["resources"]["threads"]
 N = config["packing"]["n"]
-MODEL = dict(
-    alpha=config["model"]["alpha"], prefactor_form=config["model"]["prefactor_form"]
-)
+if not ALPHA_STUDY:
+    # the one contact law of the studies beyond the shocks (chain, lattice, curved piston,
+    # finite size, convergence, figures): its label and model
+    ALPHA = next(iter(ALPHAS))
+    MODEL = model_of(None)
 
 
-def shock_steps(delta0, ratio):
-    """Expected MD steps of the run at u_P ratio `ratio` on a packing at delta0 (values)."""
+def shock_steps(delta0, ratio, model):
+    """Expected MD steps of the run at u_P ratio `ratio` on a packing at delta0 (values), for
+    the contact law `model` (`model_of`)."""
     p = config["packing"]
     return sizing.shock_steps(
         p["n"],
@@ -151,7 +203,7 @@ def shock_steps(delta0, ratio):
         ratio,
         config["shock"]["dt_factor"],
         config["shock"]["stop_fraction"],
-        **MODEL,
+        **model,
     )
 
 
@@ -163,7 +215,10 @@ def packing_runtime(wildcards):
 def shock_runtime(wildcards):
     """Minutes for the expected MD steps of the packing's runs (jamshock.workflow.sizing)."""
     delta0 = DELTA0[wildcards.delta0]
-    steps = [shock_steps(delta0, r) for r in run_ratios(wildcards.delta0)]
+    steps = [
+        shock_steps(delta0, r, model_of(wildcards))
+        for r in run_ratios(wildcards.delta0, alpha_label(wildcards))
+    ]
     return sizing.minutes(sum(sizing.md_seconds(s, N, THREADS) for s in steps))
 
 
@@ -218,7 +273,7 @@ def shock_memory_mb(wildcards):
     bins = (
         sizing.box_length(N, config["packing"]["aspect"]) / config["shock"]["bin_width"]
     )
-    runs = max(len(r) for r in RUN_RATIOS.values())
+    runs = max(len(r) for r in RUN_RATIOS[alpha_label(wildcards)].values())
     return sizing.memory_mb(N, runs * config["shock"]["frames"], int(bins) + 1)
 
 
@@ -253,14 +308,19 @@ def check_choice(section, key, allowed):
     return label(value)
 
 
-FIG_DELTA0 = check_choice("figures", "delta0", DELTA0)
-FIG_SEED = str(config["figures"]["seed"])
-if FIG_SEED not in SEEDS:
-    raise ValueError(
-        f"config figures.seed={config['figures']['seed']!r} is not allowed; use one of {sorted(SEEDS)}"
+if not ALPHA_STUDY:
+    FIG_DELTA0 = check_choice("figures", "delta0", DELTA0)
+    FIG_SEED = str(config["figures"]["seed"])
+    if FIG_SEED not in SEEDS:
+        raise ValueError(
+            f"config figures.seed={config['figures']['seed']!r} is not allowed; use one of {sorted(SEEDS)}"
+        )
+    FIG_SNAPSHOT = check_choice(
+        "figures", "snapshot_up_ratio", RUN_RATIOS[ALPHA][FIG_DELTA0]
     )
-FIG_SNAPSHOT = check_choice("figures", "snapshot_up_ratio", RUN_RATIOS[FIG_DELTA0])
-FIG_PROFILE = check_choice("figures", "profile_up_ratio", RUN_RATIOS[FIG_DELTA0])
+    FIG_PROFILE = check_choice(
+        "figures", "profile_up_ratio", RUN_RATIOS[ALPHA][FIG_DELTA0]
+    )
 FIGURES = [
     "fig1",
     "fig2a",
@@ -281,7 +341,18 @@ FIGURES = [
 ]
 
 
-STEADY_DELTA0 = sorted({FIG_DELTA0, label(min(DELTA0.values()))}, key=float)
+if not ALPHA_STUDY:
+    STEADY_DELTA0 = sorted({FIG_DELTA0, label(min(DELTA0.values()))}, key=float)
+
+
+def fronts_file(delta0, seed):
+    """The fronts file of one packing in the single-alpha layout."""
+    return study_path(FRONTS, ALPHA, delta0=delta0, seed=seed)
+
+
+def packing_file(delta0, seed):
+    """The packing file in the single-alpha layout."""
+    return study_path(PACKING, ALPHA, delta0=delta0, seed=seed)
 
 
 def steady_front_files(wildcards=None):
@@ -295,7 +366,7 @@ def steady_fronts():
     strongest u_P of each delta0 of `steady_front_files`."""
     chosen = []
     for d in STEADY_DELTA0:
-        ratios = RUN_RATIOS[d]
+        ratios = RUN_RATIOS[ALPHA][d]
         for r in (ratios[0], ratios[len(ratios) // 2], ratios[-1]):
             chosen.append((fronts_file(d, FIG_SEED), UP_RATIOS[r]))
     return chosen
@@ -315,36 +386,31 @@ def trajectories_params(wildcards):
     return to_json(dict(snapshot_up_ratio=UP_RATIOS[FIG_SNAPSHOT]))
 
 
-FIGURE_RUNS = runs_file(FIG_DELTA0, FIG_SEED)
-
-
 CONVERGENCE = config["convergence"]
 CONVERGENCE_DELTA0 = [
     label(min(DELTA0.values())),
     label(max(DELTA0.values())),
 ]
 CONVERGENCE_SEED = str(CONVERGENCE["seed"])
-if CONVERGENCE_SEED not in SEEDS:
-    raise ValueError(
-        f"config convergence.seed={CONVERGENCE['seed']!r} is not allowed; use one of {sorted(SEEDS)}"
-    )
-CONVERGENCE_RATIOS = []
-for ratio in CONVERGENCE["up_ratios"]:
-    for d in CONVERGENCE_DELTA0:
-        if label(ratio) not in RUN_RATIOS[d]:
-            raise ValueError(
-                f"config convergence.up_ratios holds {ratio!r}, which is not allowed; use "
-                f"ratios run at delta0 = {d} (shock.up_ratios within shock.strain_max): "
-                f"{RUN_RATIOS[d]}"
-            )
-    CONVERGENCE_RATIOS.append(label(ratio))
+CONVERGENCE_RATIOS = [label(ratio) for ratio in CONVERGENCE["up_ratios"]]
+if not ALPHA_STUDY:
+    FIGURE_RUNS = study_path(RUNS, ALPHA, delta0=FIG_DELTA0, seed=FIG_SEED)
+    if CONVERGENCE_SEED not in SEEDS:
+        raise ValueError(
+            f"config convergence.seed={CONVERGENCE['seed']!r} is not allowed; use one of {sorted(SEEDS)}"
+        )
+    for ratio in CONVERGENCE["up_ratios"]:
+        for d in CONVERGENCE_DELTA0:
+            if label(ratio) not in RUN_RATIOS[ALPHA][d]:
+                raise ValueError(
+                    f"config convergence.up_ratios holds {ratio!r}, which is not allowed; use "
+                    f"ratios run at delta0 = {d} (shock.up_ratios within shock.strain_max): "
+                    f"{RUN_RATIOS[ALPHA][d]}"
+                )
 
 
 def convergence_packings(wildcards=None):
-    return [
-        f"results/packings/delta0_{d}/seed_{CONVERGENCE_SEED}.nc"
-        for d in CONVERGENCE_DELTA0
-    ]
+    return [packing_file(d, CONVERGENCE_SEED) for d in CONVERGENCE_DELTA0]
 
 
 def convergence_fronts(wildcards=None):
@@ -357,7 +423,7 @@ def convergence_params(wildcards):
             cases=[
                 (
                     DELTA0[d],
-                    f"results/packings/delta0_{d}/seed_{CONVERGENCE_SEED}.nc",
+                    packing_file(d, CONVERGENCE_SEED),
                     fronts_file(d, CONVERGENCE_SEED),
                     [UP_RATIOS[r] for r in CONVERGENCE_RATIOS],
                 )
@@ -380,67 +446,60 @@ def convergence_runtime(wildcards):
     for d in CONVERGENCE_DELTA0:
         seconds += 3 * sizing.packing_seconds(N, DELTA0[d], THREADS)
         for r in CONVERGENCE_RATIOS:
-            steps = shock_steps(DELTA0[d], UP_RATIOS[r])
+            steps = shock_steps(DELTA0[d], UP_RATIOS[r], MODEL)
             seconds += (1 + CONVERGENCE["dt_divisor"]) * sizing.md_seconds(
                 steps, N, THREADS
             )
     return sizing.minutes(seconds)
 
 
-def hugoniot_strains(delta0):
-    """Strains of the quasi-static path at delta0 (a label): up past the model strain of the
-    strongest run there (jamshock.studies.hugoniot.hugoniot_strains)."""
-    h = config["hugoniot"]
-    largest = model_strain(
-        max(run_ratios(delta0)), DELTA0[delta0], config["model"]["alpha"]
-    )
-    return hugoniot.hugoniot_strains(
-        DELTA0[delta0], largest, h["per_decade"], h["strain_margin"]
+def largest_strain(wildcards):
+    """Model strain of the strongest run of the job's delta0 and alpha."""
+    alpha = alpha_label(wildcards)
+    return model_strain(
+        max(run_ratios(wildcards.delta0, alpha)),
+        DELTA0[wildcards.delta0],
+        ALPHAS[alpha],
     )
 
 
 def hugoniot_case_params(wildcards):
-    delta0 = DELTA0[wildcards.delta0]
     return to_json(
         dict(
             config["hugoniot"],
-            delta0=delta0,
-            largest_strain=model_strain(
-                max(run_ratios(wildcards.delta0)), delta0, config["model"]["alpha"]
-            ),
+            delta0=DELTA0[wildcards.delta0],
+            largest_strain=largest_strain(wildcards),
             tolerance=config["packing"]["tolerance"],
         )
     )
 
 
-def hugoniot_case_file(delta0, seed):
-    return f"results/hugoniot/delta0_{delta0}/seed_{seed}.nc"
+QUASISTATIC_PATH = "hugoniot/delta0_{delta0}/seed_{seed}.nc"
 
 
-def hugoniot_files(wildcards=None):
-    return [hugoniot_case_file(d, s) for d in DELTA0 for s in SEEDS]
+def hugoniot_files(wildcards):
+    return [f for _, _, f in per_packing_files(QUASISTATIC_PATH, wildcards)]
 
 
 def hugoniot_params(wildcards):
-    return to_json(
-        dict(
-            cases=[
-                (DELTA0[d], SEEDS[s], hugoniot_case_file(d, s))
-                for d in DELTA0
-                for s in SEEDS
-            ]
-        )
-    )
+    return to_json(dict(cases=per_packing_files(QUASISTATIC_PATH, wildcards)))
 
 
 def hugoniot_runtime(wildcards):
-    """Minutes for the relaxations of one packing's path."""
-    strains = hugoniot_strains(wildcards.delta0).size
+    """Minutes for the relaxations of one packing's path (its strains:
+    jamshock.studies.hugoniot.hugoniot_strains)."""
+    h = config["hugoniot"]
+    strains = hugoniot.hugoniot_strains(
+        DELTA0[wildcards.delta0],
+        largest_strain(wildcards),
+        h["per_decade"],
+        h["strain_margin"],
+    ).size
     return sizing.minutes(sizing.path_seconds(N, strains, THREADS))
 
 
 def scaling_params(wildcards):
-    return to_json(dict(alpha=config["model"]["alpha"], **config["scaling"]))
+    return to_json(dict(alpha=ALPHAS[alpha_label(wildcards)], **config["scaling"]))
 
 
 def report_params(wildcards):
@@ -496,7 +555,7 @@ def finite_size_case_params(wildcards):
             up_ratios=FINITE_SIZE["up_ratios"],
             shock=config["shock"],
             fronts=config["fronts"],
-            **config["model"],
+            **MODEL,
         )
     )
 
@@ -513,7 +572,7 @@ def finite_size_params(wildcards):
             length=FINITE_SIZE["length"],
             weak_max=config["scaling"]["weak_max"],
             strain_max=config["scaling"]["strain_max"],
-            alpha=config["model"]["alpha"],
+            alpha=MODEL["alpha"],
         )
     )
 
@@ -542,3 +601,30 @@ def finite_size_memory_mb(wildcards):
     n, _ = finite_size_box(wildcards)
     bins = FINITE_SIZE["length"] / config["shock"]["bin_width"]
     return sizing.memory_mb(n, config["shock"]["frames"], int(bins) + 1)
+
+
+# --- the alpha study: model.alpha a list ------------------------------------------------------
+ALPHA_FIGURES = ["alpha_exponents", "alpha_crossover", "alpha_collapses"]
+
+
+def alpha_files(name):
+    """Each alpha's results/alpha_<alpha>/<name>, in the order of model.alpha."""
+    return [study_path(name, a) for a in ALPHAS]
+
+
+def alpha_params(wildcards):
+    return to_json(
+        dict(scalings=[(ALPHAS[a], study_path("scaling.nc", a)) for a in ALPHAS])
+    )
+
+
+def alpha_report_params(wildcards):
+    return to_json(
+        dict(
+            scalings=[(ALPHAS[a], study_path("scaling.nc", a)) for a in ALPHAS],
+            hugoniots=[(ALPHAS[a], study_path("hugoniot.nc", a)) for a in ALPHAS],
+            figures=ALPHA_FIGURES,
+            config=config,
+            templates=os.path.relpath(Path(workflow.basedir) / "report" / "templates"),
+        )
+    )

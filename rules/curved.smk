@@ -12,7 +12,7 @@ rule curved:
         mem_mb=lambda wildcards: sizing.memory_mb(config["curved"]["n"]),
         runtime=curved_runtime,
     params:
-        args=lambda wildcards: to_json(dict(config["curved"], **config["model"])),
+        args=lambda wildcards: to_json(dict(config["curved"], **MODEL)),
         code=code_version("curved"),
     shell:
         job_command("curved", outputs=["curved"])

@@ -1,12 +1,12 @@
 rule fronts:
     input:
-        runs="results/shocks/delta0_{delta0}/seed_{seed}.nc",
+        runs=study_path(RUNS),
     output:
-        fronts="results/fronts/delta0_{delta0}/seed_{seed}.nc",
+        fronts=study_path(FRONTS),
     log:
-        "logs/fronts/delta0_{delta0}/seed_{seed}.log",
+        log_path("fronts/delta0_{delta0}/seed_{seed}.log"),
     benchmark:
-        "results/benchmarks/fronts/delta0_{delta0}/seed_{seed}.tsv"
+        study_path("benchmarks/fronts/delta0_{delta0}/seed_{seed}.tsv")
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -1,12 +1,12 @@
 rule hugoniot_case:
     input:
-        packing="results/packings/delta0_{delta0}/seed_{seed}.nc",
+        packing=study_path(PACKING),
     output:
-        path="results/hugoniot/delta0_{delta0}/seed_{seed}.nc",
+        path=study_path(QUASISTATIC_PATH),
     log:
-        "logs/hugoniot/delta0_{delta0}/seed_{seed}.log",
+        log_path("hugoniot/delta0_{delta0}/seed_{seed}.log"),
     benchmark:
-        "results/benchmarks/hugoniot/delta0_{delta0}/seed_{seed}.tsv"
+        study_path("benchmarks/hugoniot/delta0_{delta0}/seed_{seed}.tsv")
     conda:
         "envs/jamshock.yaml"
     threads: THREADS
@@ -24,11 +24,11 @@ rule hugoniot:
     input:
         paths=hugoniot_files,
     output:
-        hugoniot="results/hugoniot.nc",
+        hugoniot=study_path("hugoniot.nc"),
     log:
-        "logs/hugoniot.log",
+        log_path("hugoniot.log"),
     benchmark:
-        "results/benchmarks/hugoniot/hugoniot.tsv"
+        study_path("benchmarks/hugoniot/hugoniot.tsv")
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -1,6 +1,6 @@
 rule ordered:
     input:
-        packing=f"results/packings/delta0_{label(min(config['packing']['delta0']))}/seed_{FIG_SEED}.nc",
+        packing=packing_file(label(min(DELTA0.values())), FIG_SEED),
     output:
         ordered="results/ordered.nc",
     log:

@@ -1,10 +1,10 @@
 rule packing:
     output:
-        packing="results/packings/delta0_{delta0}/seed_{seed}.nc",
+        packing=study_path(PACKING),
     log:
-        "logs/packing/delta0_{delta0}/seed_{seed}.log",
+        log_path("packing/delta0_{delta0}/seed_{seed}.log"),
     benchmark:
-        "results/benchmarks/packing/delta0_{delta0}/seed_{seed}.tsv"
+        study_path("benchmarks/packing/delta0_{delta0}/seed_{seed}.tsv")
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

@@ -12,6 +12,7 @@ rule report:
         widths="results/figures/fig2a_widths.json",
         animation="results/figures/fig1_animation.webm",
         template="report/templates/index.html.j2",
+        tables="report/templates/tables.html.j2",
     output:
         html="results/report/index.html",
         summary="results/report/summary.json",

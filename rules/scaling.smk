@@ -1,13 +1,13 @@
 rule scaling:
     input:
-        shocks="results/shocks.nc",
-        hugoniot="results/hugoniot.nc",
+        shocks=study_path("shocks.nc"),
+        hugoniot=study_path("hugoniot.nc"),
     output:
-        scaling="results/scaling.nc",
+        scaling=study_path("scaling.nc"),
     log:
-        "logs/scaling.log",
+        log_path("scaling.log"),
     benchmark:
-        "results/benchmarks/scaling/scaling.tsv"
+        study_path("benchmarks/scaling/scaling.tsv")
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -1,12 +1,12 @@
 rule shock:
     input:
-        packing="results/packings/delta0_{delta0}/seed_{seed}.nc",
+        packing=study_path(PACKING),
     output:
-        runs="results/shocks/delta0_{delta0}/seed_{seed}.nc",
+        runs=study_path(RUNS),
     log:
-        "logs/shock/delta0_{delta0}/seed_{seed}.log",
+        log_path("shock/delta0_{delta0}/seed_{seed}.log"),
     benchmark:
-        "results/benchmarks/shock/delta0_{delta0}/seed_{seed}.tsv"
+        study_path("benchmarks/shock/delta0_{delta0}/seed_{seed}.tsv")
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

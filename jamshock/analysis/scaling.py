@@ -13,6 +13,9 @@ Per packing (delta0, seed), from its runs:
   master fit      v_S = V0 F(u_P / u_P*), F the model's master curve (Eqs. 2 + 5), V0 and u_P*
                   free; u_P*/u* with u* = V0 delta0 / (2R - delta0) (the model says 2.25)
 
+The numbers in brackets are Hertz's (alpha = 5/2); at another alpha every claim is taken from
+`jamshock.model.claims`.
+
 Across delta0 and seeds (every interval: 95 %, delete-one-seed jackknife with Student's t on
 n_seeds - 1 degrees of freedom; its coverage is measured in tests/test_scaling.py):
   exponent_v_s0             free power law v_S(0) ~ delta0^a (paper 1/4), with local exponents
@@ -38,6 +41,7 @@ import xarray as xr
 from scipy import stats
 from scipy.optimize import minimize_scalar
 
+from ..model import claims
 from ..model.theory import (
     crossover_factor,
     crossover_speed,
@@ -47,8 +51,6 @@ from ..model.theory import (
     piston_speed_ratio,
 )
 
-PAPER_EXPONENTS = {"v_s0": 0.25, "u_p_star": 1.25, "strong": 0.2, "strong_prefactor": 0.0,
-                   "energy": 1.0, "crossover_ratio": 0.0, "delta_z": 0.5}
 # ranges of u_P/u_P* (each packing's fitted u_P*) for the data/model summaries; weak_max and
 # strong_min of the config are u_P ratios to u_P*_est and pick the runs of the fits
 RANGES = {"weak": (0.0, 0.3), "crossover": (0.3, 3.0), "strong": (3.0, np.inf)}
@@ -169,6 +171,8 @@ def level_crossover(u_p, v_s, weak_u, weak_v, alpha=2.5, start=None, iterations=
     order = np.argsort(u_p[ok])
     u, v = u_p[ok][order], v_s[ok][order]
     level = float(model_ratio(1.0, alpha))
+    if level <= 1.0:
+        return np.nan, np.nan  # the model's curve never rises (alpha = 2): no crossover to place
     star = float(start) if start is not None and np.isfinite(start) else float(weak_u[weak].max())
     for _ in range(iterations):
         v0 = weak_limit(weak_v[weak], weak_u[weak] / star, alpha)
@@ -407,7 +411,8 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
                 u[i, j, use], v[i, j, use], u[i, j, chosen], measured[i, j, chosen], alpha, u_star_p[i, j])
     crossover_ratio = u_star_p / crossover_speed(v0_fit, delta0)
     crossover_level = u_level / crossover_speed(v0_level, delta0)
-    position = u / u_star_p[:, :, None]
+    # as for v_S(0): without a fitted crossover (none to fit at alpha = 2, where F = 1), the design's
+    position = np.where(np.isfinite(u_star_p)[:, :, None], u / u_star_p[:, :, None], ratios)
     model_v = v0_fit[:, :, None] * model_ratio(position, alpha)
     # the model at the same positions u_P/u_P* with the paper's c ~ delta0^((alpha-2)/2) instead of
     # the data's V0: what P-independence of the strong branch means at these finite ratios
@@ -419,7 +424,7 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
     model_k, model_u = model_energies(compression, alpha)
     return dict(
         u=u, v=v, delta0=delta0, strain=strain, hertz=hertz, steady=steady, strong=strong,
-        v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p, u_p_star_level=u_level,
+        v_s0=v_s0, v0_fit=v0_fit, u_p_star=u_star_p, u_p_star_level=u_level, position=position,
         crossover_ratio=crossover_ratio, crossover_level=crossover_level, model_v=model_v, paper_u=paper_u, paper_v=paper_v,
         kinetic=shocks.kinetic_energy.values, potential=shocks.potential_energy.values,
         model_kinetic=model_k, model_potential=model_u,
@@ -446,6 +451,14 @@ def _energy_slope(kinetic, potential, mask):
         return within_slope(np.where(mask, np.log(potential), np.nan), np.where(mask, np.log(kinetic), np.nan))
 
 
+def _mean(values):
+    """Mean of the finite values; NaN, without a warning, where there is none (no crossover at
+    alpha = 2)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        return np.nanmean(values)
+
+
 def statistics(p, seeds):
     """Every pooled estimate on the packings of `seeds` (the jackknife's statistic)."""
     d = p["delta0"][:, seeds]
@@ -463,8 +476,8 @@ def statistics(p, seeds):
         "local_v_s0": np.array([power_law(d[[i, k]].ravel(), v_s0[[i, k]].ravel())[0] for i, k in pairs]),
         "u_p_star": power_law(d.ravel(), p["u_p_star"][:, seeds].ravel())[0],
         "crossover_ratio": power_law(d.ravel(), p["crossover_ratio"][:, seeds].ravel())[0],
-        "crossover_ratio_mean": np.nanmean(p["crossover_ratio"][:, seeds]),
-        "crossover_level_mean": np.nanmean(p["crossover_level"][:, seeds]),
+        "crossover_ratio_mean": _mean(p["crossover_ratio"][:, seeds]),
+        "crossover_level_mean": _mean(p["crossover_level"][:, seeds]),
         "strong": slope,
         "model_strong": model_slope,
         # data and model share each packing's fitted u_P*: their difference gets its own interval
@@ -492,21 +505,20 @@ def mean_and_error(values, axis=1):
 
 
 EXPONENTS = {
-    # name in scaling.nc: (statistic, long name, claim key, claim text)
-    "exponent_v_s0": ("v_s0", "exponent a of v_S(0) ~ delta0^a, free power law", "v_s0", "the paper's 1/4"),
+    # name in scaling.nc: (statistic, long name, claim key of jamshock.model.claims)
+    "exponent_v_s0": ("v_s0", "exponent a of v_S(0) ~ delta0^a, free power law", "v_s0"),
     "exponent_v_s0_asymptotic": ("v_s0_asymptotic", "asymptotic exponent a of v_S(0) = A delta0^a (1 + b delta0^(1/2))^(1/2)",
-                                 "v_s0", "the paper's 1/4"),
-    "exponent_u_p_star": ("u_p_star", "exponent b of u_P* ~ delta0^b, free power law", "u_p_star", "the paper's 5/4"),
+                                 "v_s0"),
+    "exponent_u_p_star": ("u_p_star", "exponent b of u_P* ~ delta0^b, free power law", "u_p_star"),
     "exponent_crossover_ratio": ("crossover_ratio", "exponent r of u_P*/u* ~ delta0^r (u* = V0 delta0/(2R - delta0), V0 of the master-curve fit)",
-                                 "crossover_ratio", "the model's 0"),
+                                 "crossover_ratio"),
     "exponent_strong": ("strong", "slope of log v_S on log u_P over strong runs in Hertz's range, an intercept per (delta0, seed)",
-                        "strong", "the asymptotic 1/5"),
+                        "strong"),
     "exponent_strong_prefactor": ("strong_prefactor", "exponent p of the strong prefactor A(delta0) ~ delta0^p at the fitted slope",
-                                  "strong_prefactor", "the paper's 0 (v_S independent of P)"),
+                                  "strong_prefactor"),
     "slope_energy": ("energy", "slope of log K on log U behind strong fronts in Hertz's range, an intercept per (delta0, seed)",
-                     "energy", "the paper's 1 (K ~ U)"),
-    "exponent_delta_z": ("delta_z", "exponent z of Delta z = Z - Z_iso ~ delta0^z, load-bearing grains", "delta_z",
-                         "jamming's 1/2"),
+                     "energy"),
+    "exponent_delta_z": ("delta_z", "exponent z of Delta z = Z - Z_iso ~ delta0^z, load-bearing grains", "delta_z"),
 }
 
 
@@ -519,16 +531,18 @@ JUDGED_ON_MODEL = {
 }
 
 
-def _like_for_like(fits):
+def _like_for_like(fits, alpha=2.5):
     """What a claim is judged on when the free fit excludes the paper's value: (value, low, high,
     target, description, target text), a corrections fit or the model at the same finite
     parameters."""
     model_prefactor = float(fits["model_strong_prefactor"][0])
+    sound = claims.exponents(alpha)["v_s0"]
     return {
-        "exponent_v_s0": (*fits["v_s0_asymptotic"], PAPER_EXPONENTS["v_s0"],
-                          "the corrections fit's asymptotic exponent", "1/4"),
+        "exponent_v_s0": (*fits["v_s0_asymptotic"], sound, "the corrections fit's asymptotic exponent",
+                          claims.fraction(sound)),
         "exponent_strong_prefactor": (*fits["strong_prefactor"], model_prefactor, "the same fit",
-                                      f"{model_prefactor:.3f}, the model at the same u_P/u_P* with the paper's c ~ delta0^(1/4)"),
+                                      f"{model_prefactor:.3f}, the model at the same u_P/u_P* with the paper's "
+                                      f"c ~ delta0^({claims.fraction(sound)})"),
     }
 
 
@@ -557,22 +571,23 @@ def exponent_fits(p, n_seeds):
     return fits
 
 
-def _crossover_verdict(fits, fit, claim, claim_text, v_s0_verdict):
+def _crossover_verdict(fits, fit, claim, claim_text, v_s0_verdict, alpha=2.5):
     """u_P* ~ delta0^b: b = 1 + (exponent of v_S(0)) + (exponent of u_P*/u*), so when the free fit
-    excludes 5/4 the verdict follows its non-trivial part, u_P*/u* (model: constant), and the
-    verdict on v_S(0)."""
+    excludes alpha/2 (5/4 for Hertz) the verdict follows its non-trivial part, u_P*/u* (model:
+    constant), and the verdict on v_S(0)."""
     outcome, reason = verdict(fit, claim, claim_text)
     if outcome != "disagrees":
         return outcome, reason
     ratio, ratio_reason = verdict(tuple(float(x) for x in fits["crossover_ratio"]), 0.0, "0",
                                   what="the exponent of u_P*/u*")
+    factor = crossover_factor(alpha)
     if ratio != "agrees":
         return ("undecided" if ratio == "undecided" else "disagrees"), f"{reason}; {ratio_reason}"
     if v_s0_verdict in ("agrees", "agrees with corrections"):
-        return "agrees with corrections", (f"{reason}; {ratio_reason} (u_P* = 2.25 u* as in the model) and "
+        return "agrees with corrections", (f"{reason}; {ratio_reason} (u_P* = {factor:.3g} u* as in the model) and "
                                            f"v_S(0) {v_s0_verdict}, so the offset is v_S(0)'s finite-delta0 correction")
     return ("undecided" if v_s0_verdict == "undecided" else "disagrees"), (
-        f"{reason}; {ratio_reason} (u_P* = 2.25 u* as in the model), so the offset is v_S(0)'s, whose verdict is {v_s0_verdict}")
+        f"{reason}; {ratio_reason} (u_P* = {factor:.3g} u* as in the model), so the offset is v_S(0)'s, whose verdict is {v_s0_verdict}")
 
 
 # the estimates whose interval coverage is measured: name in exponent_fits -> name in scaling.nc
@@ -642,13 +657,20 @@ def noise_levels(p):
     return float(np.sqrt(total)), float(np.sqrt(shared)), float(np.nanstd(run[np.isfinite(run)]))
 
 
+#: claims that rest on the crossover u_P*, which the linear contact (alpha = 2) does not have
+CROSSOVER_CLAIMS = ("exponent_u_p_star", "exponent_crossover_ratio", "crossover_ratio_mean", "crossover_level_mean")
+NO_CLAIM = "no claim"
+
+
 def verdicts(fits, alpha=2.5):
-    """{name in scaling.nc: (verdict, reason, paper's value, asymptotic (verdict, reason) or
-    None)} of every exponent and of the mean u_P*/u*."""
-    corrected = _like_for_like(fits)
+    """{name in scaling.nc: (verdict, reason, claimed value, asymptotic (verdict, reason) or
+    None)} of every exponent and of the mean u_P*/u*, against the claims at contact exponent
+    alpha (`jamshock.model.claims`)."""
+    corrected = _like_for_like(fits, alpha)
+    claimed = claims.exponents(alpha)
     out = {}
-    for name, (key, _, claim_key, claim_text) in EXPONENTS.items():
-        claim = PAPER_EXPONENTS[claim_key]
+    for name, (key, _, claim_key) in EXPONENTS.items():
+        claim, claim_text = claimed[claim_key], claims.claim_text(claim_key, alpha)
         fit = tuple(float(x) for x in fits[key])
         if name in JUDGED_ON_MODEL:
             model_key, difference_key, model_text = JUDGED_ON_MODEL[name]
@@ -657,14 +679,15 @@ def verdicts(fits, alpha=2.5):
                                       what=f"against {text}, data minus model")
             out[name] = (outcome, f"free fit {format_interval(*fit)}; {reason}", claim, verdict(fit, claim, claim_text))
         elif name == "exponent_u_p_star":
-            out[name] = (*_crossover_verdict(fits, fit, claim, claim_text, out["exponent_v_s0"][0]), claim, None)
+            out[name] = (*_crossover_verdict(fits, fit, claim, claim_text, out["exponent_v_s0"][0], alpha), claim, None)
         else:
             out[name] = (*verdict(fit, claim, claim_text, corrected.get(name)), claim, None)
     factor = crossover_factor(alpha)
-    out["crossover_ratio_mean"] = (*verdict(tuple(float(x) for x in fits["crossover_ratio_mean"]), factor,
-                                            f"the model's {factor:.3g}"), factor, None)
-    out["crossover_level_mean"] = (*verdict(tuple(float(x) for x in fits["crossover_level_mean"]), factor,
-                                            f"the model's {factor:.3g}"), factor, None)
+    for name in ("crossover_ratio_mean", "crossover_level_mean"):
+        out[name] = (*verdict(tuple(float(x) for x in fits[name]), factor, claims.crossover_text(alpha)), factor, None)
+    if not claims.has_crossover(alpha):
+        for name in CROSSOVER_CLAIMS:
+            out[name] = (NO_CLAIM, f"{claims.NO_CROSSOVER}; {out[name][1]}", out[name][2], None)
     return out
 
 
@@ -704,7 +727,7 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
 
     coverage_replicas > 0 (and 3 seeds or more): also the measured coverage of the intervals on
     that many replicas of model data at this run's design (delta0, seeds, u_P ratios) and noise
-    (`noise_levels`), with v_S(0) = 0.8 delta0^(1/4) (1 + b delta0^(1/2))^(1/2), b of the
+    (`noise_levels`), with v_S(0) = 0.8 delta0^((alpha-2)/2) (1 + b delta0^(1/2))^(1/2), b of the
     corrections fit.
     """
     p = per_packing(shocks, weak_max, strong_min, strain_max, alpha)
@@ -726,8 +749,9 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
     delta0 = p["delta0"]
     c_modulus = np.nanmean(shocks.c_modulus.values, axis=1)
     # data against the model with each packing's own V0 and u_P* (the collapse), and with no
-    # fitted parameter at all: v_S(0) = c_M and u_P* = 2.25 c_M delta0 / (2R - delta0)
-    up_ratio = p["u"] / p["u_p_star"][:, :, None]
+    # fitted parameter at all: v_S(0) = c_M and u_P* = (alpha-1)^(1/(alpha-2)) c_M delta0 / (2R - delta0)
+    factor, sound = crossover_factor(alpha), claims.fraction(claims.exponents(alpha)["v_s0"])
+    up_ratio = p["position"]
     c_m = shocks.c_modulus.values[:, :, None]
     deviations = {
         "deviation": p["v"] / p["model_v"],
@@ -747,17 +771,19 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
                       "model's curve at its fitted u_P* (weak_limit)", "v_g"),
         "v_s0_fit_seed": (dims2, p["v0_fit"], "V0 of the master-curve fit v_S = V0 F(u_P/u_P*)", "v_g"),
         "u_p_star_seed": (dims2, p["u_p_star"], "u_P* per packing: master-curve fit", "v_g"),
-        "u_p_star_over_u_star_seed": (dims2, p["crossover_ratio"], "u_P*/u* per packing (model: 2.25)", "1"),
+        "u_p_star_over_u_star_seed": (dims2, p["crossover_ratio"], f"u_P*/u* per packing (model: {factor:.3g})", "1"),
         "u_p_star_level_over_u_star_seed": (dims2, p["crossover_level"], "u_P*/u* per packing where v_S/v_S(0) reaches "
-                                            "F(1), u* = v_S(0) delta0 / (2R - delta0) (level_crossover; model: 2.25)", "1"),
+                                            f"F(1), u* = v_S(0) delta0 / (2R - delta0) (level_crossover; model: {factor:.3g})", "1"),
         "delta_z_seed": (dims2, p["delta_z"], "Delta z = Z - Z_iso of the load-bearing grains (Z_iso = "
                          "4 - N_w / N', the box's isostatic count)", "1"),
         "c_modulus_mean": ("delta0", c_modulus, "c_M from the uniaxial modulus, mean over seeds", "v_g"),
-        "data_u_p_ratio": (dims3, up_ratio, "u_P / u_P* (each packing's own u_P*)", "1"),
+        "data_u_p_ratio": (dims3, up_ratio, "u_P / u_P* (each packing's own u_P*)" + (
+            "; the design's u_P ratio where a packing has none (alpha = 2: no crossover)"
+            if np.isnan(p["u_p_star"]).any() else ""), "1"),
         "data_v_s_ratio": (dims3, p["v"] / p["v0_fit"][:, :, None], "v_S / V0 (each packing's own master-curve V0)", "1"),
         "model_deviation": (dims3, deviations["deviation"], "data over model: v_S / (V0 F(u_P/u_P*)), Eqs. 2 + 5", "1"),
         "model_deviation_unfitted": (dims3, deviations["deviation_unfitted"], "data over model with no fitted "
-                                     "parameter: v_S / (c_M F(u_P / (2.25 c_M delta0 / (2R - delta0))))", "1"),
+                                     f"parameter: v_S / (c_M F(u_P / ({factor:.3g} c_M delta0 / (2R - delta0))))", "1"),
         "delta_s_eq2": (dims3, delta_s_eq2, "delta_S predicted by Eq. 2 from the measured v_S and u_P", "diameter"),
         "delta_s_over_eq2": (dims3, shocks.delta_s.values / delta_s_eq2, "measured delta_S over Eq. 2's prediction", "1"),
         "overlap_rise_ratio": (dims3, halves["overlap_rise_ratio"], "Eq. 2 alone, kappa = (delta_S - delta0) / "
@@ -772,7 +798,7 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
                                           "model's strong slope per delta0 at the same u_P/u_P*", "1"),
         "model_slope_strong": ((), fits["model_strong"][0], "model's slope of log v_S on log u_P at the same strong runs' u_P/u_P*", "1"),
         "model_strong_prefactor": ((), fits["model_strong_prefactor"][0],
-                                   "model's exponent of the strong prefactor at the same u_P/u_P* with c ~ delta0^(1/4)", "1"),
+                                   f"model's exponent of the strong prefactor at the same u_P/u_P* with c ~ delta0^({sound})", "1"),
         "model_energy": ((), fits["model_energy"][0], "1D model's slope of log K on log U at the same delta_S/delta0", "1"),
         "correction_v_s0": ((), fits["correction_v_s0"][0], "b of v_S(0) = A delta0^a (1 + b delta0^(1/2))^(1/2)", "1"),
         "delta_z_nonpositive": ((), int((p["delta_z"] <= 0).sum()),
@@ -781,7 +807,7 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
                                f"runs with strain u_P/v_S above {strain_max:g}", "1"),
     }
     for name, per_seed, long, units in (("v_s0", p["v_s0"], "v_S(0)", "v_g"), ("u_p_star", p["u_p_star"], "crossover speed u_P*", "v_g"),
-                                        ("u_p_star_over_u_star", p["crossover_ratio"], "u_P*/u* (model: 2.25)", "1"),
+                                        ("u_p_star_over_u_star", p["crossover_ratio"], f"u_P*/u* (model: {factor:.3g})", "1"),
                                         ("u_p_star_level_over_u_star", p["crossover_level"],
                                          "u_P*/u* where v_S/v_S(0) reaches F(1) (level_crossover)", "1"),
                                         ("delta_z", p["delta_z"], "Delta z = Z - Z_iso", "1")):
@@ -805,11 +831,11 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
         v[f"coverage_{key}"] = ((), value, f"measured coverage of the 95 % interval of {COVERED[key]} on "
                                 f"{coverage_replicas} replicas of model data at this run's design and noise", "1")
     judged = verdicts(fits, alpha)
-    longs = {name: long for name, (_, long, _, _) in EXPONENTS.items()} | {
+    longs = {name: long for name, (_, long, _) in EXPONENTS.items()} | {
         "crossover_ratio_mean": "u_P*/u*, mean over all packings",
         "crossover_level_mean": "u_P*/u* where v_S/v_S(0) reaches F(1) (level_crossover), u* = v_S(0) delta0 / (2R - delta0), "
                                 "mean over all packings"}
-    keys = {name: key for name, (key, _, _, _) in EXPONENTS.items()} | {
+    keys = {name: key for name, (key, _, _) in EXPONENTS.items()} | {
         "crossover_ratio_mean": "crossover_ratio_mean", "crossover_level_mean": "crossover_level_mean"}
     attrs = {}
     for name, (outcome, reason, claim, asymptotic) in judged.items():
@@ -830,7 +856,7 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
     ds = xr.Dataset({name: (dims, value, {"long_name": ln, "units": units} | attrs.get(name, {}))
                      for name, (dims, value, ln, units) in v.items()}, coords=coords)
     ds.attrs.update({
-        "weak_max": weak_max, "strong_min": strong_min, "strain_max": strain_max, "n_seeds": n_seeds,
+        "alpha": float(alpha), "weak_max": weak_max, "strong_min": strong_min, "strain_max": strain_max, "n_seeds": n_seeds,
         "coverage_replicas": coverage_replicas if measured else 0,
         "coverage_noise": (" ".join(f"{name}={value:.4g}" for name, value in zip(
             ("seed_scatter", "shared_scatter", "run_noise"), noise)) if measured else "not measured"),

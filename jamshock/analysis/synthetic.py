@@ -1,10 +1,11 @@
 """shocks.nc-like data built from the model itself, with known truth: for the scaling tests and
 for the coverage the scaling rule measures at a run's own design.
 
-Every run obeys Eqs. 2 + 5 exactly: a packing of sound speed c at overlap delta0 driven at
-u_P = ratio 2.25 u*, u* = c delta0 / (2R - delta0), has v_S = c F with F from the exact
-compression ratio (theory.compression_ratio, not the interpolated master curve the estimators
-use), delta_S = x delta0, and the 1D chain's energies behind the front.  Noise: a per-packing
+Every run obeys Eqs. 2 + 5 exactly, at any contact exponent alpha: a packing of sound speed c
+(c ~ delta0^((alpha-2)/2), `jamshock.model.claims`) at overlap delta0 driven at u_P = ratio
+(alpha-1)^(1/(alpha-2)) u* (2.25 u* for Hertz), u* = c delta0 / (2R - delta0), has v_S = c F with
+F from the exact compression ratio (theory.compression_ratio, not the interpolated master curve
+the estimators use), delta_S = x delta0, and the 1D chain's energies behind the front.  Noise: a per-packing
 scatter of c (the seed to seed scatter of a packing's sound speed), a part of it shared by a
 seed's packings at every delta0 (they share radii and starting positions), and a per-run
 scatter of v_S and K (the front-speed and energy errors).
@@ -13,6 +14,7 @@ scatter of v_S and K (the front-speed and energy errors).
 import numpy as np
 import xarray as xr
 
+from ..model.claims import HERTZ, exponents
 from ..model.hugoniot import rayleigh_line, strain_grid
 from ..model.theory import compression_ratio, crossover_factor, front_speed_ratio, model_energies
 
@@ -20,19 +22,20 @@ DELTA0 = np.array([1e-4, 3e-4, 1e-3, 3e-3])
 RATIOS = np.array([0.01, 0.03, 0.1, 0.3, 1.0, 3.0, 10.0, 30.0, 100.0])
 
 
-def pure_law(delta0):
-    """The paper's c = 0.8 delta0^(1/4)."""
-    return 0.8 * delta0**0.25
+def pure_law(delta0, alpha=HERTZ):
+    """The paper's c = 0.8 delta0^((alpha-2)/2), 0.8 delta0^(1/4) for Hertz."""
+    return 0.8 * delta0 ** exponents(alpha)["v_s0"]
 
 
-def corrected_law(delta0, b=10.0):
-    """c = 0.8 delta0^(1/4) (1 + b delta0^(1/2))^(1/2): the shear modulus's correction."""
-    return 0.8 * delta0**0.25 * np.sqrt(1.0 + b * np.sqrt(delta0))
+def corrected_law(delta0, alpha=HERTZ, b=10.0):
+    """c = 0.8 delta0^((alpha-2)/2) (1 + b delta0^(1/2))^(1/2): the shear modulus's correction
+    (G/B ~ Delta z ~ delta0^(1/2) at every alpha)."""
+    return pure_law(delta0, alpha) * np.sqrt(1.0 + b * np.sqrt(delta0))
 
 
-def violating_law(delta0):
-    """c ~ delta0^0.35: a packing that breaks the paper's law."""
-    return 0.8 * delta0**0.35
+def violating_law(delta0, alpha=HERTZ):
+    """c ~ delta0^((alpha-2)/2 + 0.1), delta0^0.35 for Hertz: a packing that breaks the paper's law."""
+    return 0.8 * delta0 ** (exponents(alpha)["v_s0"] + 0.1)
 
 
 #: packing fraction of the model packings (grain density 1: rho0)
@@ -51,7 +54,7 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
     shape = (delta0.size, n_seeds)
     shared = 2.0 * seed_scatter / 3.0 if shared_scatter is None else shared_scatter
     own = np.sqrt(max(seed_scatter**2 - shared**2, 0.0))
-    c = law(delta0)[:, None] * (1.0 + own * rng.normal(size=shape) + shared * rng.normal(size=n_seeds))
+    c = law(delta0, alpha)[:, None] * (1.0 + own * rng.normal(size=shape) + shared * rng.normal(size=n_seeds))
     d = np.broadcast_to(delta0[:, None], shape).copy()
     x = np.array([compression_ratio(crossover_factor(alpha) * r, alpha) for r in ratios])
     u_star = c * d / (1.0 - d)
@@ -61,7 +64,7 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
     scale = d[:, :, None] ** alpha
     dims = ("delta0", "seed", "up_ratio")
     load_bearing = (1.0 - rattler_fraction) * DENSITY * np.ones(shape)
-    stress0 = DENSITY * c**2 * d / 1.5  # sigma = (2/3) M delta for a Hertz packing: any baseline
+    stress0 = DENSITY * c**2 * d / (alpha - 1.0)  # sigma = M delta / (alpha - 1) for a power law: any baseline
     piston = stress0[:, :, None] + load_bearing[:, :, None] * v_s * u_p
     ones = np.ones(u_p.shape)
     return xr.Dataset(

@@ -16,6 +16,7 @@ from scipy.ndimage import gaussian_filter  # noqa: E402
 
 from ..analysis.locate import fitted_front, front_shape  # noqa: E402
 from ..analysis.scaling import mean_and_error  # noqa: E402
+from ..model.claims import fraction  # noqa: E402
 from .io import write_atomically  # noqa: E402
 
 plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 10})
@@ -220,32 +221,103 @@ def speed_vs_piston(shocks, scaling, stem):
 
 
 def collapse(scaling, stem):
-    """Fig. 3b: v_S/V0 against u_P/u_P*, the 1/5 law and the model (Eqs. 2 and 5); open symbols:
-    runs outside Hertz's range."""
+    """Fig. 3b: v_S/V0 against u_P/u_P*, the strong law (1/5 for Hertz) and the model (Eqs. 2 and
+    5); open symbols: runs outside Hertz's range."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
+    _collapse_on(ax, scaling)
+    return save(fig, stem)
+
+
+def _collapse_on(ax, scaling, legend_size=8):
+    """The collapse of one scaling dataset on `ax`: v_S/V0 against u_P/u_P* per delta0, the
+    model's master curve and the strong law at the dataset's alpha."""
     for i, colour in enumerate(_colors(scaling.sizes["delta0"])):
         _hertz_markers(ax, scaling.data_u_p_ratio.values[i], scaling.data_v_s_ratio.values[i],
                        scaling.in_hertz_range.values[i].astype(bool), colour,
                        f"$\\delta_0$ = {float(scaling.delta0[i]):.1e}")
     ax.plot(scaling.theory_u_p_ratio, scaling.theory_v_s_ratio, "k-", lw=1.5, label="model, Eqs. 2 + 5")
     grid = np.logspace(0, 3, 50)
-    ax.plot(grid, grid**0.2, "k--", lw=1, label="$(u_P/u_P^*)^{1/5}$")
-    ax.set_xlim(np.nanmin(scaling.data_u_p_ratio.values) / 2, np.nanmax(scaling.data_u_p_ratio.values) * 2)
-    ax.set_ylim(np.nanmin(scaling.data_v_s_ratio.values) / 1.2, np.nanmax(scaling.data_v_s_ratio.values) * 1.2)
-    _log_axes(ax, "$u_P / u_P^*$", "$v_S / v_S(0)$", handles=_hertz_key(scaling.attrs["strain_max"]))
+    strong = float(scaling.exponent_strong.attrs["paper"])
+    ax.plot(grid, grid**strong, "k--", lw=1, label=f"$(u_P/u_P^*)^{{{fraction(strong)}}}$")
+    u, v = scaling.data_u_p_ratio.values, scaling.data_v_s_ratio.values
+    if np.isfinite(u).any() and np.isfinite(v).any():
+        ax.set_xlim(np.nanmin(u) / 2, np.nanmax(u) * 2)
+        ax.set_ylim(np.nanmin(v) / 1.2, np.nanmax(v) * 1.2)
+    _log_axes(ax, "$u_P / u_P^*$", "$v_S / v_S(0)$", legend_size=legend_size,
+              handles=_hertz_key(scaling.attrs["strain_max"]))
+
+
+def alpha_collapses(scalings, stem):
+    """The collapse at each contact exponent: one panel per alpha ({alpha: scaling dataset}).
+    Where the model has no crossover (alpha = 2) u_P is over the design's u_P*_est."""
+    alphas = sorted(scalings)
+    fig, axes = plt.subplots(1, len(alphas), figsize=(4.6 * len(alphas), 4.2), squeeze=False)
+    for ax, alpha in zip(axes[0], alphas):
+        _collapse_on(ax, scalings[alpha], legend_size=6)
+        ax.get_legend().set_title(f"$\\alpha$ = {alpha:g}", prop={"size": 8})
+    return save(fig, stem)
+
+
+def alpha_exponents(study, stem):
+    """Each exponent against alpha: the measured value with its 95 % interval and the claim
+    the paper's arguments give at that alpha, (alpha-2)/2 for v_S(0), alpha/2 for u_P* and
+    (alpha-2)/alpha for the strong slope (beside it the model's slope at the runs' own
+    u_P/u_P*)."""
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
+    alpha = study.alpha.values
+    grid = np.linspace(2.0, max(4.0, alpha.max()), 100)
+    panels = (("exponent_v_s0", "exponent of $v_S(0)$ in $\\delta_0$", (grid - 2) / 2, "$(\\alpha-2)/2$"),
+              ("exponent_u_p_star", "exponent of $u_P^*$ in $\\delta_0$", grid / 2, "$\\alpha/2$"),
+              ("exponent_strong", "strong slope of $v_S$ on $u_P$", (grid - 2) / grid, "$(\\alpha-2)/\\alpha$"))
+    for ax, (name, ylabel, theory, text) in zip(axes, panels):
+        ax.plot(grid, theory, "k-", lw=1, label=f"claim {text}")
+        value = study[name].values
+        ok = np.isfinite(value)
+        _bounded_points(ax, alpha[ok], value[ok], study[name + "_low"].values[ok], study[name + "_high"].values[ok],
+                        fmt="o", color="tab:blue", capsize=3, label="measured, 95 % interval")
+        if name == "exponent_strong":
+            ax.plot(alpha, study.model_slope_strong.values, "x", color="k", ms=8,
+                    label="model at the runs' $u_P/u_P^*$")
+        ax.set_xlabel("contact exponent $\\alpha$")
+        ax.set_ylabel(ylabel)
+        ax.legend(fontsize=7)
+    return save(fig, stem)
+
+
+def alpha_crossover(study, stem):
+    """u_P*/u* against alpha: the master-curve fit and the level crossing (means over packings,
+    95 % intervals), the relaxed Hugoniot's level crossing where it was run, and the model's
+    (alpha-1)^(1/(alpha-2))."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    alpha = study.alpha.values
+    grid = np.linspace(2.01, max(4.0, alpha.max()), 200)
+    ax.plot(grid, (grid - 1) ** (1 / (grid - 2)), "k-", lw=1, label="model $(\\alpha-1)^{1/(\\alpha-2)}$")
+    for name, marker, colour, text, shift in (
+            ("crossover_ratio_mean", "o", "tab:blue", "runs, master-curve fit", -0.02),
+            ("crossover_level_mean", "s", "tab:green", "runs, level crossing", 0.0),
+            ("quasistatic_u_p_star_level_over_u_star", "^", "tab:red", "relaxed Hugoniot, level crossing", 0.02)):
+        value = study[name].values
+        ok = np.isfinite(value)
+        _bounded_points(ax, alpha[ok] + shift, value[ok], study[name + "_low"].values[ok],
+                        study[name + "_high"].values[ok], fmt=marker, color=colour, capsize=3, label=text)
+    ax.set_xlabel("contact exponent $\\alpha$")
+    ax.set_ylabel("$u_P^* / u^*$")
+    ax.legend(fontsize=7)
     return save(fig, stem)
 
 
 def pressure_scaling(scaling, stem):
-    """Fig. 3c: v_S(0) and u_P* against delta0 with the 1/4 and 5/4 laws and the fits."""
+    """Fig. 3c: v_S(0) and u_P* against delta0 with the paper's laws (1/4 and 5/4 for Hertz) and
+    the fits."""
     fig, ax = plt.subplots(figsize=(6, 4.5))
     d = scaling.delta0.values
-    for name, colour, paper, marker in (("v_s0", "tab:red", 0.25, "o"), ("u_p_star", "tab:blue", 1.25, "s")):
+    for name, colour, marker in (("v_s0", "tab:red", "o"), ("u_p_star", "tab:blue", "s")):
+        paper = float(scaling["exponent_" + name].attrs["paper"])
         y = scaling[name].values
         ax.errorbar(d, y, yerr=scaling[name + "_err"].values, fmt=marker, color=colour, ms=6,
                     label={"v_s0": "$v_S(0)$", "u_p_star": "$u_P^*$"}[name])
         anchor = np.exp(np.nanmean(np.log(y) - paper * np.log(d)))
-        ax.plot(d, anchor * d**paper, "-", color=colour, lw=1, label=f"$\\delta_0^{{{paper:g}}}$ (paper)")
+        ax.plot(d, anchor * d**paper, "-", color=colour, lw=1, label=f"$\\delta_0^{{{fraction(paper)}}}$ (paper)")
         key = "exponent_" + name
         fit = float(scaling[key])
         anchor_fit = np.exp(np.nanmean(np.log(y) - fit * np.log(d)))
@@ -413,7 +485,8 @@ def _exponent_axes(ax, delta0, ylabel):
 def local_exponents(scaling, stem):
     """Corrections to scaling: (a) the local exponent of v_S(0) between neighbouring delta0 with
     the free, asymptotic and paper values; (b) the strong slope per delta0 against the model's
-    slope over the same u_P/u_P* and the asymptotic 1/5; (c) Delta z against delta0."""
+    slope over the same u_P/u_P* and the asymptotic one (1/5 for Hertz); (c) Delta z against
+    delta0."""
     fig, axes = plt.subplots(1, 3, figsize=(13, 4.8))
     ax = axes[0]
     mid = scaling.delta0_mid.values
@@ -426,7 +499,8 @@ def local_exponents(scaling, stem):
                    label=f"{text} {float(scaling[name]):.3f}")
         if np.isfinite(low) and np.isfinite(high):
             ax.axhspan(low, high, color="tab:gray", alpha=0.12)
-    ax.axhline(0.25, color="k", lw=1, label="paper 1/4")
+    paper = float(scaling.exponent_v_s0.attrs["paper"])
+    ax.axhline(paper, color="k", lw=1, label=f"paper {fraction(paper)}")
     _exponent_axes(ax, scaling.delta0.values, "exponent")
     ax = axes[1]
     d = scaling.delta0.values
@@ -441,7 +515,8 @@ def local_exponents(scaling, stem):
     ax.axhspan(float(scaling.exponent_strong_low), float(scaling.exponent_strong_high), color="tab:blue", alpha=0.12)
     ax.axhline(float(scaling.model_slope_strong), color="k", ls="-.", lw=1,
                label=f"model, same $u_P/u_P^*$: {float(scaling.model_slope_strong):.3f}")
-    ax.axhline(0.2, color="k", lw=1, label="asymptotic 1/5")
+    strong = float(scaling.exponent_strong.attrs["paper"])
+    ax.axhline(strong, color="k", lw=1, label=f"asymptotic {fraction(strong)}")
     _exponent_axes(ax, d, "slope of log $v_S$ on log $u_P$")
     ax = axes[2]
     dz, err = scaling.delta_z.values, scaling.delta_z_err.values

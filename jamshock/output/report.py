@@ -13,6 +13,10 @@ import numpy as np
 import yaml
 
 from ..analysis.scaling import format_interval, model_ratio
+from ..analysis.scaling import NO_CLAIM
+from ..model import claims
+from ..model.claims import fraction
+from ..model.theory import crossover_factor
 from ..units import MEAN_GRAIN_AREA
 from .io import provenance, write_atomically
 
@@ -26,30 +30,36 @@ def _per_delta0(scaling, values, coordinate="delta0"):
 
 def exponent_table(scaling):
     """The headline table: per claim, the free fit, its local values, the corrected or
-    like-for-like value, and the verdict with its reason (all from results/scaling.nc)."""
+    like-for-like value, and the verdict with its reason (all from results/scaling.nc, claims
+    included: they are the ones at the run's alpha, `jamshock.model.claims`)."""
+    def claim(name, note=""):
+        return fraction(scaling[name].attrs["paper"]) + note
+
+    sound = claim("exponent_v_s0")
     rows = [
-        ("exponent_v_s0", "v_S(0) ~ δ0^a", "1/4",
+        ("exponent_v_s0", "v_S(0) ~ δ0^a", sound,
          "between neighbouring δ0 (at their geometric mean): " + _per_delta0(scaling, scaling.local_exponent_v_s0.values, "delta0_mid"),
          "corrections fit, a of A δ0^a (1 + b δ0^1/2)^1/2: " + _interval(scaling, "exponent_v_s0_asymptotic")
          + f", b = {float(scaling.correction_v_s0):.3g}"),
-        ("exponent_u_p_star", "u_P* ~ δ0^b", "5/4",
+        ("exponent_u_p_star", "u_P* ~ δ0^b", claim("exponent_u_p_star"),
          "u_P*/u* per δ0: " + _per_delta0(scaling, scaling.u_p_star_over_u_star.values),
          "exponent of u_P*/u* (model 0): " + _interval(scaling, "exponent_crossover_ratio")),
-        ("crossover_ratio_mean", "u_P*/u*, the crossover of the master curve", "2.25 (model)",
+        ("crossover_ratio_mean", "u_P*/u*, the crossover of the master curve",
+         f"{float(scaling.crossover_ratio_mean.attrs['paper']):.3g} (model)",
          "per δ0: " + _per_delta0(scaling, scaling.u_p_star_over_u_star.values), "(the model's value itself)"),
-        ("exponent_strong", "v_S ~ u_P^s, strong runs, one slope with an intercept per packing", "1/5",
+        ("exponent_strong", "v_S ~ u_P^s, strong runs, one slope with an intercept per packing", claim("exponent_strong"),
          "per δ0 (model in brackets): " + ", ".join(
              f"{float(d):.0e}: {float(v):.3f} ({float(m):.3f})" for d, v, m in zip(
                  scaling.delta0.values, scaling.exponent_strong_per_delta0.values,
                  scaling.model_slope_strong_per_delta0.values)),
          f"the model's slope over the same u_P/u_P*: {float(scaling.model_slope_strong):.3f}"),
-        ("exponent_strong_prefactor", "strong prefactor A(δ0) ~ δ0^p at that slope", "0", "",
-         f"the model at the same u_P/u_P* with c ~ δ0^1/4: {float(scaling.model_strong_prefactor):.3f}"),
-        ("slope_energy", "K ~ U^k behind strong fronts", "1 (linear)", "",
+        ("exponent_strong_prefactor", "strong prefactor A(δ0) ~ δ0^p at that slope", claim("exponent_strong_prefactor"), "",
+         f"the model at the same u_P/u_P* with c ~ δ0^{sound}: {float(scaling.model_strong_prefactor):.3f}"),
+        ("slope_energy", "K ~ U^k behind strong fronts", claim("slope_energy", " (linear)"), "",
          f"the 1D model at the same δ_S/δ0: {float(scaling.model_energy):.3f}"),
-        ("exponent_delta_z", "Δz = Z − 4 ~ δ0^z (load-bearing grains)", "1/2 (jamming)",
+        ("exponent_delta_z", "Δz = Z − 4 ~ δ0^z (load-bearing grains)", claim("exponent_delta_z", " (jamming)"),
          "Δz per δ0: " + _per_delta0(scaling, scaling.delta_z.values), ""),
-        ("exponent_v_s0_asymptotic", "asymptotic a of v_S(0) (corrections fit)", "1/4", "", ""),
+        ("exponent_v_s0_asymptotic", "asymptotic a of v_S(0) (corrections fit)", sound, "", ""),
     ]
     return [dict(name=name, law=law, paper=paper, value=float(scaling[name]), low=float(scaling[name + "_low"]),
                  high=float(scaling[name + "_high"]), local=local, like=like,
@@ -64,11 +74,11 @@ HALF_TOLERANCE = 0.05
 def findings(exponents, halves):
     """The report's opening: the claims that reproduce, those that do not, and what the two
     halves of the model say about why (rows of `exponent_table` and `deviation_table`)."""
-    def claims(test):
+    def rows_where(test):
         return [dict(law=r["law"], paper=r["paper"], value=format_interval(r["value"], r["low"], r["high"]),
                      verdict=r["verdict"]) for r in exponents if test(r["verdict"])]
-    return dict(reproduced=claims(lambda v: v.startswith("agrees")), failed=claims(lambda v: v == "disagrees"),
-                undecided=claims(lambda v: v == "undecided"),
+    return dict(reproduced=rows_where(lambda v: v.startswith("agrees")), failed=rows_where(lambda v: v == "disagrees"),
+                undecided=rows_where(lambda v: v == "undecided"),
                 **{name: {row["range"]: row["median"] for row in rows} for name, rows in halves.items()},
                 # a half holds where its median ratio is within HALF_TOLERANCE of 1 in every range
                 **{f"{name}_holds": all(abs(row["median"] - 1.0) <= HALF_TOLERANCE for row in rows)
@@ -328,6 +338,64 @@ def path_summary(hugoniot):
     return rows
 
 
+def _environment(template_dir):
+    """The templates' jinja2 environment: escaped, strict, and the filter g (a number to
+    `digits` significant digits, "n/a" when missing)."""
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_dir), autoescape=True,
+                             undefined=jinja2.StrictUndefined)
+    env.filters["g"] = lambda v, digits=3: "n/a" if v is None or not np.isfinite(v) else f"{v:.{digits}g}"
+    return env
+
+
+def verdict_counts(exponents):
+    """{verdict: claims} over the rows of `exponent_table`, in a fixed order, every row counted
+    once."""
+    order = ("agrees", "agrees with corrections", "disagrees", "undecided", NO_CLAIM)
+    counts = {v: sum(r["verdict"] == v for r in exponents) for v in order}
+    return {v: n for v, n in counts.items() if n}
+
+
+def render_alpha(study, scalings, hugoniots, figures, config, output, data_files, template_dir):
+    """The alpha study's report (`report/templates/alpha.html.j2`): its findings across alpha,
+    then per alpha the verdict table against the claims at that alpha and the packings' own
+    quasi-static prediction; the figures embedded.  scalings, hugoniots: {alpha: dataset}."""
+    output = Path(output)
+    rel = lambda p: os.path.relpath(p, output.parent)  # noqa: E731
+    per_alpha = []
+    for alpha in sorted(scalings):
+        scaling = scalings[alpha]
+        exponents = exponent_table(scaling)
+        shocks_measured = int(np.isfinite(scaling.v_s0_seed).sum())
+        per_alpha.append(dict(
+            alpha=alpha, exponents=exponents, counts=verdict_counts(exponents),
+            prediction=prediction_summary(scaling, hugoniots[alpha]),
+            crossover=claims.has_crossover(alpha), factor=crossover_factor(alpha),
+            packings=int(scaling.sizes["delta0"] * scaling.sizes["seed"]), packings_measured=shocks_measured,
+            runs=int(scaling.in_hertz_range.sum()), runs_outside=int(scaling.runs_outside_hertz),
+            delta0=[float(d) for d in scaling.delta0.values], n_seeds=int(scaling.attrs["n_seeds"]),
+            claims={key: claims.fraction(value) for key, value in claims.exponents(alpha).items()}))
+    across = [dict(alpha=float(a), **{name: dict(value=float(study[name].sel(alpha=a)), low=float(study[name + "_low"].sel(alpha=a)),
+                                                 high=float(study[name + "_high"].sel(alpha=a)),
+                                                 claim=float(study[name + "_claim"].sel(alpha=a)),
+                                                 verdict=str(study[name + "_verdict"].sel(alpha=a).values))
+                                      for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong",
+                                                   "crossover_ratio_mean", "crossover_level_mean", "slope_energy")},
+                  quasistatic_level=float(study.quasistatic_u_p_star_level_over_u_star.sel(alpha=a)),
+                  model_strong=float(study.model_slope_strong.sel(alpha=a)))
+              for a in study.alpha.values]
+    context = dict(
+        per_alpha=per_alpha, across=across, no_crossover=claims.NO_CROSSOVER,
+        figures={k: embedded(v) for k, v in figures.items()},
+        data_files=[dict(name=str(Path(p).relative_to(Path(p).parents[1])), path=rel(p)) for p in data_files],
+        config_yaml=yaml.safe_dump(config, sort_keys=False), provenance=provenance(),
+        interval_method=scalings[min(scalings)].attrs["interval_method"],
+        n_grains=config["packing"]["n"], aspect=config["packing"]["aspect"],
+    )
+    html = _environment(template_dir).get_template("alpha.html.j2").render(**context)
+    write_atomically(output, lambda tmp: Path(tmp).write_text(html))
+    return output
+
+
 def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hugoniot, figures, animation, widths,
            config, output, benchmark_dir, data_files, template_dir):
     """Write the report to `output` (index.html), the figures embedded; data paths are made
@@ -335,9 +403,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hu
     output = Path(output)
     out_dir = output.parent
     rel = lambda p: os.path.relpath(p, out_dir)  # noqa: E731
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(template_dir), autoescape=True,
-                             undefined=jinja2.StrictUndefined)
-    env.filters["g"] = lambda v, digits=3: "n/a" if v is None or not np.isfinite(v) else f"{v:.{digits}g}"
+    env = _environment(template_dir)
     exponents = exponent_table(scaling)
     prediction = prediction_summary(scaling, hugoniot)
     # the default's box: N grains at the packings' mean phi, L / W = aspect

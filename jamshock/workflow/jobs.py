@@ -21,6 +21,9 @@ Inputs and outputs go by the names the rule gives them (`shock`: --input packing
                  outputs html
     chain, curved  outputs chain, curved;  ordered  inputs packing; outputs ordered
     trajectories inputs snapshot (the Fig. 1 runs), ordered, curved; outputs fig1, fig2b, fig2c (GSD)
+    alpha        outputs alpha (the alpha study: every alpha's scaling.nc, paths in params)
+    alpha_figures  inputs alpha; outputs figures (a folder)
+    alpha_report inputs alpha, figures; outputs html
 
 Progress goes to stderr, which the rules send to their log files.
 """
@@ -185,7 +188,8 @@ def shocks_dataset(fronts, packings):
             "delta0": ("delta0", np.array(delta0s), {"long_name": "target mean overlap delta0", "units": "diameter"}),
             "seed": ("seed", np.array(seeds), {"long_name": "packing seed", "units": "1"}),
             "up_ratio": ("up_ratio", np.array(ratios),
-                         {"long_name": "u_P over u_P*_est = 2.25 c_M delta0 / (2R - delta0)", "units": "1"}),
+                         {"long_name": "u_P over u_P*_est = 2.25 c_M delta0 / (2R - delta0) "
+                                       "((alpha-1)^(1/(alpha-2)) in place of 2.25 at alpha other than 5/2)", "units": "1"}),
         },
     )
 
@@ -416,6 +420,48 @@ def curved_job(params, inputs, outputs):
     write_dataset(ds, outputs["curved"], params)
 
 
+def alpha_job(params, inputs, outputs):
+    """params: "scalings" lists (alpha, path of that alpha's scaling.nc); outputs alpha (the
+    study over alpha, `studies.contact_exponent`)."""
+    from ..studies.contact_exponent import alpha_dataset
+
+    ds = alpha_dataset({alpha: read_dataset(path) for alpha, path in params["scalings"]})
+    for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong", "crossover_level_mean"):
+        for a in ds.alpha.values:
+            log.info("alpha = %g: %s = %.4f [%.4f, %.4f], claim %.4g: %s", a, name, float(ds[name].sel(alpha=a)),
+                     float(ds[name + "_low"].sel(alpha=a)), float(ds[name + "_high"].sel(alpha=a)),
+                     float(ds[name + "_claim"].sel(alpha=a)), str(ds[name + "_verdict"].sel(alpha=a).values))
+    write_dataset(ds, outputs["alpha"], params)
+
+
+def alpha_figures_job(params, inputs, outputs):
+    """inputs: alpha (the study); params "scalings" as for alpha_job; outputs: figures (the
+    folder)."""
+    from ..output import figures
+
+    study = read_dataset(inputs["alpha"])
+    out = Path(outputs["figures"])
+    figures.alpha_exponents(study, out / "alpha_exponents")
+    figures.alpha_crossover(study, out / "alpha_crossover")
+    figures.alpha_collapses({alpha: read_dataset(path) for alpha, path in params["scalings"]}, out / "alpha_collapses")
+    log.info("figures written to %s", out)
+
+
+def alpha_report_job(params, inputs, outputs):
+    """inputs: alpha (the study), figures (the folder); params "scalings" and "hugoniots" list
+    (alpha, path), "figures" the figure stems, "config", "templates"; outputs html."""
+    from ..output.report import render_alpha
+
+    figure_dir = Path(inputs["figures"])
+    scalings = {alpha: read_dataset(path) for alpha, path in params["scalings"]}
+    hugoniots = {alpha: read_dataset(path) for alpha, path in params["hugoniots"]}
+    data_files = [inputs["alpha"]] + [path for _, path in params["scalings"] + params["hugoniots"]]
+    render_alpha(read_dataset(inputs["alpha"]), scalings, hugoniots,
+                 {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}, params["config"],
+                 outputs["html"], data_files, params["templates"])
+    log.info("report written to %s", outputs["html"])
+
+
 JOBS_BY_RULE = {
     "packing": packing_job, "shock": shock_job, "fronts": fronts_job,
     "collect": collect_job, "scaling": scaling_job, "figures": figures_job,
@@ -423,6 +469,7 @@ JOBS_BY_RULE = {
     "curved": curved_job, "convergence": convergence_job, "trajectories": trajectories_job,
     "finite_size_case": finite_size_case_job, "finite_size": finite_size_job,
     "hugoniot_case": hugoniot_case_job, "hugoniot": hugoniot_job,
+    "alpha": alpha_job, "alpha_figures": alpha_figures_job, "alpha_report": alpha_report_job,
 }
 
 

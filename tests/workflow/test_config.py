@@ -27,6 +27,9 @@ def _with(config, path, value):
         (("shock", "up_ratios"), [0.0, 1.0], ["up_ratios", "exclusiveMinimum"]),
         (("packing", "seeds"), KeyError, ["seeds_typo", "was unexpected"]),
         (("model", "alpha"), 4.5, ["alpha", "maximum"]),
+        (("model", "alpha"), 1.5, ["alpha", "minimum"]),
+        (("model", "alpha"), [2.5, 4.5], ["alpha", "maximum"]),
+        (("model", "alpha"), [], ["alpha", "non-empty"]),
         (("model", "prefactor_form"), "hooke", ["prefactor_form", "paper", "textbook"]),
     ],
 )

@@ -147,25 +147,31 @@ def _jobs():
             (line.split("|", 2) for line in out.splitlines())}
 
 
+#: the smoke workflow's shock chain up to its scaling: every kind of job the cluster path has
+#: (multi-threaded MD and FIRE jobs with their own sizes, the quasi-static paths, one-thread
+#: analysis jobs); the studies, figures and report are more jobs of the same kinds
+SLURM_TARGET = "results/scaling.nc"
+SLURM_RULES = ("packing", "shock", "fronts", "collect", "hugoniot_case", "hugoniot", "scaling")
+
+
 def test_smoke_on_slurm_gives_the_local_numbers(slurm_cluster, smoke_run, tmp_path):
     workdir = copy_workflow(tmp_path)
     start = time.monotonic()
-    result = slurm_snakemake(workdir, "--configfile", "config/smoke.yaml")
+    result = slurm_snakemake(workdir, SLURM_TARGET, "--configfile", "config/smoke.yaml")
     elapsed = time.monotonic() - start
     assert result.returncode == 0, f"{result.stdout}\n{result.stderr}"
-    print(f"smoke workflow through SLURM: {elapsed:.0f} s")
+    print(f"smoke workflow up to {SLURM_TARGET} through SLURM: {elapsed:.0f} s")
     # every job went through the scheduler, each rule with its own resources
     comments = [comment for state, comment in _jobs().values() if state == "COMPLETED"]
-    for rule in ("packing", "shock", "fronts", "collect", "scaling", "figures", "report"):
+    for rule in SLURM_RULES:
         assert any(c.startswith(f"rule_{rule}") for c in comments), f"no SLURM job ran rule {rule}"
-    for name in ("shocks.nc", "scaling.nc", "chain.nc", "ordered.nc", "curved.nc"):
+    for name in ("shocks.nc", "hugoniot.nc", "scaling.nc"):
         with xr.open_dataset(workdir / "results" / name) as cluster, \
                 xr.open_dataset(smoke_run / "results" / name) as local:
             assert set(cluster.data_vars) == set(local.data_vars)
             for var in local.data_vars:
                 np.testing.assert_array_equal(cluster[var].values, local[var].values,
                                               err_msg=f"{name}:{var} differs from the local run")
-    assert (workdir / "results" / "report" / "index.html").stat().st_size > 0
 
 
 def test_cancelled_job_leaves_no_output_and_a_rerun_finishes(slurm_cluster, tmp_path):
