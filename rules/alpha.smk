@@ -51,9 +51,7 @@ rule alpha_figures:
         args=alpha_params,
         code=code_version("alpha_figures"),
     shell:
-        job_command(
-            "alpha_figures", ["alpha"], ["figures=results/alpha/figures"]
-        )
+        job_command("alpha_figures", ["alpha"], ["figures=results/alpha/figures"])
 
 
 rule alpha_report:
