@@ -16,3 +16,12 @@ def random_overlapping(n, width, length, seed, radius_scale=1.0):
     radii = radius_scale * rng.uniform(0.4, 0.6, n)
     positions = np.column_stack([rng.uniform(0.2, length - 0.2, n), rng.uniform(0, width, n)])
     return positions, radii
+
+
+def pytest_collection_modifyitems(items):
+    """Under pytest-xdist, the tests that use the session's smoke run, or the SLURM cluster,
+    run on one worker: each worker would otherwise make its own smoke run (and start its own
+    cluster)."""
+    for item in items:
+        if "smoke_run" in getattr(item, "fixturenames", ()) or item.get_closest_marker("slurm"):
+            item.add_marker(pytest.mark.xdist_group("smoke"))

@@ -195,3 +195,22 @@ def test_isostatic_count_of_a_box_with_walls():
         assert state.isostatic_contact_number == pytest.approx(4.0 - n_wall / n_alive, rel=1e-12)
         assert state.contact_number - state.isostatic_contact_number == pytest.approx(0.0, abs=1e-12)
         assert state.contact_number < 4.0
+
+
+def test_random_start_too_stiff_for_the_first_step_starts_again_with_a_stable_one(monkeypatch):
+    """The first relaxation gives up after FIRST_RELAXATION_ITERATIONS (forced here to 20) and
+    starts again from the same random positions with the step of their largest overlap: the
+    packing is still made, meets its target and is in equilibrium.  Without the fallback (a cap
+    it never reaches) the packing is the one the protocol always made, to the bit."""
+    from jamshock.systems import packing as packing_module
+
+    kwargs = dict(delta0=3e-3, aspect=3.0, seed=3, alpha=3.5, tolerance=1e-6)
+    plain, _ = make_packing(200, **kwargs)
+    monkeypatch.setattr(packing_module, "FIRST_RELAXATION_ITERATIONS", 20)
+    fallback, report = make_packing(200, **kwargs)
+    assert report.converged and report.state.residual <= 1e-6
+    assert abs(report.state.mean_overlap / 3e-3 - 1) < 5e-3
+    assert not np.array_equal(fallback.positions, plain.positions)
+    monkeypatch.setattr(packing_module, "FIRST_RELAXATION_ITERATIONS", 10**9)
+    again, _ = make_packing(200, **kwargs)
+    np.testing.assert_array_equal(again.positions, plain.positions)

@@ -143,13 +143,16 @@ def prediction_dataset(shocks, hugoniot, weak_max=0.1, strong_min=10.0, strain_m
     dims3 = ("delta0", "seed", "up_ratio")
     p = per_packing(shocks, weak_max, strong_min, strain_max, alpha)
     used = p["hertz"] & np.isfinite(p["v"])
-    up_ratio = p["u"] / p["u_p_star"][:, :, None]
+    up_ratio = p["position"]
     n_seeds = shocks.sizes["seed"]
     v = {}
     for kind, what in KINDS.items():
         predicted = predicted_speeds(shocks, hugoniot, kind)
         v[f"v_s_{kind}_run"] = (dims3, predicted, f"v_S of the packing's Hugoniot ({what}) at the run's u_P", "v_g")
         ratio = p["v"] / predicted
+        v[f"{kind}_runs_without_prediction"] = ((), int((used & ~np.isfinite(predicted)).sum()),
+                                                f"runs the fits use that the {what} gives no v_S (beyond the path's "
+                                                "last strain, or a Hugoniot that folds back)", "1")
         v[f"data_over_{kind}"] = (dims3, ratio, f"measured v_S over the {what}'s prediction", "1")
         v |= _medians(f"data_over_{kind}", up_ratio, used, ratio, f"v_S over the {what}'s prediction")
         # the runs the data's estimators use: measured (steady or not, as the plateau flags say)

@@ -309,7 +309,9 @@ def prediction_summary(scaling, hugoniot):
                     "contact_over_quasistatic", "kinetic_stress_share", "stress_balance", "fluctuation_share")})
                        for r in ranges],
                 states=int(np.isfinite(residual).sum()), packings=int(np.isfinite(hugoniot.stress_xx_initial.values).sum()),
-                residual_max=float(np.nanmax(residual)), tolerance=float(hugoniot.attrs["tolerance"]))
+                residual_max=float(np.nanmax(residual)), tolerance=float(hugoniot.attrs["tolerance"]),
+                predicted=int(scaling.data_over_quasistatic_runs.sum()),
+                without={kind: int(scaling[f"{kind}_runs_without_prediction"]) for kind in ("quasistatic", "affine")})
 
 
 def path_summary(hugoniot):

@@ -227,27 +227,62 @@ def _estimated_contact_force(packing, overlap):
     return contact_force(mean_pair_prefactor(packing.form), overlap, packing.alpha)
 
 
-def relax(packing, tolerance, overlap_scale, max_rounds=6):
+#: iterations the first relaxation of the random start may take at FIRE's step for the expected
+#: overlap: Hertz packings took at most 6446 (up to 8300 grains) in the default run
+FIRST_RELAXATION_ITERATIONS = 30_000
+
+
+def largest_overlap(packing):
+    """The largest grain-grain overlap of the packing (diameters)."""
+    nl = packing.neighbor_list()
+    _, _, overlap, _ = contact_pairs(packing.positions, packing.radii, nl.pairs, nl.n_pairs,
+                                     packing.width, packing.alpha, packing.form)
+    return float(overlap.max()) if overlap.size else 0.0
+
+
+def _relax_random_start(packing, tolerance, overlap_scale):
+    """The first relaxation, of random positions whose overlaps reach a diameter.  FIRE's step
+    is set for overlap_scale; contacts far deeper are stiffer by (overlap/overlap_scale)^(alpha-2),
+    which FIRE's adaptive step absorbs for Hertz but not always beyond (alpha = 3.5, N = 1100,
+    seed 4: 200 000 iterations without converging).  If it has not converged within
+    FIRST_RELAXATION_ITERATIONS it starts again from the same positions with the step of the
+    largest overlap there, stable at every contact (51 745 iterations in that case)."""
+    start = packing.positions.copy()
+    state, iterations, converged = relax(packing, tolerance, overlap_scale,
+                                         max_iterations=FIRST_RELAXATION_ITERATIONS)
+    if converged:
+        return state, iterations, converged
+    packing.positions[:] = start
+    state, more, converged = relax(packing, tolerance, overlap_scale, step_overlap=largest_overlap(packing))
+    return state, iterations + more, converged
+
+
+def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, step_overlap=None):
     """Minimise until the residual (max |F_i| of non-rattlers over the mean contact force) is
     below `tolerance`.  overlap_scale, the overlap the packing is expected to have, sets FIRE's
-    time step and, until a first round has measured the mean contact force, its force scale.
+    time step (unless step_overlap is given) and, until a first round has measured the mean
+    contact force, its force scale.
 
     The first round's stopping force is fixed in advance from overlap_scale, never from a
     measured mean force: a state below jamming has a mean force that falls without end, and
-    chasing it took millions of iterations.
+    chasing it took millions of iterations.  max_iterations: a round that does not converge
+    within it ends the relaxation, unconverged (default: FIRE's own limit, and further rounds).
 
     Returns (PackingState, iterations, converged).
     """
-    params = fire_parameters(packing, overlap_scale)
+    params = fire_parameters(packing, overlap_scale if step_overlap is None else step_overlap)
     nl = packing.neighbor_list()
     reference_force = _estimated_contact_force(packing, overlap_scale)
+    limit = {} if max_iterations is None else {"max_iterations": max_iterations}
     iterations = 0
     for _ in range(max_rounds):
         result = minimise(packing.positions, packing.radii, packing.width, packing.length,
                           packing.contact_law(), tolerance * reference_force, params,
-                          neighbor_list=nl)
+                          neighbor_list=nl, **limit)
         iterations += result.iterations
         state = mechanical_state(packing, nl)
+        if max_iterations is not None and not result.converged:
+            return state, iterations, False
         if state.residual <= tolerance or not is_jammed(state, overlap_scale):
             return state, iterations, result.converged
         # Rattlers are excluded from the residual but not from FIRE's max |F_i|: aim a little
@@ -341,7 +376,7 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
         target = targets[pending[0]]
         close = history and abs(history[-1][1] - target) < 5 * target_accuracy * target
         tol = tolerance if close else max(tolerance, FIRE_TOLERANCE)
-        state, its, converged = relax(packing, tol, aim)
+        state, its, converged = relax(packing, tol, aim) if rescaling else _relax_random_start(packing, tol, aim)
         iterations += its
         value = _target_value(state, target_kind)
         if log:

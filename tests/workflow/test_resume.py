@@ -107,17 +107,18 @@ def test_killed_workflow_resumes_with_the_readme_recovery(smoke_run, tmp_path):
         if str(p.relative_to(smoke_run)).startswith(("results/packings/", "results/shocks", "results/fronts/"))}
 
 
-def _job_process(rule):
-    """PIDs of the running jamshock jobs of `rule` (their command line)."""
+def _job_process(rule, session):
+    """PIDs of the running jamshock jobs of `rule` (their command line) in `session`, the
+    session of the snakemake run that started them (`_start`): not another test's."""
     pids = []
     for entry in Path("/proc").iterdir():
         if entry.name.isdigit():
             try:
                 words = (entry / "cmdline").read_bytes().split(b"\0")
+                if b"jamshock.workflow.jobs" in words and rule.encode() in words and os.getsid(int(entry.name)) == session:
+                    pids.append(int(entry.name))
             except OSError:
                 continue
-            if b"jamshock.workflow.jobs" in words and rule.encode() in words:
-                pids.append(int(entry.name))
     return pids
 
 
@@ -131,7 +132,7 @@ def test_job_killed_by_its_own_signal_leaves_no_output_and_a_rerun_finishes(tmp_
         run = _start(workdir, *args)
         wait_for(lambda: (log.exists() and log.read_text().count("packing: phi=") >= 2) or run.poll() is not None,
               120, "the packing job to log progress")
-        pids = _job_process("packing")
+        pids = _job_process("packing", run.pid)
         assert len(pids) == 1, pids
         os.kill(pids[0], signum)
         output, _ = run.communicate(timeout=120)
