@@ -411,8 +411,10 @@ def per_packing(shocks, weak_max, strong_min, strain_max, alpha=2.5):
                 u[i, j, use], v[i, j, use], u[i, j, chosen], measured[i, j, chosen], alpha, u_star_p[i, j])
     crossover_ratio = u_star_p / crossover_speed(v0_fit, delta0)
     crossover_level = u_level / crossover_speed(v0_level, delta0)
-    # as for v_S(0): without a fitted crossover (none to fit at alpha = 2, where F = 1), the design's
-    position = np.where(np.isfinite(u_star_p)[:, :, None], u / u_star_p[:, :, None], ratios)
+    # where the model has no crossover (alpha = 2, F = 1) there is none to fit: the design's
+    # ratio in its place; elsewhere a packing without a fitted u_P* has no position on F
+    position = np.where(np.isfinite(u_star_p)[:, :, None], u / u_star_p[:, :, None],
+                        np.nan if claims.has_crossover(alpha) else ratios)
     model_v = v0_fit[:, :, None] * model_ratio(position, alpha)
     # the model at the same positions u_P/u_P* with the paper's c ~ delta0^((alpha-2)/2) instead of
     # the data's V0: what P-independence of the strong branch means at these finite ratios
@@ -637,7 +639,8 @@ def coverage(law, n_seeds, delta0, ratios, noise, replicas, weak_max=0.1, strong
         for name in COVERED:
             value, low, high = (np.asarray(x) for x in replica[name])
             hits[name] += float(np.mean((low <= truth[name][0]) & (truth[name][0] <= high)))
-    return {name: hits[name] / replicas for name in COVERED}
+    # an estimate the design cannot make (u_P* at alpha = 2) has no coverage, not a coverage of 0
+    return {name: hits[name] / replicas if np.all(np.isfinite(truth[name][0])) else np.nan for name in COVERED}
 
 
 def noise_levels(p):
@@ -778,8 +781,8 @@ def scaling_dataset(shocks, weak_max=0.1, strong_min=10.0, strain_max=0.05, alph
                          "4 - N_w / N', the box's isostatic count)", "1"),
         "c_modulus_mean": ("delta0", c_modulus, "c_M from the uniaxial modulus, mean over seeds", "v_g"),
         "data_u_p_ratio": (dims3, up_ratio, "u_P / u_P* (each packing's own u_P*)" + (
-            "; the design's u_P ratio where a packing has none (alpha = 2: no crossover)"
-            if np.isnan(p["u_p_star"]).any() else ""), "1"),
+            "; the design's u_P ratio at alpha = 2, where the model has no crossover"
+            if not claims.has_crossover(alpha) else ""), "1"),
         "data_v_s_ratio": (dims3, p["v"] / p["v0_fit"][:, :, None], "v_S / V0 (each packing's own master-curve V0)", "1"),
         "model_deviation": (dims3, deviations["deviation"], "data over model: v_S / (V0 F(u_P/u_P*)), Eqs. 2 + 5", "1"),
         "model_deviation_unfitted": (dims3, deviations["deviation_unfitted"], "data over model with no fitted "
