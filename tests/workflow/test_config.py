@@ -29,7 +29,7 @@ def _with(config, path, value):
         (("model", "alpha"), 4.5, ["alpha", "maximum"]),
         (("model", "alpha"), 1.5, ["alpha", "minimum"]),
         (("model", "alpha"), [2.5, 4.5], ["alpha", "maximum"]),
-        (("model", "alpha"), [], ["alpha", "non-empty"]),
+        (("model", "alpha"), [], ["alpha", "minItems"]),
         (("model", "prefactor_form"), "hooke", ["prefactor_form", "paper", "textbook"]),
     ],
 )

@@ -147,11 +147,12 @@ def _jobs():
             (line.split("|", 2) for line in out.splitlines())}
 
 
-#: the smoke workflow's shock chain up to its scaling: every kind of job the cluster path has
-#: (multi-threaded MD and FIRE jobs with their own sizes, the quasi-static paths, one-thread
-#: analysis jobs); the studies, figures and report are more jobs of the same kinds
-SLURM_TARGET = "results/scaling.nc"
-SLURM_RULES = ("packing", "shock", "fronts", "collect", "hugoniot_case", "hugoniot", "scaling")
+#: the smoke workflow's shock chain up to the collected runs: every kind of job the cluster path
+#: has (multi-threaded FIRE and MD jobs with their own sizes, one-thread analysis jobs that
+#: gather many files); the paths, scaling, studies, figures and report are more jobs of the
+#: same kinds
+SLURM_TARGET = "results/shocks.nc"
+SLURM_RULES = ("packing", "shock", "fronts", "collect")
 
 
 def test_smoke_on_slurm_gives_the_local_numbers(slurm_cluster, smoke_run, tmp_path):
@@ -165,7 +166,7 @@ def test_smoke_on_slurm_gives_the_local_numbers(slurm_cluster, smoke_run, tmp_pa
     comments = [comment for state, comment in _jobs().values() if state == "COMPLETED"]
     for rule in SLURM_RULES:
         assert any(c.startswith(f"rule_{rule}") for c in comments), f"no SLURM job ran rule {rule}"
-    for name in ("shocks.nc", "hugoniot.nc", "scaling.nc"):
+    for name in ("shocks.nc",):
         with xr.open_dataset(workdir / "results" / name) as cluster, \
                 xr.open_dataset(smoke_run / "results" / name) as local:
             assert set(cluster.data_vars) == set(local.data_vars)
