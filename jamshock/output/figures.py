@@ -16,7 +16,8 @@ from scipy.ndimage import gaussian_filter  # noqa: E402
 
 from ..analysis.locate import fitted_front, front_shape  # noqa: E402
 from ..analysis.scaling import mean_and_error  # noqa: E402
-from ..model.claims import fraction  # noqa: E402
+from ..model.claims import exponents, fraction  # noqa: E402
+from ..model.theory import crossover_factor  # noqa: E402
 from .io import write_atomically  # noqa: E402
 
 plt.rcParams.update({"figure.dpi": 110, "savefig.dpi": 150, "font.size": 10})
@@ -266,11 +267,12 @@ def alpha_exponents(study, stem):
     fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
     alpha = study.alpha.values
     grid = np.linspace(2.0, max(4.0, alpha.max()), 100)
-    panels = (("exponent_v_s0", "exponent of $v_S(0)$ in $\\delta_0$", (grid - 2) / 2, "$(\\alpha-2)/2$"),
-              ("exponent_u_p_star", "exponent of $u_P^*$ in $\\delta_0$", grid / 2, "$\\alpha/2$"),
-              ("exponent_strong", "strong slope of $v_S$ on $u_P$", (grid - 2) / grid, "$(\\alpha-2)/\\alpha$"))
-    for ax, (name, ylabel, theory, text) in zip(axes, panels):
-        ax.plot(grid, theory, "k-", lw=1, label=f"claim {text}")
+    claimed = [exponents(a) for a in grid]
+    panels = (("exponent_v_s0", "v_s0", "exponent of $v_S(0)$ in $\\delta_0$", "$(\\alpha-2)/2$"),
+              ("exponent_u_p_star", "u_p_star", "exponent of $u_P^*$ in $\\delta_0$", "$\\alpha/2$"),
+              ("exponent_strong", "strong", "strong slope of $v_S$ on $u_P$", "$(\\alpha-2)/\\alpha$"))
+    for ax, (name, key, ylabel, text) in zip(axes, panels):
+        ax.plot(grid, [c[key] for c in claimed], "k-", lw=1, label=f"claim {text}")
         value = study[name].values
         ok = np.isfinite(value)
         _bounded_points(ax, alpha[ok], value[ok], study[name + "_low"].values[ok], study[name + "_high"].values[ok],
@@ -291,7 +293,7 @@ def alpha_crossover(study, stem):
     fig, ax = plt.subplots(figsize=(6, 4.5))
     alpha = study.alpha.values
     grid = np.linspace(2.01, max(4.0, alpha.max()), 200)
-    ax.plot(grid, (grid - 1) ** (1 / (grid - 2)), "k-", lw=1, label="model $(\\alpha-1)^{1/(\\alpha-2)}$")
+    ax.plot(grid, [crossover_factor(a) for a in grid], "k-", lw=1, label="model $(\\alpha-1)^{1/(\\alpha-2)}$")
     for name, marker, colour, text, shift in (
             ("crossover_ratio_mean", "o", "tab:blue", "runs, master-curve fit", -0.02),
             ("crossover_level_mean", "s", "tab:green", "runs, level crossing", 0.0),

@@ -12,10 +12,8 @@ import markupsafe
 import numpy as np
 import yaml
 
-from ..analysis.scaling import format_interval, model_ratio
-from ..analysis.scaling import NO_CLAIM
+from ..analysis.scaling import NO_CLAIM, format_interval, model_ratio
 from ..model import claims
-from ..model.claims import fraction
 from ..model.theory import crossover_factor
 from ..units import MEAN_GRAIN_AREA
 from .io import provenance, write_atomically
@@ -33,7 +31,7 @@ def exponent_table(scaling):
     like-for-like value, and the verdict with its reason (all from results/scaling.nc, claims
     included: they are the ones at the run's alpha, `jamshock.model.claims`)."""
     def claim(name, note=""):
-        return fraction(scaling[name].attrs["paper"]) + note
+        return claims.fraction(scaling[name].attrs["paper"]) + note
 
     sound = claim("exponent_v_s0")
     rows = [
@@ -367,12 +365,11 @@ def render_alpha(study, scalings, hugoniots, figures, config, output, data_files
     for alpha in sorted(scalings):
         scaling = scalings[alpha]
         exponents = exponent_table(scaling)
-        shocks_measured = int(np.isfinite(scaling.v_s0_seed).sum())
         per_alpha.append(dict(
             alpha=alpha, exponents=exponents, counts=verdict_counts(exponents),
             prediction=prediction_summary(scaling, hugoniots[alpha]),
             crossover=claims.has_crossover(alpha), factor=crossover_factor(alpha),
-            packings=int(scaling.sizes["delta0"] * scaling.sizes["seed"]), packings_measured=shocks_measured,
+            packings=int(scaling.sizes["delta0"] * scaling.sizes["seed"]), packings_measured=int(np.isfinite(scaling.v_s0_seed).sum()),
             runs=int(scaling.in_hertz_range.sum()), runs_outside=int(scaling.runs_outside_hertz),
             delta0=[float(d) for d in scaling.delta0.values], n_seeds=int(scaling.attrs["n_seeds"]),
             claims={key: claims.fraction(value) for key, value in claims.exponents(alpha).items()}))
