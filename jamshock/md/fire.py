@@ -17,7 +17,7 @@ import numba as nb
 import numpy as np
 
 from .forces import compute_forces, force_buffers
-from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement
+from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement, wrapped
 
 CONVERGED = 0
 NOT_CONVERGED = 1
@@ -71,11 +71,35 @@ class FireSettings(NamedTuple):
     max_step: float       # largest displacement of a grain in one iteration, diameters
 
 
+# The shares' partial results are combined by the two helpers below, outside the parallel
+# kernels: an array expression there (np.zeros, partial.max()) is a parallel loop of its own,
+# and their start-up took 40 % of an iteration at N = 1100 on one thread.
+@nb.njit(cache=True)
+def _largest(partial):
+    """max of the shares' partial maxima (P,) of `_step`."""
+    largest = partial[0]
+    for t in range(1, partial.shape[0]):
+        largest = max(largest, partial[t])
+    return largest
+
+
+@nb.njit(cache=True)
+def _combined(partial):
+    """The shares' (max, sum, sum, sum) of `_reductions`, added in order of the shares."""
+    largest, power, v2, f2 = partial[0, 0], partial[0, 1], partial[0, 2], partial[0, 3]
+    for t in range(1, partial.shape[0]):
+        largest = max(largest, partial[t, 0])
+        power += partial[t, 1]
+        v2 += partial[t, 2]
+        f2 += partial[t, 3]
+    return largest, power, v2, f2
+
+
 @nb.njit(cache=True, parallel=True)
 def _reductions(forces, velocities, parts):
     """(max_i |F_i|^2, P = F . v, |v|^2, |F|^2) in one pass."""
     n = forces.shape[0]
-    partial = np.zeros((parts, 4))
+    partial = np.empty((parts, 4))
     for t in nb.prange(parts):
         largest = 0.0
         power = 0.0
@@ -93,7 +117,7 @@ def _reductions(forces, velocities, parts):
         partial[t, 1] = power
         partial[t, 2] = v2
         partial[t, 3] = f2
-    return partial[:, 0].max(), partial[:, 1].sum(), partial[:, 2].sum(), partial[:, 3].sum()
+    return _combined(partial)
 
 
 @nb.njit(cache=True, parallel=True)
@@ -103,7 +127,7 @@ def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_
 
     Returns the largest displacement from `reference` (for the Verlet-list test)."""
     n = positions.shape[0]
-    partial = np.zeros(parts)
+    partial = np.empty(parts)
     for t in nb.prange(parts):
         largest = 0.0
         for i in range(t * n // parts, (t + 1) * n // parts):
@@ -118,15 +142,17 @@ def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_
             velocities[i, 0] = vx
             velocities[i, 1] = vy
             dx, dy = dt * vx, dt * vy
-            length = math.sqrt(dx * dx + dy * dy)
-            if length > max_step:
-                dx *= max_step / length
-                dy *= max_step / length
+            squared = dx * dx + dy * dy
+            if squared > max_step * max_step:  # the square root only for grains that may be capped
+                length = math.sqrt(squared)
+                if length > max_step:
+                    dx *= max_step / length
+                    dy *= max_step / length
             positions[i, 0] += dx
-            positions[i, 1] = (positions[i, 1] + dy) % width
+            positions[i, 1] = wrapped(positions[i, 1] + dy, width)
             largest = max(largest, squared_displacement(positions, reference, i, width))
         partial[t] = largest
-    return math.sqrt(partial.max())
+    return math.sqrt(_largest(partial))
 
 
 @nb.njit(cache=True)

@@ -14,7 +14,7 @@ import numba as nb
 import numpy as np
 
 from .forces import force_buffers, grain_force, pair_forces
-from .neighbors import rebuild_verlet_lists, squared_displacement
+from .neighbors import rebuild_verlet_lists, squared_displacement, wrapped
 
 
 class Grains(NamedTuple):
@@ -42,12 +42,7 @@ def _kick_drift_grain(i, positions, velocities, fx, fy, inv_masses, h, dt, width
     velocities[i, 0] += h * fx * inv_masses[i]
     velocities[i, 1] += h * fy * inv_masses[i]
     positions[i, 0] += dt * velocities[i, 0]
-    y = positions[i, 1] + dt * velocities[i, 1]
-    if y >= width:
-        y -= width
-    elif y < 0.0:
-        y += width
-    positions[i, 1] = y
+    positions[i, 1] = wrapped(positions[i, 1] + dt * velocities[i, 1], width)
     return squared_displacement(positions, reference, i, width)
 
 

@@ -27,6 +27,17 @@ def minimum_image(dy, width):
     return dy
 
 
+@nb.njit(cache=True, inline="always")
+def wrapped(y, width):
+    """y folded back into [0, W) (for -W <= y < 2 W): what y % W gives there, without the
+    division."""
+    if y >= width:
+        return y - width
+    if y < 0.0:
+        return y + width
+    return y
+
+
 @nb.njit(cache=True)
 def cell_grid(x_lo, x_hi, width, cell_size):
     """Number of cells (n_x, n_y) of side at least cell_size.
