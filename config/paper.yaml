@@ -2,7 +2,7 @@
 # 8 seeds, 54 000 grains in boxes 160 x 320 diameters.  The finite-size study of the default
 # found boxes free of finite-size effects from W = 20 at 1e-4 (W / l* = 0.45, l* = 1 / Delta z);
 # at 1e-6 l* is about 320 diameters, so W = 160 keeps W / l* near 0.5.  The study here goes to
-# W = 320 at 1e-6 to check that.
+# W = 320 at 1e-6 to check that (width factors 1/8 to 2 of the 160 x 320 box).
 model:
   alpha: 2.5
   prefactor_form: paper
@@ -35,8 +35,7 @@ convergence:
   tolerance_divisor: 10
 finite_size:
   delta0: [0.000001, 0.00001, 0.0001]
-  widths: [20.0, 40.0, 80.0, 160.0, 320.0]
-  length: 400.0
+  width_factors: [0.125, 0.25, 0.5, 1.0, 2.0]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   up_ratios: [0.01, 0.03, 0.3, 1.0, 3.0, 30.0]
 scaling:

@@ -172,26 +172,22 @@ properties:
         type: number
         exclusiveMinimum: 1
   finite_size:
-    description: Packings and runs in boxes of growing width at a fixed length (results/finite_size.nc).
+    description: The default's box at other widths, at its length (results/finite_size.nc).
     type: object
     additionalProperties: false
-    required: [delta0, widths, length, seeds, up_ratios]
+    required: [delta0, width_factors, seeds, up_ratios]
     properties:
       delta0:
         description: Target mean overlaps of the study's packings.
         type: array
         minItems: 1
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.2}
-      widths:
-        description: Nominal box widths W (diameters), at least two; the largest is the reference the others are compared with.
+      width_factors:
+        description: Box widths as multiples of the default box's (packing.n grains at packing.aspect), at its length, so a box holds factor x packing.n grains; at least two, the largest the reference the others are compared with. Factor 1 is the default's own box, whose packings and runs the study reuses where delta0 and seed are the default's.
         type: array
         minItems: 2
         uniqueItems: true
-        items: {type: number, minimum: 3}
-      length:
-        description: Box length L along the piston's motion (diameters), the same for every width.
-        type: number
-        minimum: 10
+        items: {type: number, exclusiveMinimum: 0}
       seeds:
         description: Packing seeds of each (delta0, width); at least two, for standard errors.
         type: array

@@ -29,10 +29,10 @@ convergence:
   dt_divisor: 2
   tolerance_divisor: 10
 finite_size:
+  # seed 2 at factor 1 is a packing of the smoke run's own, seed 3 one the study makes
   delta0: [0.004]
-  widths: [4.0, 8.0]
-  length: 30.0
-  seeds: [1, 2]
+  width_factors: [1.0, 2.0]
+  seeds: [2, 3]
   up_ratios: [0.03, 1.0]
 scaling:
   weak_max: 0.1

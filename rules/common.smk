@@ -10,7 +10,8 @@ from snakemake.utils import validate
 from jamshock.model.theory import model_strain, ratios_within_strain
 from jamshock.studies import hugoniot
 from jamshock.systems.lattice import PLANE_SPACING
-from jamshock.units import MEAN_RADIUS, grains_in_box
+from jamshock.systems.packing import check_packing_parameters
+from jamshock.units import MEAN_RADIUS, box_size
 from jamshock.workflow import sizing
 from jamshock.workflow.code_version import job_code_version
 
@@ -514,48 +515,96 @@ def report_params(wildcards):
     )
 
 
-# --- finite-size study: boxes of growing width at a fixed length -----------------------------
+# --- finite-size study: the default's box at other widths, at its length --------------------
 FINITE_SIZE = config["finite_size"]
 FS_DELTA0 = {label(d): d for d in FINITE_SIZE["delta0"]}
-FS_WIDTHS = {label(w): w for w in FINITE_SIZE["widths"]}
+FS_WIDTHS = {label(f): f for f in FINITE_SIZE["width_factors"]}
 FS_SEEDS = {str(s): s for s in FINITE_SIZE["seeds"]}
+#: nominal width and length of the default's box (diameters), near jamming
+DEFAULT_BOX = box_size(N, sizing.PHI_JAMMED, config["packing"]["aspect"])
 
 
 wildcard_constraints:
     fs_delta0="|".join(FS_DELTA0),
-    width="|".join(FS_WIDTHS),
+    width="|".join(re.escape(w) for w in FS_WIDTHS),
     fs_seed="|".join(FS_SEEDS),
 
 
+def scaled_box(factor):
+    """(N, L/W) of the default's box with its width scaled by `factor` and its length kept."""
+    return int(round(N * factor)), config["packing"]["aspect"] / factor
+
+
 def finite_size_box(wildcards):
-    """(N, L/W) of the case's box, W x L near jamming."""
-    width, length = FS_WIDTHS[wildcards.width], FINITE_SIZE["length"]
-    return grains_in_box(width, length, sizing.PHI_JAMMED), length / width
+    """(N, L/W) of a case's box."""
+    return scaled_box(FS_WIDTHS[wildcards.width])
+
+
+if not ALPHA_STUDY:
+    # a box too narrow for its grains fails here, before any job runs
+    for factor in FINITE_SIZE["width_factors"]:
+        n, aspect = scaled_box(factor)
+        try:
+            check_packing_parameters(
+                n, FINITE_SIZE["delta0"][0], aspect=aspect, alpha=MODEL["alpha"]
+            )
+        except ValueError as error:
+            raise ValueError(
+                f"config finite_size.width_factors: {factor!r} is not allowed ({error})"
+            ) from None
+
+
+def finite_size_packing_file(wildcards):
+    """The case's packing: the default's own where the case is one of its packings (the same
+    box, delta0 and seed, so the same parameters and the same packing), else the study's.
+    """
+    if (
+        finite_size_box(wildcards) == (N, config["packing"]["aspect"])
+        and wildcards.fs_delta0 in DELTA0
+        and wildcards.fs_seed in SEEDS
+    ):
+        return packing_file(wildcards.fs_delta0, wildcards.fs_seed)
+    d, w, s = wildcards.fs_delta0, wildcards.width, wildcards.fs_seed
+    return f"results/finite_size/packings/delta0_{d}/width_x{w}/seed_{s}.nc"
 
 
 def finite_size_files(wildcards=None):
     return [
-        f"results/finite_size/delta0_{d}/width_{w}/seed_{s}.nc"
+        f"results/finite_size/delta0_{d}/width_x{w}/seed_{s}.nc"
         for d in FS_DELTA0
         for w in FS_WIDTHS
         for s in FS_SEEDS
     ]
 
 
-def finite_size_case_params(wildcards):
+def nominal_width(width_label):
+    """The nominal width (diameters) of a width factor's boxes."""
+    return FS_WIDTHS[width_label] * DEFAULT_BOX[0]
+
+
+def finite_size_packing_params(wildcards):
     n, aspect = finite_size_box(wildcards)
     return to_json(
         dict(
             n=n,
             aspect=aspect,
-            width=FS_WIDTHS[wildcards.width],
             delta0=FS_DELTA0[wildcards.fs_delta0],
             seed=FS_SEEDS[wildcards.fs_seed],
             tolerance=config["packing"]["tolerance"],
+            **MODEL,
+        )
+    )
+
+
+def finite_size_case_params(wildcards):
+    return to_json(
+        dict(
+            width=nominal_width(wildcards.width),
+            delta0=FS_DELTA0[wildcards.fs_delta0],
+            seed=FS_SEEDS[wildcards.fs_seed],
             up_ratios=FINITE_SIZE["up_ratios"],
             shock=config["shock"],
             fronts=config["fronts"],
-            **MODEL,
         )
     )
 
@@ -564,12 +613,15 @@ def finite_size_params(wildcards):
     return to_json(
         dict(
             cases=[
-                (FS_WIDTHS[w], f"results/finite_size/delta0_{d}/width_{w}/seed_{s}.nc")
+                (
+                    nominal_width(w),
+                    f"results/finite_size/delta0_{d}/width_x{w}/seed_{s}.nc",
+                )
                 for d in FS_DELTA0
                 for w in FS_WIDTHS
                 for s in FS_SEEDS
             ],
-            length=FINITE_SIZE["length"],
+            length=DEFAULT_BOX[1],
             weak_max=config["scaling"]["weak_max"],
             strain_max=config["scaling"]["strain_max"],
             alpha=MODEL["alpha"],
@@ -577,11 +629,18 @@ def finite_size_params(wildcards):
     )
 
 
+def finite_size_packing_runtime(wildcards):
+    """Minutes for FIRE and the modulus on the case's box."""
+    n, _ = finite_size_box(wildcards)
+    seconds = 1.5 * sizing.packing_seconds(n, FS_DELTA0[wildcards.fs_delta0], THREADS)
+    return sizing.minutes(seconds)
+
+
 def finite_size_runtime(wildcards):
-    """Minutes for the packing (FIRE, plus the modulus) and the case's piston runs."""
+    """Minutes for the case's piston runs."""
     n, aspect = finite_size_box(wildcards)
     delta0 = FS_DELTA0[wildcards.fs_delta0]
-    seconds = 1.5 * sizing.packing_seconds(n, delta0, THREADS)
+    seconds = 0.0
     for ratio in FINITE_SIZE["up_ratios"]:
         steps = sizing.shock_steps(
             n,
@@ -599,7 +658,7 @@ def finite_size_runtime(wildcards):
 def finite_size_memory_mb(wildcards):
     """MB for the case's grains and one run's recorded fields."""
     n, _ = finite_size_box(wildcards)
-    bins = FINITE_SIZE["length"] / config["shock"]["bin_width"]
+    bins = DEFAULT_BOX[1] / config["shock"]["bin_width"]
     return sizing.memory_mb(n, config["shock"]["frames"], int(bins) + 1)
 
 

@@ -1,10 +1,32 @@
-rule finite_size_case:
+rule finite_size_packing:
     output:
-        case="results/finite_size/delta0_{fs_delta0}/width_{width}/seed_{fs_seed}.nc",
+        packing="results/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.nc",
     log:
-        "logs/finite_size/delta0_{fs_delta0}/width_{width}/seed_{fs_seed}.log",
+        "logs/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.log",
     benchmark:
-        "results/benchmarks/finite_size/delta0_{fs_delta0}/width_{width}/seed_{fs_seed}.tsv"
+        "results/benchmarks/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.tsv"
+    conda:
+        "envs/jamshock.yaml"
+    threads: THREADS
+    resources:
+        mem_mb=finite_size_memory_mb,
+        runtime=finite_size_packing_runtime,
+    params:
+        args=finite_size_packing_params,
+        code=code_version("packing"),
+    shell:
+        job_command("packing", outputs=["packing"])
+
+
+rule finite_size_case:
+    input:
+        packing=finite_size_packing_file,
+    output:
+        case="results/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.nc",
+    log:
+        "logs/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.log",
+    benchmark:
+        "results/benchmarks/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.tsv"
     conda:
         "envs/jamshock.yaml"
     threads: THREADS
@@ -15,7 +37,7 @@ rule finite_size_case:
         args=finite_size_case_params,
         code=code_version("finite_size_case"),
     shell:
-        job_command("finite_size_case", outputs=["case"])
+        job_command("finite_size_case", ["packing"], ["case"])
 
 
 rule finite_size:

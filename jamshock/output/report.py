@@ -221,14 +221,13 @@ def embedded(path, kind="image/png"):
     return f"data:{kind};base64," + base64.b64encode(Path(path).read_bytes()).decode("ascii")
 
 
-def crossover_agreement(scaling, study, default_width):
-    """The default's u_P*/u* against the finite-size study's at each delta0 they share, at the
-    study's width nearest the default's box (`default_width`, diameters) and at its largest:
-    the master-curve fit, which moves with the runs' range, and the level crossing, which does
-    not (`analysis.scaling.level_crossover`).  z is the difference over the combined standard
-    error; the two are said to agree when |z| <= 2."""
-    widths = study.width.values
-    near = float(widths[np.argmin(np.abs(widths - default_width))])
+def crossover_agreement(scaling, study):
+    """The default's u_P*/u* against the finite-size study's at each delta0 they share, in the
+    study's widest box (its box as wide as the default's holds the default's own packings): the
+    master-curve fit, which moves with the runs' range, and the level crossing, which does not
+    (`analysis.scaling.level_crossover`).  z is the difference over the combined standard error;
+    the two are said to agree when |z| <= 2."""
+    widest = float(study.width.max())
     rows = []
     for d in study.delta0.values:
         if d not in scaling.delta0.values:
@@ -236,12 +235,11 @@ def crossover_agreement(scaling, study, default_width):
         for what, ours, theirs in (("master-curve fit", "u_p_star_over_u_star", "crossover_ratio"),
                                    ("level crossing", "u_p_star_level_over_u_star", "crossover_level")):
             a, ea = float(scaling[ours].sel(delta0=d)), float(scaling[ours + "_err"].sel(delta0=d))
-            for w in sorted({near, float(widths.max())}):
-                b = float(study[theirs + "_mean"].sel(delta0=d, width=w))
-                eb = float(study[theirs + "_err"].sel(delta0=d, width=w))
-                z = (a - b) / np.hypot(ea, eb)
-                rows.append(dict(delta0=float(d), what=what, default=(a, ea), width=w, study=(b, eb), z=z,
-                                 agree=bool(abs(z) <= 2.0)))
+            b = float(study[theirs + "_mean"].sel(delta0=d, width=widest))
+            eb = float(study[theirs + "_err"].sel(delta0=d, width=widest))
+            z = (a - b) / np.hypot(ea, eb)
+            rows.append(dict(delta0=float(d), what=what, default=(a, ea), width=widest, study=(b, eb), z=z,
+                             agree=bool(abs(z) <= 2.0)))
     return rows
 
 
@@ -425,7 +423,7 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hu
         accounting=run_accounting(scaling),
         convergence=convergence_summary(convergence, shocks, scaling.attrs["strain_max"]),
         finite_size=finite_size_summary(finite_size),
-        crossover_agreement=crossover_agreement(scaling, finite_size, default_width),
+        crossover_agreement=crossover_agreement(scaling, finite_size),
         default_width=default_width, level=float(model_ratio(1.0, config["model"]["alpha"])),
         front_widths=widths,
         figures={k: embedded(v) for k, v in figures.items()},

@@ -1,5 +1,6 @@
-"""Finite-size study: the default's measurements in boxes of growing width W at a fixed length
-(the `finite_size_case` and `finite_size` rules).
+"""Finite-size study: the default's measurements in the default's box scaled in width at its
+length (the `finite_size_packing`, `finite_size_case` and `finite_size` rules; a case as wide
+as the default's box runs on the default's own packing).
 
 Near jamming the rigidity length l* = 1 / Delta z (Delta z = Z - Z_iso, Z over non-rattlers,
 Z_iso = 4 - N_w / N' the box's isostatic count) grows without bound, and a box narrower than l* may change the packings, the sound speed and the
@@ -86,7 +87,8 @@ def free_width(widths, samples, level=FAMILY_LEVEL):
 
 def finite_size_dataset(cases, box_length, weak_max, strain_max, alpha=2.5):
     """cases: {nominal width: Dataset over (delta0, seed, up_ratio) as results/shocks.nc,
-    with box_width (delta0, seed)}; box_length: the nominal L of every case (diameters).  Returns the study's Dataset over (delta0, width, seed
+    with box_width (delta0, seed)}; box_length: the nominal L of every case, the default's
+    (diameters).  Returns the study's Dataset over (delta0, width, seed
     [, up_ratio]): the measures, their seed means and errors, W / l* and the free width."""
     widths = sorted(cases)
     first = cases[widths[0]]

@@ -229,26 +229,27 @@ def hugoniot_job(params, inputs, outputs):
 
 
 def finite_size_case_job(params, inputs, outputs):
-    """One case of the finite-size study: params hold the packing's ("n", "aspect", "delta0",
-    "seed", "tolerance", the model), "width" (nominal), "up_ratios", and the config's "shock"
-    and "fronts" sections.  outputs: case, a Dataset laid out as results/shocks.nc (one
-    delta0, one seed) with the box's size."""
+    """One case of the finite-size study: the piston runs on one packing (inputs: packing, the
+    default's own where the case is one of its packings).  params hold "width" (nominal),
+    "delta0", "seed", "up_ratios", and the config's "shock" and "fronts" sections.
+    outputs: case, a Dataset laid out as results/shocks.nc (one delta0, one seed) with the
+    box's size."""
     from ..analysis.fronts import measure_front
 
-    pk = jammed_packing_dataset(params)
+    pk = read_dataset(inputs["packing"])
     key = (params["delta0"], params["seed"])
     fronts = {}
     for k, ratio in enumerate(params["up_ratios"]):
         run = shock_run(pk, dict(params["shock"], up_ratio=ratio))
         front = measure_front(run, tuple(params["fronts"]["window"]), params["fronts"]["margin"])
         fronts[key + (ratio,)] = front
-        log.info("finite size: W=%g run %d of %d (u_P ratio %g): v_S=%.5f +- %.5f",
+        log.info("finite size: W=%.4g run %d of %d (u_P ratio %g): v_S=%.5f +- %.5f",
                  params["width"], k + 1, len(params["up_ratios"]), ratio, float(front.v_s),
                  float(front.v_s_err))
     ds = shocks_dataset(fronts, {key: pk})
     ds["box_width"] = (("delta0", "seed"), [[pk.attrs["box_width"]]],
                        {"long_name": "box width W", "units": "diameter"})
-    ds.attrs.update(width=params["width"], box_length=pk.attrs["box_length"], n=params["n"])
+    ds.attrs.update(width=params["width"], box_length=pk.attrs["box_length"], n=pk.sizes["grain"])
     write_dataset(ds, outputs["case"], params)
 
 

@@ -31,6 +31,9 @@ def _with(config, path, value):
         (("model", "alpha"), [2.5, 4.5], ["alpha", "maximum"]),
         (("model", "alpha"), [], ["alpha", "minItems"]),
         (("model", "prefactor_form"), "hooke", ["prefactor_form", "paper", "textbook"]),
+        (("finite_size", "width_factors"), [0.0, 1.0], ["width_factors", "exclusiveMinimum"]),
+        # a quarter of the smoke box (3.9 wide) leaves under 3 grains across
+        (("finite_size", "width_factors"), [0.25, 1.0], ["finite_size.width_factors: 0.25", "grains across"]),
     ],
 )
 def test_bad_config_fails_before_any_job(tmp_path, path, value, expected):

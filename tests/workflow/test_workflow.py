@@ -71,6 +71,26 @@ def test_hugoniot_contract(smoke_run):
     assert scaling.data_over_quasistatic_median.dims == ("u_p_range",)
 
 
+def test_finite_size_runs_on_the_defaults_own_packings(smoke_run):
+    """The study's box as wide as the default's is the default's: where delta0 and seed are the
+    default's (seed 2) the case runs on the default's packing, makes none of its own, and its
+    fronts are the default's runs at those ratios to the bit; for seed 3 the study makes the
+    packing.  Twice the width holds twice the grains at the same length."""
+    study = smoke_run / "results" / "finite_size"
+    assert not (study / "packings/delta0_0.004/width_x1/seed_2.nc").exists()
+    assert (study / "packings/delta0_0.004/width_x1/seed_3.nc").exists()
+    own = xr.open_dataset(study / "delta0_0.004/width_x1/seed_2.nc")
+    default = xr.open_dataset(smoke_run / "results" / "shocks.nc").sel(delta0=0.004, seed=2)
+    for name in ("v_s", "v_s_err", "delta_s"):
+        np.testing.assert_array_equal(own[name].squeeze(), default[name].sel(up_ratio=own.up_ratio))
+    wide = xr.open_dataset(study / "delta0_0.004/width_x2/seed_2.nc")
+    assert (own.attrs["n"], wide.attrs["n"]) == (150, 300)
+    assert wide.box_width.item() == pytest.approx(2 * own.box_width.item(), rel=0.01)
+    assert wide.attrs["box_length"] == pytest.approx(own.attrs["box_length"], rel=0.01)
+    ds = xr.open_dataset(smoke_run / "results" / "finite_size.nc")
+    np.testing.assert_allclose(ds.width, [own.attrs["width"], 2 * own.attrs["width"]])
+
+
 def test_chain_lattice_and_curved_contract(smoke_run):
     """The chain, lattice and curved-piston rules on the smoke config, checked by meaning."""
     chain = xr.open_dataset(smoke_run / "results" / "chain.nc")
