@@ -121,13 +121,10 @@ def write_runs(runs, path, parameters=None):
     """Write the runs {up_ratio: Dataset} of one packing to one netCDF file at `path`
     atomically, one group per run (`run_group`), each with its provenance.  xarray opens one
     run with `xr.open_dataset(path, group="up_1")`, all of them with `xr.open_datatree(path)`."""
-    groups = {run_group(ratio): _with_provenance(ds, parameters) for ratio, ds in runs.items()}
-
-    def write(tmp):
-        for k, (name, ds) in enumerate(groups.items()):
-            ds.to_netcdf(tmp, mode="a" if k else "w", group=name, engine="netcdf4")
-
-    return write_atomically(path, write)
+    tree = xr.DataTree.from_dict({f"/{run_group(ratio)}": _with_provenance(ds, parameters)
+                                  for ratio, ds in runs.items()})
+    # one write for every group: appending them one by one took 2.4 times as long
+    return write_atomically(path, lambda tmp: tree.to_netcdf(tmp, engine="netcdf4"))
 
 
 def _with_provenance(ds, parameters):
@@ -155,17 +152,25 @@ def read_dataset(path, group=None):
 
 def read_runs(path, up_ratios=None):
     """The runs {up_ratio: Dataset} of a file that `write_runs` wrote: all of them, or those
-    at `up_ratios`."""
-    if up_ratios is None:
-        import netCDF4
-
-        path = _existing(path)
+    at `up_ratios`, fully into memory.  One DataTree open reads every group: opening each group
+    on its own took 4-5 times as long (xarray reacquires the file for every variable), 45 s of
+    the 40 fronts files in `collect`."""
+    path = _existing(path)
+    failures = (OSError, ValueError, RuntimeError, KeyError, AttributeError)
+    try:
+        tree = xr.open_datatree(path, engine="netcdf4")
+    except failures as error:
+        raise _damaged(path, error, "the runs of ") from error
+    with tree:
+        names = list(tree.children) if up_ratios is None else [run_group(r) for r in up_ratios]
+        for name in names:
+            if name not in tree.children:
+                raise _damaged(path, KeyError(name), f"group {name} of ")
         try:
-            with netCDF4.Dataset(path) as nc:
-                up_ratios = [float(nc[name].up_ratio) for name in nc.groups]
-        except (OSError, AttributeError, IndexError) as error:
+            runs = [tree[name].to_dataset(inherit=False).load() for name in names]
+            return {float(ds.attrs["up_ratio"]): ds for ds in runs}
+        except failures as error:
             raise _damaged(path, error, "the runs of ") from error
-    return {float(r): read_dataset(path, run_group(r)) for r in up_ratios}
 
 
 def _existing(path):
