@@ -36,11 +36,11 @@ finite_size:
   # The default's box (W ~ 41, L ~ 102) at half, once and twice its width; factor 1 is the
   # default's own packings.  Only the smallest delta0: l* = 1/Delta z is largest there, so a box
   # wide enough at 1e-5 is wide enough at every larger delta0.  To fit the quasi-static paths
-  # into 30 minutes, 1e-4 and W = 10 (W / l* = 0.05) were dropped: earlier runs found W = 20
-  # free at 1e-4 and Delta z a third low at W / l* = 0.27.
+  # into 30 minutes, 1e-4, W = 10 (W / l* = 0.05) and a fourth seed were dropped: earlier runs
+  # found W = 20 free at 1e-4 and Delta z a third low at W / l* = 0.27.
   delta0: [0.00001]
   width_factors: [0.5, 1.0, 2.0]
-  seeds: [1, 2, 3, 4]
+  seeds: [1, 2, 3]
   up_ratios: [0.03, 0.3, 1.0, 3.0, 30.0]
 scaling:
   weak_max: 0.1

@@ -7,3 +7,7 @@
 # temporary file, then a rename; a killed job leaves no output and a rerun removes its
 # temporary files), so an output that exists is complete and remaking a marked one is safe.
 rerun-incomplete: true
+# Snakemake's default ILP scheduler cost its own process 6 min of CPU in a 34-minute default run
+# on 2 cores (192 jobs), time the jobs then lacked; every job here takes one core and no temp
+# files, which the greedy scheduler places as well.
+scheduler: greedy
