@@ -109,17 +109,29 @@ def to_json(params):
     return json.dumps(params, sort_keys=True)
 
 
-def packing_params(wildcards):
-    p = config["packing"]
+def packing_args(n, aspect, delta0, seed, model):
+    """The packing job's params: N grains at L/W = aspect, delta0, seed, the config's tolerance
+    and the contact law `model` (`model_of`)."""
     return to_json(
         dict(
-            n=p["n"],
-            aspect=p["aspect"],
-            delta0=DELTA0[wildcards.delta0],
-            seed=SEEDS[wildcards.seed],
-            tolerance=p["tolerance"],
-            **model_of(wildcards),
+            n=n,
+            aspect=aspect,
+            delta0=delta0,
+            seed=seed,
+            tolerance=config["packing"]["tolerance"],
+            **model,
         )
+    )
+
+
+def packing_params(wildcards):
+    p = config["packing"]
+    return packing_args(
+        p["n"],
+        p["aspect"],
+        DELTA0[wildcards.delta0],
+        SEEDS[wildcards.seed],
+        model_of(wildcards),
     )
 
 
@@ -584,15 +596,8 @@ def nominal_width(width_label):
 
 def finite_size_packing_params(wildcards):
     n, aspect = finite_size_box(wildcards)
-    return to_json(
-        dict(
-            n=n,
-            aspect=aspect,
-            delta0=FS_DELTA0[wildcards.fs_delta0],
-            seed=FS_SEEDS[wildcards.fs_seed],
-            tolerance=config["packing"]["tolerance"],
-            **MODEL,
-        )
+    return packing_args(
+        n, aspect, FS_DELTA0[wildcards.fs_delta0], FS_SEEDS[wildcards.fs_seed], MODEL
     )
 
 
