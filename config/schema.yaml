@@ -183,7 +183,7 @@ properties:
         minItems: 1
         items: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.2}
       width_factors:
-        description: Box widths as multiples of the default box's (packing.n grains at packing.aspect), at its length, so a box holds factor x packing.n grains; at least two, the largest the reference the others are compared with. Factor 1 is the default's own box: where delta0 and seed are the default's, the study runs on the default's own packings (and its runs there equal the default's to the bit).
+        description: Box widths as multiples of the default box's (packing.n grains at packing.aspect), at its length, so a box holds factor x packing.n grains; at least two, the largest the reference the others are compared with. Factor 1 is the default's own box; where delta0 and seed are the default's, the study runs on the default's own packings, and its runs there equal the default's to the bit.
         type: array
         minItems: 2
         uniqueItems: true
