@@ -5,6 +5,16 @@ configfile: "config/config.yaml"
 
 
 include: "rules/common.smk"
+
+
+onsuccess:
+    cancel_pending_timers(log)
+
+
+onerror:
+    cancel_pending_timers(log)
+
+
 include: "rules/packing.smk"
 include: "rules/shock.smk"
 include: "rules/fronts.smk"

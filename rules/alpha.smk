@@ -10,6 +10,7 @@ rule alpha:
         "logs/alpha/alpha.log",
     benchmark:
         "results/alpha/benchmarks/alpha.tsv"
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1
@@ -41,6 +42,7 @@ rule alpha_figures:
         "logs/alpha/figures.log",
     benchmark:
         "results/alpha/benchmarks/figures.tsv"
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1
@@ -66,6 +68,7 @@ rule alpha_report:
         html="results/alpha/index.html",
     log:
         "logs/alpha/report.log",
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -8,6 +8,7 @@ rule collect:
         log_path("collect.log"),
     benchmark:
         study_path("benchmarks/collect/collect.tsv")
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -3,6 +3,7 @@
 import json
 import os
 import re
+import threading
 from pathlib import Path
 
 from snakemake.utils import validate
@@ -194,6 +195,26 @@ def collect_params(wildcards):
             packings=per_packing_files(PACKING, wildcards),
         )
     )
+
+
+# Which ready job a free core takes first (Snakemake's `priority`, larger first).  Without
+# priorities the greedy scheduler prefers the jobs with the largest inputs, which left a
+# packing for the last 4 minutes of a 32-minute default run on 2 cores and its shocks, front
+# fits and the serial tail (collect, scaling, figures, report) after it, on one core.  So the
+# aggregates run as soon as they can; packings, which every later job waits on, go first of
+# the rest; a front fit follows its shock run; the one-off studies that only the figures and
+# the report wait on (chain, lattice, curved piston, convergence, trajectories) go last, on
+# the core the serial tail leaves free.
+PRIORITY = {"aggregate": 4, "packing": 3, "front": 2, "run": 1, "study": 0}
+
+
+def cancel_pending_timers(log):
+    """`onsuccess`/`onerror`: cancel the job-rate limiter's pending timers (see
+    profiles/default/config.yaml), which Snakemake would otherwise wait out before it exits.
+    """
+    for thread in threading.enumerate():
+        if isinstance(thread, threading.Timer):
+            thread.cancel()
 
 
 THREADS = config["resources"]["threads"]

@@ -8,6 +8,7 @@ rule convergence:
         "logs/convergence.log",
     benchmark:
         "results/benchmarks/convergence/convergence.tsv"
+    priority: PRIORITY["study"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

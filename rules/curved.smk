@@ -5,6 +5,7 @@ rule curved:
         "logs/curved.log",
     benchmark:
         "results/benchmarks/curved/curved.tsv"
+    priority: PRIORITY["study"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

@@ -26,6 +26,7 @@ rule figures:
         "logs/figures.log",
     benchmark:
         "results/benchmarks/figures/figures.tsv"
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -5,6 +5,7 @@ rule finite_size_packing:
         "logs/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.log",
     benchmark:
         "results/benchmarks/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.tsv"
+    priority: PRIORITY["packing"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS
@@ -27,6 +28,7 @@ rule finite_size_case:
         "logs/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.log",
     benchmark:
         "results/benchmarks/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.tsv"
+    priority: PRIORITY["run"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS
@@ -49,6 +51,7 @@ rule finite_size:
         "logs/finite_size.log",
     benchmark:
         "results/benchmarks/finite_size/finite_size.tsv"
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -7,6 +7,7 @@ rule fronts:
         log_path("fronts/delta0_{delta0}/seed_{seed}.log"),
     benchmark:
         study_path("benchmarks/fronts/delta0_{delta0}/seed_{seed}.tsv")
+    priority: PRIORITY["front"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -7,6 +7,7 @@ rule hugoniot_case:
         log_path("hugoniot/delta0_{delta0}/seed_{seed}.log"),
     benchmark:
         study_path("benchmarks/hugoniot/delta0_{delta0}/seed_{seed}.tsv")
+    priority: PRIORITY["run"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS
@@ -29,6 +30,7 @@ rule hugoniot:
         log_path("hugoniot.log"),
     benchmark:
         study_path("benchmarks/hugoniot/hugoniot.tsv")
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

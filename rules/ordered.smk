@@ -7,6 +7,7 @@ rule ordered:
         "logs/ordered.log",
     benchmark:
         "results/benchmarks/ordered/ordered.tsv"
+    priority: PRIORITY["study"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

@@ -5,6 +5,7 @@ rule packing:
         log_path("packing/delta0_{delta0}/seed_{seed}.log"),
     benchmark:
         study_path("benchmarks/packing/delta0_{delta0}/seed_{seed}.tsv")
+    priority: PRIORITY["packing"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

@@ -18,6 +18,7 @@ rule report:
         summary="results/report/summary.json",
     log:
         "logs/report.log",
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

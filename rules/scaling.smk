@@ -8,6 +8,7 @@ rule scaling:
         log_path("scaling.log"),
     benchmark:
         study_path("benchmarks/scaling/scaling.tsv")
+    priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -7,6 +7,7 @@ rule shock:
         log_path("shock/delta0_{delta0}/seed_{seed}.log"),
     benchmark:
         study_path("benchmarks/shock/delta0_{delta0}/seed_{seed}.tsv")
+    priority: PRIORITY["run"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

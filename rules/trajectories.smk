@@ -9,6 +9,7 @@ rule trajectories:
         fig2c="results/trajectories/fig2c.gsd",
     log:
         "logs/trajectories.log",
+    priority: PRIORITY["study"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -11,3 +11,11 @@ rerun-incomplete: true
 # on 2 cores (192 jobs), time the jobs then lacked; every job here takes one core and no temp
 # files, which the greedy scheduler places as well.
 scheduler: greedy
+# Snakemake 9.27's job-rate limiter re-runs job selection when a timer of its timespan fires,
+# and every selection starts a new timer, one more for each job that finishes: with the
+# default 100/1s, some 190 selections a second by the end of a 187-job run, about 220 s of
+# the scheduler's CPU in a 32-minute default run on 2 cores, taken from the jobs.  Jobs here
+# take a second or more, so 1000 in 20 s never limits them, and 20 s timers cost the scheduler
+# 20 times less; the Snakefile's onsuccess and onerror cancel the timers still pending, which
+# Snakemake would otherwise wait out before it exits.
+max-jobs-per-timespan: "1000/20s"
