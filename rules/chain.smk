@@ -5,7 +5,7 @@ rule chain:
         "logs/chain.log",
     benchmark:
         "results/benchmarks/chain/chain.tsv"
-    priority: PRIORITY["study"]
+    priority: PRIORITY["run"]
     conda:
         "envs/jamshock.yaml"
     threads: 1

@@ -202,9 +202,9 @@ def collect_params(wildcards):
 # packing for the last 4 minutes of a 32-minute default run on 2 cores and its shocks, front
 # fits and the serial tail (collect, scaling, figures, report) after it, on one core.  So the
 # aggregates run as soon as they can; packings, which every later job waits on, go first of
-# the rest; a front fit follows its shock run; the one-off studies that only the figures and
-# the report wait on (chain, lattice, curved piston, convergence, trajectories) go last, on
-# the core the serial tail leaves free.
+# the rest; a front fit follows its shock run; the runs and the studies the figures wait on
+# (chain, lattice, curved piston) come next; the convergence study and the trajectories, which
+# only the report and the target wait on, go last, on the core the serial tail leaves free.
 PRIORITY = {"aggregate": 4, "packing": 3, "front": 2, "run": 1, "study": 0}
 
 

@@ -5,7 +5,7 @@ rule curved:
         "logs/curved.log",
     benchmark:
         "results/benchmarks/curved/curved.tsv"
-    priority: PRIORITY["study"]
+    priority: PRIORITY["run"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

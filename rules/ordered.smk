@@ -7,7 +7,7 @@ rule ordered:
         "logs/ordered.log",
     benchmark:
         "results/benchmarks/ordered/ordered.tsv"
-    priority: PRIORITY["study"]
+    priority: PRIORITY["run"]
     conda:
         "envs/jamshock.yaml"
     threads: THREADS

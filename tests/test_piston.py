@@ -165,12 +165,17 @@ def test_curved_piston_runs_and_conserves_energy(small_packing):
 
 def test_overlap_is_judged_against_the_smaller_grain_of_its_contact():
     # grains 1 and 2 (R = 0.6) overlap by 0.45: deep but geometrically sound (0.75 of a radius);
-    # grain 0 (R = 0.4) against the piston face by 0.45: its centre is past the face
+    # grain 0 (R = 0.4) against the piston face by 0.45: its centre is past the face; the listed
+    # pair (0, 2) does not touch and must not count
     radii = np.array([0.4, 0.6, 0.6])
     positions = np.array([[-0.05, 1.0], [3.0, 1.0], [3.75, 1.0]])
-    contacts = (np.array([1]), np.array([2]), np.array([0.45]))
-    largest, relative = largest_overlaps(positions, radii, contacts, (0.0, 0.0, 1.0), 10.0)
+    pairs = np.array([[0, 1], [2, 2]], dtype=np.uint32)
+
+    def overlaps():
+        return largest_overlaps(positions, radii, pairs, 2, 10.0, 0.0, 0.0, 1.0, 10.0)
+
+    largest, relative = overlaps()
     assert largest == pytest.approx(0.45)
     assert relative == pytest.approx(0.45 / 0.4)
     positions[0, 0] = 1.0  # away from the piston: only the deep but sound pair contact is left
-    assert largest_overlaps(positions, radii, contacts, (0.0, 0.0, 1.0), 10.0)[1] == pytest.approx(0.75)
+    assert overlaps() == pytest.approx((0.45, 0.75))

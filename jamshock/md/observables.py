@@ -82,6 +82,13 @@ def contact_observables(
     return energy, virial, contacts, wall_contacts, overlap_sum
 
 
+def kinetic_energies(masses, velocities):
+    """Kinetic energy of each grain, m v^2 / 2 (N,), from masses (N,) and velocities (N, 2).
+    Written out per component: NumPy's sum along the short axis of an (N, 2) array took
+    20 times as long at N = 4400, for the same numbers (one addition per grain)."""
+    return 0.5 * masses * (velocities[:, 0] * velocities[:, 0] + velocities[:, 1] * velocities[:, 1])
+
+
 @nb.njit(cache=True)
 def contact_pairs(positions, radii, pairs, count, width, alpha, form):
     """Touching grain pairs i < j: arrays (i, j, overlap delta_ij, normal force magnitude)."""

@@ -3,10 +3,13 @@ overlap beyond the radius of the smaller body of its contact, an energy budget t
 close.  Each raises a `SimulationError` that says what happened and what to change.
 """
 
+import math
+
+import numba as nb
 import numpy as np
 
 from ..md.forces import piston_contact
-from ..md.observables import contact_pairs
+from ..md.neighbors import minimum_image
 from .online_front import past_startup
 
 
@@ -27,26 +30,37 @@ def budget_error(kinetic_change, potential_change, dissipated, work):
     return error / scale if scale > 0.0 else 0.0
 
 
-def touching_pairs(positions, packing, nl):
-    """(i, j, overlap) of the touching pairs of the Verlet list `nl`."""
-    return contact_pairs(positions, packing.radii, nl.pairs, nl.n_pairs, packing.width,
-                         packing.alpha, packing.form)[:3]
-
-
-def largest_overlaps(positions, radii, contacts, piston, wall_x):
-    """Largest overlap of any contact, grain-grain (`contacts` = (i, j, overlap), as from
-    `touching_pairs`) or with either wall, and the largest overlap relative to the radius of
-    the smaller body in its contact (a wall counts as infinitely large): above 1 a grain's
-    centre has passed into the other body.  piston = (x, amplitude, wavenumber) of the face."""
-    first, second, overlap = contacts
-    gap = positions[:, 0] - piston[0]
-    for i in np.flatnonzero(gap < radii):  # only these can touch the face
-        gap[i] = piston_contact(positions[i, 0], positions[i, 1], *piston)[0]
-    wall = np.maximum(radii - gap, radii - (wall_x - positions[:, 0]))
-    largest = max(overlap.max(initial=0.0), wall.max())
-    relative = max((overlap / np.minimum(radii[first], radii[second])).max(initial=0.0),
-                   (wall / radii).max())
-    return largest, relative
+@nb.njit(cache=True)
+def largest_overlaps(positions, radii, pairs, count, width, piston_x, amplitude, wavenumber,
+                     wall_x):
+    """Largest overlap of any contact, grain-grain (the `count` listed pairs (2, capacity) of a
+    `neighbors.VerletList`) or with either wall, and the largest overlap relative to the radius
+    of the smaller body in its contact (a wall counts as infinitely large): above 1 a grain's
+    centre has passed into the other body.  The piston face is that of `forces.piston_contact`
+    at piston_x; lengths in diameters.  Compiled: it runs every frame, and as NumPy over the
+    touching pairs it took a third of a frame's bookkeeping at N = 4400."""
+    largest = 0.0
+    relative = 0.0
+    for p in range(count):
+        i = pairs[0, p]
+        j = pairs[1, p]
+        dx = positions[i, 0] - positions[j, 0]
+        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
+        delta = radii[i] + radii[j] - math.sqrt(dx * dx + dy * dy)
+        if delta > 0.0:
+            largest = max(largest, delta)
+            relative = max(relative, delta / min(radii[i], radii[j]))
+    wall_largest = -np.inf
+    wall_relative = -np.inf
+    for i in range(positions.shape[0]):
+        gap = positions[i, 0] - piston_x
+        if gap < radii[i]:  # only these can touch the face
+            gap = piston_contact(positions[i, 0], positions[i, 1], piston_x, amplitude,
+                                 wavenumber)[0]
+        wall = max(radii[i] - gap, radii[i] - (wall_x - positions[i, 0]))
+        wall_largest = max(wall_largest, wall)
+        wall_relative = max(wall_relative, wall / radii[i])
+    return max(largest, wall_largest), max(relative, wall_relative)
 
 
 def check_finite(positions, velocities, step, t, dt, dt_factor):

@@ -12,6 +12,7 @@ files (`jamshock.units`).
 import numpy as np
 import xarray as xr
 
+from ..md.observables import kinetic_energies
 from .online_front import front_position
 
 
@@ -76,7 +77,7 @@ class Recorder:
                 "velocity_x": velocity,
                 "overlap": np.bincount(which, weights=overlap_sum, minlength=nbins) / ends,
                 "stress_xx": np.bincount(which, weights=virial[:, 0], minlength=nbins) / self.area,
-                "kinetic_energy": per_grain(0.5 * masses * (velocities**2).sum(axis=1)),
+                "kinetic_energy": per_grain(kinetic_energies(masses, velocities)),
                 "kinetic_stress_xx": kinetic_stress,
                 "fluctuation_kinetic_energy": fluctuation,
                 "potential_energy": per_grain(energy),

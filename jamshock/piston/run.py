@@ -22,7 +22,7 @@ from ..md.contact import check_alpha
 from ..md.forces import compute_forces, force_buffers
 from ..md.integrator import Grains, Walls, verlet_steps
 from ..md.neighbors import VerletList
-from ..md.observables import contact_observables
+from ..md.observables import contact_observables, kinetic_energies
 from .checks import (
     SimulationError,
     budget_error,
@@ -30,7 +30,6 @@ from .checks import (
     check_finite,
     check_overlaps,
     largest_overlaps,
-    touching_pairs,
 )
 from .parameters import expected_front, expected_max_overlap, time_step
 from .recorder import Recorder, grain_snapshot, snapshot_dataset
@@ -73,8 +72,8 @@ def run_piston(packing, params, delta0=None, log=None):
     obs0 = observables(0.0)
     if delta0 is None:
         delta0 = float(obs0[4].sum() / max(obs0[2].sum(), 1))
-    initial_max = largest_overlaps(positions, packing.radii, touching_pairs(positions, packing, nl),
-                                   (0.0, amplitude, wavenumber), wall_x)[0]
+    initial_max = largest_overlaps(positions, packing.radii, nl.pairs, nl.n_pairs, packing.width,
+                                   0.0, amplitude, wavenumber, wall_x)[0]
     contact = (packing.alpha, packing.form)
     v_front, delta_s = expected_front(delta0, params.u_p, *contact)
     dt = params.dt or time_step(
@@ -126,11 +125,11 @@ def run_piston(packing, params, delta0=None, log=None):
         nl.ensure_room(positions)
         obs = observables(t)
         check_finite(positions, velocities, step, t, dt, params.dt_factor)
-        max_overlap, relative = largest_overlaps(positions, packing.radii,
-                                                 touching_pairs(positions, packing, nl),
-                                                 (params.u_p * t, amplitude, wavenumber), wall_x)
+        max_overlap, relative = largest_overlaps(positions, packing.radii, nl.pairs, nl.n_pairs,
+                                                 packing.width, params.u_p * t, amplitude,
+                                                 wavenumber, wall_x)
         check_overlaps(max_overlap, relative, step, t, dt)
-        K = float(0.5 * np.sum(masses * (velocities**2).sum(axis=1)))
+        K = float(np.sum(kinetic_energies(masses, velocities)))
         U = float(obs[0].sum())
         error = budget_error(K - K0, U - U0, dissipated, work)
         scale = max(work, abs(K - K0) + abs(U - U0))
