@@ -8,11 +8,11 @@ include: "rules/common.smk"
 
 
 onsuccess:
-    cancel_pending_timers(log)
+    cancel_pending_timers()
 
 
 onerror:
-    cancel_pending_timers(log)
+    cancel_pending_timers()
 
 
 include: "rules/packing.smk"

@@ -208,7 +208,7 @@ def collect_params(wildcards):
 PRIORITY = {"aggregate": 4, "packing": 3, "front": 2, "run": 1, "study": 0}
 
 
-def cancel_pending_timers(log):
+def cancel_pending_timers():
     """`onsuccess`/`onerror`: cancel the job-rate limiter's pending timers (see
     profiles/default/config.yaml), which Snakemake would otherwise wait out before it exits.
     """

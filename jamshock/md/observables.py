@@ -89,6 +89,17 @@ def kinetic_energies(masses, velocities):
     return 0.5 * masses * (velocities[:, 0] * velocities[:, 0] + velocities[:, 1] * velocities[:, 1])
 
 
+@nb.njit(cache=True, inline="always")
+def pair_overlap(positions, radii, pairs, p, width):
+    """(i, j, delta_ij) of column p of a Verlet pair table (2, capacity): the overlap
+    R_i + R_j - |r_ij| (minimum image in y), positive when the two disks touch."""
+    i = pairs[0, p]
+    j = pairs[1, p]
+    dx = positions[i, 0] - positions[j, 0]
+    dy = minimum_image(positions[i, 1] - positions[j, 1], width)
+    return i, j, radii[i] + radii[j] - math.sqrt(dx * dx + dy * dy)
+
+
 @nb.njit(cache=True)
 def contact_pairs(positions, radii, pairs, count, width, alpha, form):
     """Touching grain pairs i < j: arrays (i, j, overlap delta_ij, normal force magnitude)."""
@@ -98,11 +109,7 @@ def contact_pairs(positions, radii, pairs, count, width, alpha, form):
     force = np.empty(count)
     m = 0
     for p in range(count):
-        i = pairs[0, p]
-        j = pairs[1, p]
-        dx = positions[i, 0] - positions[j, 0]
-        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
-        delta = radii[i] + radii[j] - math.sqrt(dx * dx + dy * dy)
+        i, j, delta = pair_overlap(positions, radii, pairs, p, width)
         if delta > 0.0:
             first[m] = i
             second[m] = j

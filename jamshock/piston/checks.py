@@ -3,13 +3,11 @@ overlap beyond the radius of the smaller body of its contact, an energy budget t
 close.  Each raises a `SimulationError` that says what happened and what to change.
 """
 
-import math
-
 import numba as nb
 import numpy as np
 
 from ..md.forces import piston_contact
-from ..md.neighbors import minimum_image
+from ..md.observables import pair_overlap
 from .online_front import past_startup
 
 
@@ -42,11 +40,7 @@ def largest_overlaps(positions, radii, pairs, count, width, piston_x, amplitude,
     largest = 0.0
     relative = 0.0
     for p in range(count):
-        i = pairs[0, p]
-        j = pairs[1, p]
-        dx = positions[i, 0] - positions[j, 0]
-        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
-        delta = radii[i] + radii[j] - math.sqrt(dx * dx + dy * dy)
+        i, j, delta = pair_overlap(positions, radii, pairs, p, width)
         if delta > 0.0:
             largest = max(largest, delta)
             relative = max(relative, delta / min(radii[i], radii[j]))

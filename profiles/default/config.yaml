@@ -13,8 +13,8 @@ rerun-incomplete: true
 scheduler: greedy
 # Snakemake 9.27's job-rate limiter re-runs job selection when a timer of its timespan fires,
 # and every selection starts a new timer, one more for each job that finishes: with the
-# default 100/1s, some 190 selections a second by the end of a 187-job run, about 220 s of
-# the scheduler's CPU in a 32-minute default run on 2 cores, taken from the jobs.  Jobs here
+# default 100/1s, Snakemake's process in a default run on 2 cores had 174 threads after 145
+# finished jobs and had taken 3 min 40 s of CPU by the 28th minute, CPU the jobs lacked.  Jobs here
 # take a second or more, so 1000 in 20 s never limits them, and 20 s timers cost the scheduler
 # 20 times less; the Snakefile's onsuccess and onerror cancel the timers still pending, which
 # Snakemake would otherwise wait out before it exits.
