@@ -36,6 +36,7 @@ else:
 
     include: "rules/convergence.smk"
     include: "rules/finite_size.smk"
+    include: "rules/structure.smk"
     include: "rules/figures.smk"
     include: "rules/chain.smk"
     include: "rules/ordered.smk"

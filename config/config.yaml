@@ -25,6 +25,9 @@ fronts:
   window: [0.3, 0.75]
   margin: 2.0
 hugoniot:
+  # each state made from the initial packing in one step (results/structure.nc compares it
+  # with the incremental path at 3, 6 and 12 strains per decade)
+  protocol: jump
   per_decade: 3
   strain_margin: 1.1
   # the relaxed states of two packings per delta0, heated at fixed strain (their thermal
@@ -34,6 +37,13 @@ hugoniot:
     fractions: [0.15, 0.3]
     crossings: 1.0
     dt_factor: 0.05
+structure:
+  # seed 5: at 1e-5 its incremental path rearranged and predicted sub-sonic fronts.  Every
+  # packing's strong runs are quenched.  About 5 minutes of the default's wall time.
+  seeds: [5]
+  paths:
+    incremental: [3, 6, 12]
+  margin: 5.0
 convergence:
   seed: 1
   up_ratios: [0.01, 1.0, 30.0]

@@ -135,13 +135,22 @@ properties:
     additionalProperties: false
     required: [per_decade, strain_margin]
     properties:
+      protocol:
+        description: >-
+          How each state of the path is made: "jump" applies its strain to the initial packing in one affine step and
+          relaxes that, as a front does; "incremental" compresses the last relaxed state to the next strain and relaxes
+          it, so that each state carries the history of the steps before it. The default is jump, from the structure
+          study of the default run (results/structure.nc): the two predict the runs alike, and only the incremental path
+          rearranged on the way, so that its predictions moved with its step.
+        enum: [jump, incremental]
+        default: jump
       per_decade:
         description: >-
           Strains per decade of the path (the points 10^(k / per_decade)), from 0.1 delta0 up past the largest strain
           of that delta0's runs.
         type: integer
         minimum: 1
-        maximum: 12
+        maximum: 24
       strain_margin:
         description: >-
           The path reaches at least this times the model strain u_P / v_S of the delta0's strongest run (measured
@@ -187,6 +196,38 @@ properties:
             exclusiveMinimum: 0
             maximum: 0.2
             default: 0.05
+  structure:
+    description: >-
+      The structure a front leaves (results/structure.nc): more quasi-static paths of a few packings per delta0, and the
+      shocked material of every strong run quenched behind its front.
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      seeds:
+        description: The packings (by seed, at every delta0) that get the study's paths. Each must be one of packing.seeds.
+        type: array
+        items: {type: integer}
+        minItems: 1
+        default: [1]
+      paths:
+        description: >-
+          The study's paths: strains per decade for each protocol (as hugoniot.protocol). The default's own path
+          (hugoniot.protocol at hugoniot.per_decade) joins them without being run again.
+        type: object
+        additionalProperties: false
+        minProperties: 1
+        properties:
+          jump: {type: array, items: {type: integer, minimum: 1, maximum: 24}, uniqueItems: true}
+          incremental: {type: array, items: {type: integer, minimum: 1, maximum: 24}, uniqueItems: true}
+        default: {incremental: [3]}
+      margin:
+        description: >-
+          The quenched shocked material ends this far (diameters) behind the front; the grains beyond are held in place.
+        type: number
+        minimum: 1
+        maximum: 30
+        default: 5.0
   convergence:
     description: Repeats of a few runs with a shorter time step and a tighter packing (results/convergence.nc).
     type: object

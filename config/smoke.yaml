@@ -21,6 +21,7 @@ fronts:
   window: [0.3, 0.75]
   margin: 2.0
 hugoniot:
+  protocol: jump
   per_decade: 3
   strain_margin: 1.1
   heating:
@@ -28,6 +29,11 @@ hugoniot:
     fractions: [0.15, 0.3]
     crossings: 1.0
     dt_factor: 0.05
+structure:
+  seeds: [1]
+  paths:
+    incremental: [3]
+  margin: 5.0
 convergence:
   seed: 1
   up_ratios: [0.03, 1.0, 20.0]

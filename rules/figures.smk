@@ -9,6 +9,7 @@ rule figures:
         curved="results/curved.nc",
         finite_size="results/finite_size.nc",
         hugoniot="results/hugoniot.nc",
+        structure="results/structure.nc",
         steady=steady_front_files,
     output:
         **{
@@ -49,6 +50,7 @@ rule figures:
                 "curved",
                 "finite_size",
                 "hugoniot",
+                "structure",
                 "steady",
             ],
             ["figures=results/figures"],

@@ -5,7 +5,9 @@ Semi-implicit Euler steps with unit masses, velocity mixing towards the force, a
 N_delay downhill steps before the time step grows, and half a step back on every uphill move
 (P = F . v <= 0).  The box is static: flat walls at x = 0 and x = length, periodic y.  No grain
 moves more than `max_step` in one iteration, which keeps the first steps from a random
-configuration (overlaps of order a radius) from throwing grains through each other.
+configuration (overlaps of order a radius) from throwing grains through each other.  Grains
+can be held in place (`frozen`): their forces are zeroed, so they neither move nor count in
+max |F_i|, and act on the others as a rough wall.
 """
 
 import math
@@ -156,14 +158,23 @@ def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_
 
 
 @nb.njit(cache=True)
+def _hold(forces, frozen):
+    """Zero the forces of the grains `frozen` (indices (F,))."""
+    for k in range(frozen.shape[0]):
+        forces[frozen[k], 0] = 0.0
+        forces[frozen[k], 1] = 0.0
+
+
+@nb.njit(cache=True)
 def fire_loop(positions, radii, width, length, law, table, count, threads, force_tolerance,
-              max_iterations, settings):
+              max_iterations, settings, frozen):
     """Minimise the energy in place until max_i |F_i| < force_tolerance.
 
     positions (N, 2), radii (N,) in a W x length box (flat walls at x = 0 and x = length);
     law: `contact.ContactLaw` (its damping plays no part: FIRE follows the energy); table,
     count: the Verlet list (`neighbors.VerletTable` and its number of pairs), rebuilt here as
-    grains move; threads: see `forces.force_buffers`; settings: `FireSettings`.
+    grains move; threads: see `forces.force_buffers`; settings: `FireSettings`; frozen: indices
+    (F,) of grains held in place (empty: none).
     Returns (status, iterations, max_force, count).  Status LIST_OVERFLOW asks the caller to
     enlarge the list and call again (the positions are then a valid intermediate state).
     """
@@ -183,6 +194,7 @@ def fire_loop(positions, radii, width, length, law, table, count, threads, force
         positions, None, radii, pairs, count, width, alpha, form,
         0.0, 0.0, 0.0, length, 0.0, forces, buffers,
     )
+    _hold(forces, frozen)
     fmax2 = 0.0
     for it in range(max_iterations):
         fmax2, power, v2, f2 = _reductions(forces, velocities, threads)
@@ -212,6 +224,7 @@ def fire_loop(positions, radii, width, length, law, table, count, threads, force
             positions, None, radii, pairs, count, width, alpha, form,
             0.0, 0.0, 0.0, length, 0.0, forces, buffers,
         )
+        _hold(forces, frozen)
     fmax = math.sqrt(_reductions(forces, velocities, threads)[0])
     return NOT_CONVERGED, max_iterations, fmax, count
 
@@ -227,20 +240,22 @@ class MinimisationResult:
 
 
 def minimise(positions, radii, width, length, law, force_tolerance, params,
-             max_iterations=2_000_000, neighbor_list=None):
+             max_iterations=2_000_000, neighbor_list=None, frozen=None):
     """Relax `positions` (N, 2) in place between walls at x = 0 and x = length, for grains
-    of the `contact.ContactLaw` law; params: `FireParameters`.
+    of the `contact.ContactLaw` law; params: `FireParameters`; frozen: indices of grains held
+    in place (default none).
 
     Returns a MinimisationResult; positions are left at the last iterate either way.
     """
     nl = neighbor_list or VerletList(radii, width, 0.0, length)
     nl.build(positions)
+    frozen = np.zeros(0, dtype=np.int64) if frozen is None else np.asarray(frozen, dtype=np.int64)
     start = time.perf_counter()
     done = 0
     while True:
         status, iterations, fmax, count = fire_loop(
             positions, nl.radii, width, length, law, nl.table(), nl.n_pairs,
-            nb.get_num_threads(), force_tolerance, max_iterations - done, params.settings(),
+            nb.get_num_threads(), force_tolerance, max_iterations - done, params.settings(), frozen,
         )
         done += iterations
         if status != LIST_OVERFLOW:

@@ -71,6 +71,35 @@ def _along(x, grid, v_s, c):
     return np.where(np.isfinite(log_x), v, np.nan)
 
 
+def _along_error(x, grid, v_s):
+    """The step's error of `_along` at x, relative: twice the largest |log| difference between
+    the log-log line through the two grid points around x and the parabolas through them and one
+    neighbour on either side (what a smoother path through the same states would give).  The
+    spread alone is about the median error; twice it bounded the error of about nine in ten relaxed
+    states left out of their own paths (`studies.structure.left_out_check`).  NaN where x is off
+    the grid or it has fewer than three points."""
+    x, lg, lv = np.asarray(x, dtype=float), np.log(grid), np.log(v_s)
+    out = np.full(x.shape, np.nan)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        lx = np.log(x)
+    inside = np.isfinite(lx) & (lx >= lg[0]) & (lx <= lg[-1])
+    if lg.size < 3 or not inside.any():
+        return out
+    k = np.clip(np.searchsorted(lg, lx[inside], side="right") - 1, 0, lg.size - 2)
+    line = np.interp(lx[inside], lg, lv)
+    error = np.zeros(k.shape)
+    for third in (k - 1, k + 2):
+        ok = (third >= 0) & (third < lg.size)
+        t = np.clip(third, 0, lg.size - 1)
+        points = np.stack([k, k + 1, t])
+        with np.errstate(invalid="ignore", divide="ignore"):  # the clipped third point, where not ok
+            parabola = sum(lv[points[a]] * np.prod([(lx[inside] - lg[points[b]]) / (lg[points[a]] - lg[points[b]])
+                                                    for b in range(3) if b != a], axis=0) for a in range(3))
+        error = np.where(ok, np.maximum(error, np.abs(parabola - line)), error)
+    out[inside] = 2.0 * error
+    return out
+
+
 def speed_at_strain(strains, strain, v_s, c):
     """v_S of the Rayleigh line at `strains` (any shape) along one Hugoniot given at increasing
     strains (strain, v_S (S,)), interpolated in log-log and continued below its first strain by
@@ -94,6 +123,20 @@ def speed_at(u_p, strain, v_s, c):
     if np.any(np.diff(path_u) <= 0):
         return np.full(np.shape(u_p), np.nan)
     return _along(u_p, path_u, path[1], c)
+
+
+def speed_error_at(u_p, strain, v_s, c):
+    """The relative error that the path's step leaves in `speed_at` (same arguments): the
+    spread of smoother interpolants through the same states (`_along_error`); 0 below the
+    path's first strain, whose `linear_extension` the step does not enter, NaN where speed_at
+    is."""
+    path = _extended_path(strain, v_s, c)
+    speed = speed_at(u_p, strain, v_s, c)
+    if path is None or not np.isfinite(speed).any():
+        return np.full(np.shape(u_p), np.nan)
+    keep = path[0] >= np.asarray(strain)[np.isfinite(v_s)][0]
+    error = _along_error(u_p, (path[0] * path[1])[keep], path[1][keep])
+    return np.where(np.isfinite(speed), np.nan_to_num(error, nan=0.0), np.nan)
 
 
 def mie_gruneisen_stress(strain, cold_stress, cold_energy, gamma, stress0, energy0, area0):

@@ -523,6 +523,52 @@ def shock_stability(scaling, stem):
     return save(fig, stem)
 
 
+def shocked_structure(scaling, structure, stem):
+    """(a) v_S over each path's prediction for the structure study's packings, against
+    u_P/u_P*; (b) for every quenched strong run, the stress rise behind the front over the
+    relaxed path's at the same strain (less 1: the excess), the quenched structure's, and the
+    structure's plus the thermal stress of the measured heat (heated relaxed states' Gamma)."""
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
+    x = scaling.data_u_p_ratio.values
+    used = scaling.in_hertz_range.values.astype(bool)
+    seeds = np.isin(scaling.seed.values, structure.path_seed.values)
+    markers = "osD^v<>"
+    for k, label in enumerate(structure.path.values):
+        ratio = structure.data_over_path.sel(path=label).values
+        keep = used[:, seeds] & np.isfinite(ratio)
+        default = str(label) == structure.attrs["default_path"]
+        left.plot(x[:, seeds][keep], ratio[keep], markers[k % len(markers)], ms=4 if default else 3.5,
+                  mfc=_colors(structure.sizes["path"])[k] if default else "none", mec=_colors(structure.sizes["path"])[k],
+                  label=f"{label.replace('_', ', ')} per decade" + (" (the default)" if default else ""))
+    left.axhline(1.0, color="k", lw=0.8)
+    left.set_xscale("log")
+    _plain_log_ticks(left, "x")
+    left.set_xlabel("$u_P / u_P^*$")
+    left.set_ylabel("$v_S$ / the path's prediction")
+    left.legend(fontsize=7, loc="upper left")
+    run, structural = structure.run_excess.values, structure.structural_excess.values
+    combined = structural + run * structure.thermal_share_gruneisen.values
+    for i, colour in enumerate(_colors(structure.sizes["delta0"])):
+        keep = np.isfinite(structural[i])
+        right.plot(x[i][keep], run[i][keep], "o", ms=4, color=colour, label=f"$\\delta_0$ = {float(structure.delta0[i]):.0e}")
+        right.plot(x[i][keep], structural[i][keep], "o", ms=4, mfc="none", mec=colour)
+        right.plot(x[i][keep], combined[i][keep], "x", ms=4, color=colour)
+    right.axhline(0.0, color="k", lw=0.8)
+    right.set_xscale("log")
+    _plain_log_ticks(right, "x")
+    right.set_xlabel("$u_P / u_P^*$")
+    right.set_ylabel("stress rise / relaxed path's at the same strain $-$ 1")
+    keys = (_key(ms=4, label="behind the front, $\\rho_0 v_S u_P$"),
+            _key(ms=4, filled=False, label="quenched structure"),
+            _key(marker="x", ms=4, label="quenched structure + $\\Gamma$ heat / $v$"))
+    plotted, labels = right.get_legend_handles_labels()
+    right.legend(handles=plotted + list(keys), labels=labels + [k.get_label() for k in keys], fontsize=7, ncol=2,
+                 loc="upper left")
+    left.text(0.02, 0.02, "(a)", transform=left.transAxes)
+    right.text(0.98, 0.02, "(b)", transform=right.transAxes, ha="right")
+    return save(fig, stem)
+
+
 def energies(shocks, scaling, stem):
     """Fig. 3d: kinetic against potential energy per grain behind the front; filled: the runs of
     the K-U fit (strong and inside Hertz's range)."""

@@ -17,6 +17,7 @@ from ..analysis.scaling import NO_CLAIM, RANGES, format_interval, model_ratio
 from ..analysis.stability import HUGONIOTS
 from ..model import claims
 from ..model.stability import STABILITY, VERDICTS
+from .structure_report import structure_summary
 from ..model.theory import crossover_factor
 from ..units import MEAN_GRAIN_AREA
 from .io import provenance, write_atomically
@@ -405,6 +406,7 @@ def path_summary(hugoniot):
             stress_first=float(stress.isel(strain=0).median()), stress_last=float(stress.isel(strain=-1).median()),
             energy_first=float(energy.isel(strain=0).median()), energy_last=float(energy.isel(strain=-1).median()),
             changes_first=float(changes.isel(strain=0).median()), changes_total=float(changes.sum("strain").median()),
+            changes_last=float(changes.isel(strain=-1).median()),
             contact_number=float(path.contact_number_initial.median()),
             contact_number_last=float(path.contact_number_quasistatic.isel(strain=-1).median()),
         ))
@@ -468,8 +470,8 @@ def render_alpha(study, scalings, hugoniots, figures, config, output, data_files
     return output
 
 
-def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hugoniot, figures, animation, widths,
-           config, output, benchmark_dir, data_files, template_dir):
+def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hugoniot, structure, figures, animation,
+           widths, config, output, benchmark_dir, data_files, template_dir):
     """Write the report to `output` (index.html), the figures embedded; data paths are made
     relative."""
     output = Path(output)
@@ -485,6 +487,8 @@ def render(scaling, shocks, chain, ordered, curved, convergence, finite_size, hu
     context = dict(
         exponents=exponents, halves=halves, findings=findings(exponents, halves), prediction=prediction,
         stability=stability_summary(scaling, curved), heating=config["hugoniot"]["heating"],
+        structure=structure_summary(structure), protocol=hugoniot.attrs["protocol"],
+        per_decade=config["hugoniot"]["per_decade"], structure_margin=config["structure"]["margin"],
         deviations=deviation_table(scaling),
         delta0=[float(d) for d in scaling.delta0.values],
         v_s0=scaling.v_s0.values.tolist(), v_s0_err=scaling.v_s0_err.values.tolist(),

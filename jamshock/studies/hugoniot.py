@@ -70,9 +70,10 @@ def heated_strains(strains, delta0):
     return np.flatnonzero((decade & (strains >= delta0 * (1 - 1e-9))) | (np.arange(strains.size) == strains.size - 1))
 
 
-def path_dataset(pk, strains, tolerance, log=None, heating=None, seed=0):
+def path_dataset(pk, strains, tolerance, log=None, heating=None, seed=0, protocol="incremental"):
     """The quasi-static path of the packing Dataset `pk` (a packing file) through `strains`
-    (S,), relaxed to `tolerance`, with its Rayleigh-line front speeds, as a Dataset over strain.
+    (S,), relaxed to `tolerance` by `protocol` (`compression.PROTOCOLS`), with its Rayleigh-line
+    front speeds, as a Dataset over strain.
     heating: {"fractions", "crossings", "dt_factor", "heated"} (the config's hugoniot.heating
     and whether this packing is heated); the heated states' variables are over (strain,
     heat_fraction), NaN where not heated.  seed: the heated velocities' random seed."""
@@ -103,7 +104,7 @@ def path_dataset(pk, strains, tolerance, log=None, heating=None, seed=0):
                     f"kinetic {one.kinetic / one.heat:.3f} of the heat, quench changed {one.contacts_changed} contacts")
 
     rest = mechanical_state(packing)
-    path = uniaxial_path(packing, strains, tolerance, log=log, at_state=heat_state)
+    path = uniaxial_path(packing, strains, tolerance, log=log, at_state=heat_state, protocol=protocol)
     stress0 = float(path.initial.stress[0])
     delta0 = float(path.initial.mean_overlap)
     ds = xr.Dataset(coords={"strain": ("strain", path.strain, cf_attrs("uniaxial strain 1 - L / L0 along x", "1")),
@@ -131,7 +132,7 @@ def path_dataset(pk, strains, tolerance, log=None, heating=None, seed=0):
         ("c_modulus", float(pk.c_modulus), "linear sound speed c_M of the packing: the Hugoniot's u_P -> 0 limit", "v_g"),
     ):
         ds[name] = ((), value, cf_attrs(long_name, units))
-    ds.attrs["tolerance"] = tolerance
+    ds.attrs.update(tolerance=tolerance, protocol=protocol)
     return ds
 
 
@@ -142,6 +143,12 @@ def hugoniot_strains(delta0, largest_model_strain, per_decade, strain_margin):
 
 
 def hugoniot_dataset(cases):
+    """The paths [(delta0, seed, path Dataset), ...] in one Dataset over (delta0, seed, strain)
+    (`combined_paths`), with their shock Hugoniots."""
+    return shock_hugoniot(combined_paths(cases))
+
+
+def combined_paths(cases):
     """The paths [(delta0, seed, path Dataset), ...] in one Dataset over (delta0, seed, strain):
     strains a delta0 did not reach are NaN."""
     by_delta0 = {}
@@ -152,7 +159,7 @@ def hugoniot_dataset(cases):
     out = xr.concat(parts, dim="delta0", join="outer", fill_value=np.nan)
     out["delta0"].attrs.update(cf_attrs("target mean overlap delta0 of the packing", "diameter"))
     out["seed"].attrs.update(cf_attrs("packing seed", "1"))
-    return shock_hugoniot(out)
+    return out
 
 
 def gruneisen_along(hugoniot):

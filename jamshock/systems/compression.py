@@ -2,10 +2,12 @@
 behind it if it moved infinitely slowly, the packing's own static response to the strain a
 shock imposes.
 
-Each step compresses the last relaxed state affinely along x to the next strain (x and the
-box length L scaled by (1 - eps_k) / (1 - eps_(k-1)), i.e. one wall moved in by eps L with
-the grains following it uniformly), then FIRE relaxes it between the fixed walls to the
-packing tolerance (`packing.relax`).  The same strains applied to the initial packing with no
+Two protocols.  The incremental path compresses the last relaxed state affinely along x to the
+next strain (x and the box length L scaled by (1 - eps_k) / (1 - eps_(k-1)), i.e. one wall
+moved in by eps L with the grains following it uniformly), then FIRE relaxes it between the
+fixed walls to the packing tolerance (`packing.relax`): each state carries the history of the
+steps before it.  The jump path applies each strain to the initial packing in one affine step
+and relaxes that, as a front does: its states do not depend on the other strains.  The same strains applied to the initial packing with no
 relaxation give the affine path, for reference: it is what a chain-like, non-rearranging
 material would do.  Reduced units (`jamshock.units`); strain eps = 1 - L / L0.
 """
@@ -78,14 +80,21 @@ def contact_set(packing, nl):
     return set((low.astype(np.int64) * packing.n + high).tolist())
 
 
-def uniaxial_path(packing, strains, tolerance, log=None, at_state=None):
+PROTOCOLS = ("incremental", "jump")
+
+
+def uniaxial_path(packing, strains, tolerance, log=None, at_state=None, protocol="incremental"):
     """The quasi-static path of `packing` through increasing `strains` (S,), each state
-    relaxed to residual `tolerance`.  The packing itself is left as it was.  at_state(k,
+    relaxed to residual `tolerance`, by `protocol` (one of PROTOCOLS; contacts made and broken
+    and the relaxation energy count from the last state for "incremental", from the initial
+    packing for "jump").  The packing itself is left as it was.  at_state(k,
     relaxed Packing, its PackingState), if given, is called at every state, which it must leave
     as it is (the next step starts from it).  Returns UniaxialPath."""
     strains = np.asarray(strains, dtype=float)
     if strains.ndim != 1 or not strains.size or np.any(np.diff(strains) <= 0) or strains[0] <= 0 or strains[-1] >= 1:
         raise ValueError("strains must increase strictly within (0, 1)")
+    if protocol not in PROTOCOLS:
+        raise ValueError(f"protocol={protocol!r} is not one of {PROTOCOLS}")
     nl = packing.neighbor_list()
     initial = mechanical_state(packing, nl)
     initial_energy = energy_per_grain(packing, nl)
@@ -119,6 +128,9 @@ def uniaxial_path(packing, strains, tolerance, log=None, at_state=None):
                 f"contacts +{len(now - contacts)} -{len(contacts - now)}")
         if at_state:
             at_state(k, state, relaxed)
-        contacts, previous = now, strain
+        if protocol == "incremental":
+            contacts, previous = now, strain
+        else:
+            state = packing
     columns = {name: np.array([row[name] for row in rows]) for name in rows[0]}
     return UniaxialPath(**columns, initial=initial, initial_energy=initial_energy)

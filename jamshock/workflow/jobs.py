@@ -13,6 +13,8 @@ Inputs and outputs go by the names the rule gives them (`shock`: --input packing
     collect      outputs shocks (the runs' paths come with their parameters in params)
     hugoniot_case  inputs packing; outputs path (the packing's quasi-static path)
     hugoniot     outputs hugoniot (the paths' paths in params, as for collect)
+    quench       inputs packing, runs; outputs quench (the strong runs' shocked material quenched)
+    structure    inputs shocks, hugoniot; outputs structure (the study's paths and quenches in params)
     scaling      inputs shocks, hugoniot; outputs scaling
     convergence  outputs convergence (paths in params, as for collect)
     figures      inputs shocks, scaling, snapshot, profile, chain, ordered, curved, steady;
@@ -209,8 +211,8 @@ def collect_job(params, inputs, outputs):
 
 def hugoniot_case_job(params, inputs, outputs):
     """One packing's quasi-static path: params hold "delta0", "largest_strain" (the model
-    strain of the delta0's strongest run), "per_decade", "strain_margin", "tolerance" (the
-    packing's), "seed" and "heating" (the config's hugoniot.heating, with "heated": whether this
+    strain of the delta0's strongest run), "protocol", "per_decade", "strain_margin", "tolerance"
+    (the packing's), "seed" and "heating" (the config's hugoniot.heating, with "heated": whether this
     packing's states are heated); inputs: packing; outputs: path."""
     from ..studies.hugoniot import hugoniot_strains, path_dataset
 
@@ -218,7 +220,7 @@ def hugoniot_case_job(params, inputs, outputs):
                                params["strain_margin"])
     log.info("hugoniot: %d strains from %.3g to %.3g", strains.size, strains[0], strains[-1])
     ds = path_dataset(read_dataset(inputs["packing"]), strains, params["tolerance"], log=log.info,
-                      heating=params["heating"], seed=params["seed"])
+                      heating=params["heating"], seed=params["seed"], protocol=params["protocol"])
     write_dataset(ds, outputs["path"], params)
 
 
@@ -228,6 +230,45 @@ def hugoniot_job(params, inputs, outputs):
 
     cases = [(delta0, seed, read_dataset(path)) for delta0, seed, path in params["cases"]]
     write_dataset(hugoniot_dataset(cases), outputs["hugoniot"], params)
+
+
+def quench_job(params, inputs, outputs):
+    """The shocked material of one packing's strong runs quenched behind the front (inputs
+    packing, runs; params "ratios", "margin", "tolerance"); outputs: quench."""
+    from ..studies.structure import quench_dataset
+
+    runs = read_runs(inputs["runs"], params["ratios"])
+    ds = quench_dataset(read_dataset(inputs["packing"]), runs, params["ratios"], params["margin"],
+                        params["tolerance"])
+    for ratio in params["ratios"]:
+        one = ds.sel(up_ratio=ratio)
+        log.info("quench: u_P ratio %g, %d grains at strain %.4e: sigma_xx %.4e (snapshot %.4e), %d contacts "
+                 "changed, residual %.1e in %d iterations", ratio, int(one.quenched_grains),
+                 float(one.quenched_strain), float(one.quenched_stress_xx), float(one.snapshot_piston_stress),
+                 int(one.quench_contacts_changed), float(one.quenched_residual), int(one.quench_iterations))
+    write_dataset(ds, outputs["quench"], params)
+
+
+def structure_job(params, inputs, outputs):
+    """inputs: shocks, hugoniot; params: "paths" lists (label, delta0, seed, path file),
+    "quenched" (delta0, seed, quench file), "default_path", and the scaling's "weak_max",
+    "strong_min", "strain_max", "alpha"; outputs: structure."""
+    from ..studies.structure import structure_dataset
+
+    paths = {}
+    for name, delta0, seed, path in params["paths"]:
+        paths.setdefault(name, []).append((delta0, seed, read_dataset(path)))
+    quenched = [(delta0, seed, read_dataset(path)) for delta0, seed, path in params["quenched"]]
+    ds = structure_dataset(read_dataset(inputs["shocks"]), read_dataset(inputs["hugoniot"]), paths, quenched,
+                           params["default_path"], params["weak_max"], params["strong_min"],
+                           params["strain_max"], params["alpha"])
+    for name in ds.path.values:
+        log.info("structure: path %s, v_S over its prediction %s (weak to strong), %d stress drops, %d sub-sonic "
+                 "states", name, np.round(ds.data_over_path_median.sel(path=name).values, 4),
+                 int(ds.stress_drops.sel(path=name).sum()), int(ds.subsonic_states.sel(path=name).sum()))
+    log.info("structure: %d strong runs quenched, median excess %.4f, structural share %.3f", int(ds.quenched_runs),
+             float(ds.run_excess_median), float(ds.structural_share_median))
+    write_dataset(ds, outputs["structure"], params)
 
 
 def finite_size_case_job(params, inputs, outputs):
@@ -321,13 +362,13 @@ def convergence_job(params, inputs, outputs):
 
 def figures_job(params, inputs, outputs):
     """inputs: shocks, scaling, snapshot and profile (files of runs), chain, ordered, curved,
-    finite_size, hugoniot, and steady (files of fronts, one or more); params: "snapshot_up_ratio" and
+    finite_size, hugoniot, structure, and steady (files of fronts, one or more); params: "snapshot_up_ratio" and
     "profile_up_ratio" (the runs of Fig. 1 and Fig. 2a), "steady": [(fronts path, up_ratio), ...];
     outputs: figures (the folder)."""
     from ..output import figures
 
     data = {name: read_dataset(inputs[name]) for name in (
-        "shocks", "scaling", "chain", "ordered", "curved", "finite_size", "hugoniot")}
+        "shocks", "scaling", "chain", "ordered", "curved", "finite_size", "hugoniot", "structure")}
     for name in ("snapshot", "profile"):
         data[name] = read_dataset(inputs[name], run_group(params[f"{name}_up_ratio"]))
     shocks, scaling, chain = data["shocks"], data["scaling"], data["chain"]
@@ -349,6 +390,7 @@ def figures_job(params, inputs, outputs):
     figures.overlap_rise(scaling, data["hugoniot"], out / "overlap_rise")
     figures.shocked_state(scaling, out / "shocked_state")
     figures.shock_stability(scaling, out / "shock_stability")
+    figures.shocked_structure(scaling, data["structure"], out / "shocked_structure")
     figures.chain_profiles(chain, out / "fig4a")
     figures.effective_particle(chain, out / "fig4b")
     (out / "fig2a_widths.json").write_text(json.dumps([float(w) for w in widths]))
@@ -357,16 +399,16 @@ def figures_job(params, inputs, outputs):
 
 def report_job(params, inputs, outputs):
     """inputs: shocks, scaling, chain, ordered, curved, convergence, finite_size, hugoniot,
-    figures (the folder); outputs: html."""
+    structure, figures (the folder); outputs: html."""
     from ..output.report import render
 
     figure_dir = Path(inputs["figures"])
     figs = {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}
     widths = json.loads((figure_dir / "fig2a_widths.json").read_text())
-    names = ("shocks", "scaling", "chain", "ordered", "curved", "convergence", "finite_size", "hugoniot")
+    names = ("shocks", "scaling", "chain", "ordered", "curved", "convergence", "finite_size", "hugoniot", "structure")
     data = {name: read_dataset(inputs[name]) for name in names}
     render(data["scaling"], data["shocks"], data["chain"], data["ordered"], data["curved"],
-           data["convergence"], data["finite_size"], data["hugoniot"], figs, figure_dir / "fig1_animation.webm", widths, params["config"],
+           data["convergence"], data["finite_size"], data["hugoniot"], data["structure"], figs, figure_dir / "fig1_animation.webm", widths, params["config"],
            outputs["html"],
            params["benchmarks"], [inputs[name] for name in names], params["templates"])
     log.info("report written to %s", outputs["html"])
@@ -475,7 +517,7 @@ JOBS_BY_RULE = {
     "report": report_job, "chain": chain_job, "ordered": ordered_job,
     "curved": curved_job, "convergence": convergence_job, "trajectories": trajectories_job,
     "finite_size_case": finite_size_case_job, "finite_size": finite_size_job,
-    "hugoniot_case": hugoniot_case_job, "hugoniot": hugoniot_job,
+    "hugoniot_case": hugoniot_case_job, "hugoniot": hugoniot_job, "quench": quench_job, "structure": structure_job,
     "alpha": alpha_job, "alpha_figures": alpha_figures_job, "alpha_report": alpha_report_job,
 }
 

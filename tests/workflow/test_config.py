@@ -34,6 +34,9 @@ def _with(config, path, value):
         (("finite_size", "width_factors"), [0.0, 1.0], ["width_factors", "exclusiveMinimum"]),
         (("hugoniot", "heating", "seeds"), [1, 9], ["hugoniot.heating.seeds", "9", "not allowed", "packing.seeds"]),
         (("hugoniot", "heating", "fractions"), [0.0], ["fractions", "exclusiveMinimum"]),
+        (("hugoniot", "protocol"), "sudden", ["protocol", "sudden", "jump", "incremental"]),
+        (("structure", "seeds"), [9], ["structure.seeds", "9", "not allowed", "packing.seeds"]),
+        (("structure", "paths"), {"jump": [0]}, ["paths", "minimum"]),
         # a quarter of the smoke box (3.9 wide) leaves under 3 grains across
         (("finite_size", "width_factors"), [0.25, 1.0], ["finite_size.width_factors: 0.25", "grains across"]),
     ],

@@ -71,6 +71,27 @@ def test_hugoniot_contract(smoke_run):
     assert scaling.data_over_quasistatic_median.dims == ("u_p_range",)
 
 
+def test_structure_contract(smoke_run):
+    """The structure study: every path of the config and the default's own, each predicting
+    some of the study's runs and no run twice, the quenched runs are exactly the strong
+    runs in Hertz's range with a v_S, each quenched to the packing tolerance, holding most of its
+    grains still behind the cut, and the left-out check has a stated error for every state."""
+    ds = xr.open_dataset(smoke_run / "results" / "structure.nc")
+    assert set(ds.path.values) == {"jump_3", "incremental_3"} and ds.attrs["default_path"] == "jump_3"
+    scaling = xr.open_dataset(smoke_run / "results" / "scaling.nc")
+    used = (scaling.in_hertz_range & np.isfinite(scaling.model_deviation)).sel(seed=ds.path_seed.values)
+    predicted = ds.data_over_path_runs.sum("u_p_range") + ds.path_runs_subsonic
+    assert (predicted <= int(used.sum())).all() and (predicted > 0).all()
+    strong = (scaling.in_hertz_range.values.astype(bool) & np.isfinite(scaling.model_deviation.values)
+              & (ds.up_ratio.values >= 10.0))
+    assert int(ds.quenched_runs) == int(strong.sum()) > 0
+    assert (ds.quenched_residual.values[strong] <= 1e-5).all()
+    assert np.isfinite(ds.structural_excess.values[strong]).all()
+    assert np.isfinite(ds.left_out_stated_error).all()
+    for name in ("quenched_stress_xx", "structural_share", "v_s_path_run", "step_error_run"):
+        assert {"units", "long_name"} <= set(ds[name].attrs), name
+
+
 def test_finite_size_runs_on_the_defaults_own_packings(smoke_run):
     """The study's box as wide as the default's is the default's: where delta0 and seed are the
     default's (seed 2) the case runs on the default's packing, makes none of its own, and its
