@@ -31,10 +31,11 @@ hugoniot:
   per_decade: 3
   strain_margin: 1.1
   # the relaxed states of two packings per delta0, heated at fixed strain (their thermal
-  # stress closes the shock Hugoniot): about 2 minutes of the default's job time
+  # stress closes the shock Hugoniot) to heats that span the fronts' (0.2 to 0.36 of
+  # 1/2 m u_P^2): about 3 minutes of the default's job time
   heating:
     seeds: [1, 2]
-    fractions: [0.15, 0.3]
+    fractions: [0.15, 0.3, 0.45]
     crossings: 1.0
     dt_factor: 0.05
 structure:

@@ -138,7 +138,7 @@ properties:
       protocol:
         description: >-
           How each state of the path is made: "jump" applies its strain to the initial packing in one affine step and
-          relaxes that, as a front does; "incremental" compresses the last relaxed state to the next strain and relaxes
+          relaxes that (a front's material, too, goes from rest to its strain at once, though hot); "incremental" compresses the last relaxed state to the next strain and relaxes
           it, so that each state carries the history of the steps before it. The default is jump, from the structure
           study of the default run (results/structure.nc): the two predict the runs alike, and only the incremental path
           rearranged on the way, so that its predictions moved with its step.

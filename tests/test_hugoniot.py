@@ -202,3 +202,50 @@ def test_mie_gruneisen_solve_is_the_energy_jump():
             np.testing.assert_allclose(stress, cold, rtol=1e-14)
         else:
             assert (stress > cold).all()
+
+
+def _heated_hugoniot(gammas, fractions=(0.1, 0.4)):
+    """A one-packing hugoniot.nc of Hertz's cold curve (its energy the work along it) whose
+    heated states have Gamma = gammas at the heat fractions, at every strain."""
+    import xarray as xr
+
+    delta0, c, density, stress0, area0 = 1e-4, 0.05, 0.84, 3e-7, 0.93
+    strains = np.geomspace(1e-5, 0.05, 12)
+    fine = np.geomspace(1e-9, 0.05, 20001)
+    cold_fine = hertz_stress(fine, stress0, delta0, density, c)
+    work = np.concatenate([[0.0], np.cumsum(0.5 * (cold_fine[1:] + cold_fine[:-1]) * np.diff(fine))]) * area0
+    one = lambda a: a[None, None]  # noqa: E731
+    gamma = np.broadcast_to(np.asarray(gammas, dtype=float), (strains.size, len(fractions)))
+    cold = hertz_stress(strains, stress0, delta0, density, c)
+    return xr.Dataset(
+        {"stress_xx_quasistatic": (("delta0", "seed", "strain"), one(cold)),
+         "u_p_quasistatic": (("delta0", "seed", "strain"), one(rayleigh_line(strains, cold, stress0, density)[0])),
+         "overlap_quasistatic": (("delta0", "seed", "strain"), one(delta0 + strains * (1.0 - delta0))),
+         "energy_quasistatic": (("delta0", "seed", "strain"), one(np.interp(strains, fine, work))),
+         "gruneisen": (("delta0", "seed", "strain", "heat_fraction"), one(gamma)),
+         **{name: (("delta0", "seed"), [[value]]) for name, value in (
+             ("stress_xx_initial", stress0), ("energy_initial", 0.0), ("area_per_grain", area0), ("density", density))}},
+        coords={"delta0": [delta0], "seed": [1], "strain": strains, "heat_fraction": list(fractions)})
+
+
+def test_shock_hugoniot_takes_gamma_at_its_own_heat():
+    """Gamma that depends on the heat: the shock Hugoniot's Gamma is the heated states' at the
+    shocked state's own heat fraction (a fixed point, to 1e-10), between the two measured
+    Gammas, and its stress the Mie–Grüneisen solve at that Gamma; the same Gamma at both heats
+    gives the one-Gamma solve to the bit."""
+    from jamshock.model.hugoniot import gruneisen_at, mie_gruneisen_stress
+    from jamshock.studies.hugoniot import shock_hugoniot
+
+    out = shock_hugoniot(_heated_hugoniot([1.0, 3.0]))
+    gamma, fraction = out.gruneisen_path.values, out.heat_fraction_shock.values
+    np.testing.assert_allclose(gamma, gruneisen_at(np.array([1.0, 3.0])[:, None, None, None], [0.1, 0.4], fraction),
+                               rtol=1e-10)
+    assert ((gamma >= 1.0) & (gamma <= 3.0)).all() and np.ptp(gamma) > 0.1
+    h = out.isel(delta0=0, seed=0)
+    stress, _ = mie_gruneisen_stress(h.strain.values, h.stress_xx_quasistatic.values, h.energy_quasistatic.values,
+                                     gamma[0, 0], float(h.stress_xx_initial), 0.0, float(h.area_per_grain))
+    np.testing.assert_allclose(h.stress_xx_shock.values, stress, rtol=1e-9)
+    flat = shock_hugoniot(_heated_hugoniot([2.0, 2.0])).isel(delta0=0, seed=0)
+    stress, _ = mie_gruneisen_stress(flat.strain.values, flat.stress_xx_quasistatic.values, flat.energy_quasistatic.values,
+                                     2.0, float(flat.stress_xx_initial), 0.0, float(flat.area_per_grain))
+    assert flat.stress_xx_shock.values.tolist() == stress.tolist()

@@ -61,7 +61,10 @@ def test_quench_of_a_relaxed_state_gives_its_stress_back(small_packing):
     """A relaxed state at strain eps set in a run's box (the piston at eps L0, the far wall at
     L0), moving at u_P behind a 'front' at 70 % of the box, its moving grains shaken by 2 % of
     the mean overlap: the quench returns them to the relaxed state's stress (to 1e-3; the
-    residual is 1e-6 of a contact force, the shaking too small to rearrange), and the material
+    residual is 1e-6 of a contact force, the shaking too small to rearrange); its control, the
+    same grains from rest in one step in the same volume, is this state's own making (a jump
+    state), so it comes back to the same stress to 1e-3 with at most 2 % of the contacts
+    different; and the material
     strain, from the grains' positions at rest, is eps to 10 %: the relaxed state is non-affine,
     and the 20 grains at the cut of this 9-wide box move about 0.02 diameters off the affine
     displacement, over a material 17 long (in the default's runs 80 grains over 45)."""
@@ -83,6 +86,8 @@ def test_quench_of_a_relaxed_state_gives_its_stress_back(small_packing):
     assert one.front == pytest.approx(np.ceil(0.7 * state.length), abs=1.0)
     assert one.stress_xx == pytest.approx(relaxed.left_wall_force / state.width, rel=1e-3)
     assert one.strain == pytest.approx(strain, rel=0.1)
+    assert one.control_stress == pytest.approx(one.stress_xx, rel=1e-3)
+    assert one.contacts_differing <= 0.02 * one.contacts
 
 
 def test_material_strain_and_front_of_a_uniform_compression():
@@ -105,7 +110,8 @@ def test_stated_step_error_bounds_a_finer_path():
     error stated for each prediction bounds its actual error against the same Hugoniot at 48 per
     decade in at least 90 % of the cases where that error is resolved above round-off, and is
     not a loose bound: its median is within a factor 1.5 to 4 of the error (twice the interpolants'
-    spread, which is about the error itself); zero below the path's first strain."""
+    spread, which is about the error itself); below the path's first strain it is the whole
+    departure from the sound speed, which bounds the linear extension's."""
     delta0, c, density = 1e-4, 0.05, 0.84
     coarse = 10 ** (np.arange(-15, -3) / 3)
     fine = 10 ** (np.arange(-240, -47) / 48)
@@ -119,4 +125,7 @@ def test_stated_step_error_bounds_a_finer_path():
     ratio = stated[resolved] / actual[resolved]
     assert 1.5 < np.median(ratio) < 4.0
     assert (ratio >= 1.0).mean() >= 0.9
-    assert speed_error_at(np.array([1e-3 * u_p[0]]), coarse, v_coarse, c)[0] == 0.0
+    low = np.array([1e-3 * u_p[0]])
+    assert speed_error_at(low, coarse, v_coarse, c)[0] == pytest.approx(np.log(speed_at(low, coarse, v_coarse, c)[0] / c))
+    assert abs(np.log(speed_at(low, coarse, v_coarse, c) / speed_at(low, fine, v_fine, c)))[0] <= np.log(
+        speed_at(low, coarse, v_coarse, c)[0] / c)

@@ -13,8 +13,8 @@ from functools import partial
 import numpy as np
 import xarray as xr
 
-from ..model.hugoniot import speed_at, speed_at_strain
-from ..units import MEAN_GRAIN_AREA
+from ..model.hugoniot import gruneisen_at, speed_at, speed_at_strain
+from ..units import MEAN_GRAIN_AREA, MEAN_GRAIN_MASS
 from .scaling import RANGES, jackknife, per_packing, range_coordinate, statistics
 
 KINDS = {"quasistatic": "relaxed quasi-static path", "affine": "affine path (no relaxation)",
@@ -103,6 +103,28 @@ def path_speed_at_strain(shocks, hugoniot, strain):
     return out
 
 
+def shocked_heat(shocks, hugoniot, strain):
+    """The heat behind each front and its thermal stress, at each run's strain (arrays over
+    (delta0, seed, up_ratio)): (heat, thermal, static, rankine).  heat: fluctuation kinetic
+    energy plus the potential energy above the relaxed path's at the same strain, per grain;
+    thermal: its stress Gamma heat / v, with the delta0's Gamma at that strain and heat
+    (`gruneisen_at`; the heat counted in 1/2 m u_P^2 of the relaxed path there, as the heated
+    states' was); static: the relaxed path's stress rise rho0 strain v^2 of its Rayleigh line
+    (continued to c_M below it); rankine: the stress rise the front carries, rho0 v_S u_P."""
+    density = shocks.density0.values[:, :, None]
+    relaxed_speed = path_speed_at_strain(shocks, hugoniot, strain)
+    cold = path_rise_at(shocks, hugoniot.energy_quasistatic - hugoniot.energy_initial, strain)
+    heat = shocks.fluctuation_kinetic_energy.values + shocks.potential_energy.values - cold
+    by_heat = [path_rise_at(shocks, hugoniot.gruneisen_heat.isel(heat_fraction=k).broadcast_like(hugoniot.energy_quasistatic),
+                            strain) for k in range(hugoniot.sizes["heat_fraction"])]
+    area = hugoniot.area_per_grain.sel(delta0=shocks.delta0, seed=shocks.seed).values[:, :, None] * (1.0 - strain)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        gamma = gruneisen_at(np.array(by_heat), hugoniot.heat_fraction.values,
+                             heat / (0.5 * MEAN_GRAIN_MASS * (strain * relaxed_speed) ** 2))
+        thermal = gamma * heat / area
+    return heat, thermal, density * strain * relaxed_speed**2, density * shocks.v_s.values * shocks.u_p.values
+
+
 def shocked_state(shocks, hugoniot, strain):
     """The state behind each front taken apart (arrays over (delta0, seed, up_ratio)):
       kinetic_stress_share   rho <dv_x^2> over the stress rise, contact plus kinetic minus sigma_xx,0
@@ -112,30 +134,26 @@ def shocked_state(shocks, hugoniot, strain):
                              parts carry the momentum the front brings (Rankine-Hugoniot)
       fluctuation_share      fluctuation kinetic energy per grain over the mean flow's, 1/2 m u_P^2
                              (m the mean grain's mass): the disorder's "effective viscosity"
-      heat_over_shock        the heat measured behind the front (fluctuation kinetic energy plus the
-                             potential energy above the relaxed path's at the same strain) over the
-                             shock Hugoniot's predicted heat at that strain
-      thermal_over_excess    the thermal stress of the measured heat, Gamma heat / v with the
-                             delta0's Gamma at that strain, over the excess of the stress behind the
-                             front (contact plus kinetic) above the relaxed path's: the part of
-                             the excess that heat accounts for (the rest: structure)
+      heat_over_shock        the heat measured behind the front (`shocked_heat`) over the shock
+                             Hugoniot's predicted heat at that strain
+      thermal_over_excess    the heat's thermal stress (`shocked_heat`) over the excess of the
+                             stress the front carries, rho0 v_S u_P, above the relaxed path's at
+                             the same strain: the part of the excess that heat accounts for.
+                             The excess is taken from momentum, not from the measured stress
+                             behind the front (stress_balance: the measured one is a few per
+                             cent short), as the structure study takes it
     """
     sigma0 = shocks.stress0_xx.values[:, :, None]
     contact = shocks.contact_stress.values - sigma0
     total = contact + shocks.kinetic_stress.values
-    density = shocks.density0.values[:, :, None]
-    static = density * strain * path_speed_at_strain(shocks, hugoniot, strain) ** 2
-    cold = path_rise_at(shocks, hugoniot.energy_quasistatic - hugoniot.energy_initial, strain)
-    heat = shocks.fluctuation_kinetic_energy.values + shocks.potential_energy.values - cold
-    gamma = path_rise_at(shocks, hugoniot.gruneisen_path.broadcast_like(hugoniot.energy_quasistatic), strain)
-    area = hugoniot.area_per_grain.sel(delta0=shocks.delta0, seed=shocks.seed).values[:, :, None] * (1.0 - strain)
+    heat, thermal, static, rankine = shocked_heat(shocks, hugoniot, strain)
     with np.errstate(invalid="ignore", divide="ignore"):
         return {
             "heat_over_shock": heat / path_rise_at(shocks, hugoniot.heat_shock, strain),
-            "thermal_over_excess": gamma * heat / area / (total - static),
+            "thermal_over_excess": thermal / (rankine - static),
             "kinetic_stress_share": shocks.kinetic_stress.values / total,
             "contact_over_quasistatic": contact / static,
-            "stress_balance": total / (density * shocks.v_s.values * shocks.u_p.values),
+            "stress_balance": total / rankine,
             "fluctuation_share": shocks.fluctuation_kinetic_energy.values / (0.5 * MEAN_GRAIN_AREA * shocks.u_p.values**2),
         }
 
@@ -146,8 +164,8 @@ SHOCKED_STATE = {
     "stress_balance": "(contact + kinetic stress - sigma_xx,0) / (rho0 v_S u_P), the momentum balance of the split",
     "fluctuation_share": "fluctuation kinetic energy per grain over the mean flow's 1/2 m u_P^2",
     "heat_over_shock": "heat per grain measured behind the front over the shock Hugoniot's at the same strain",
-    "thermal_over_excess": "thermal stress Gamma heat / v of the measured heat over the excess of the stress behind the "
-                           "front above the relaxed path's",
+    "thermal_over_excess": "thermal stress Gamma heat / v of the measured heat over the excess of rho0 v_S u_P above "
+                           "the relaxed path's stress rise at the same strain",
 }
 
 

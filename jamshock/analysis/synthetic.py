@@ -133,9 +133,10 @@ def model_hugoniot(shocks, per_decade=12, alpha=2.5, largest=0.06):
          for name, value in (("stress_xx", stress), ("v_s", v_s), ("u_p", u_p))}
         | {"overlap_rise_quasistatic": (dims, np.where(np.isfinite(stress), 1.0, np.nan)),
            "energy_quasistatic": (dims, energy), "heat_shock": (dims, heat),
-           "gruneisen_path": (("delta0", "strain"), np.zeros((shape[0], strains.size))),
+           "gruneisen_path": (dims, np.zeros(shape)),
+           "gruneisen_heat": (("heat_fraction", "delta0", "strain"), np.zeros((1, shape[0], strains.size))),
            "c_modulus": (dims[:2], c[:, :, 0]), "stress_xx_initial": (dims[:2], stress0[:, :, 0]),
            "energy_initial": (dims[:2], np.zeros(shape[:2])), "area_per_grain": (dims[:2], area0[:, :, 0]),
            "density": (dims[:2], density[:, :, 0]), "delta0_measured": (dims[:2], d[:, :, 0] * np.ones(shape[:2]))},
-        coords={"delta0": shocks.delta0, "seed": shocks.seed, "strain": ("strain", strains)},
+        coords={"delta0": shocks.delta0, "seed": shocks.seed, "strain": ("strain", strains), "heat_fraction": [0.2]},
     )

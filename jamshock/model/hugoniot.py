@@ -74,10 +74,11 @@ def _along(x, grid, v_s, c):
 def _along_error(x, grid, v_s):
     """The step's error of `_along` at x, relative: twice the largest |log| difference between
     the log-log line through the two grid points around x and the parabolas through them and one
-    neighbour on either side (what a smoother path through the same states would give).  The
-    spread alone is about the median error; twice it bounded the error of about nine in ten relaxed
-    states left out of their own paths (`studies.structure.left_out_check`).  NaN where x is off
-    the grid or it has fewer than three points."""
+    neighbour on either side (what a smoother path through the same states would give).  On
+    Hertz's Hugoniot the spread alone is about the error, and twice it bounds nine errors in ten
+    (tests/test_structure.py); the structure study checks it again on the packings' own paths
+    (`studies.structure.left_out_check`).  NaN where x is off the grid or it has fewer than
+    three points."""
     x, lg, lv = np.asarray(x, dtype=float), np.log(grid), np.log(v_s)
     out = np.full(x.shape, np.nan)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -127,16 +128,19 @@ def speed_at(u_p, strain, v_s, c):
 
 def speed_error_at(u_p, strain, v_s, c):
     """The relative error that the path's step leaves in `speed_at` (same arguments): the
-    spread of smoother interpolants through the same states (`_along_error`); 0 below the
-    path's first strain, whose `linear_extension` the step does not enter, NaN where speed_at
-    is."""
+    spread of smoother interpolants through the same states (`_along_error`).  Below the
+    path's first strain, where `linear_extension` stands in for the path, the whole departure
+    from the sound speed, |ln(v_S / c)|: the extension lies between c and the path's first
+    state.  NaN where speed_at is."""
     path = _extended_path(strain, v_s, c)
     speed = speed_at(u_p, strain, v_s, c)
     if path is None or not np.isfinite(speed).any():
         return np.full(np.shape(u_p), np.nan)
     keep = path[0] >= np.asarray(strain)[np.isfinite(v_s)][0]
     error = _along_error(u_p, (path[0] * path[1])[keep], path[1][keep])
-    return np.where(np.isfinite(speed), np.nan_to_num(error, nan=0.0), np.nan)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        below = np.abs(np.log(speed / c))
+    return np.where(np.isfinite(speed), np.where(np.isfinite(error), error, below), np.nan)
 
 
 def mie_gruneisen_stress(strain, cold_stress, cold_energy, gamma, stress0, energy0, area0):
@@ -160,3 +164,20 @@ def mie_gruneisen_stress(strain, cold_stress, cold_energy, gamma, stress0, energ
                           / denominator, np.nan)
     heat = energy0 + 0.5 * (stress + stress0) * strain * area0 - cold_energy
     return stress, heat
+
+
+def gruneisen_at(gamma, fractions, fraction):
+    """Gamma at a heat `fraction` (of 1/2 m u_P^2; any shape) from its values `gamma` (F, ...)
+    at the measured `fractions` (F,), linear in the heat between them and held beyond them:
+    sigma(eps, heat) through the heated states, not a Gamma(eps) of one heat."""
+    fractions = np.asarray(fractions, dtype=float)
+    gamma = np.broadcast_to(np.asarray(gamma, dtype=float), (fractions.size,) + np.broadcast_shapes(
+        np.shape(gamma)[1:], np.shape(fraction)))
+    if fractions.size == 1:
+        return gamma[0].copy()
+    f = np.broadcast_to(np.clip(fraction, fractions[0], fractions[-1]), gamma.shape[1:])
+    k = np.clip(np.searchsorted(fractions, f, side="right") - 1, 0, fractions.size - 2)
+    weight = (f - fractions[k]) / (fractions[k + 1] - fractions[k])
+    low = np.take_along_axis(gamma, k[None], axis=0)[0]
+    high = np.take_along_axis(gamma, (k + 1)[None], axis=0)[0]
+    return low + weight * (high - low)

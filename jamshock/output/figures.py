@@ -525,9 +525,10 @@ def shock_stability(scaling, stem):
 
 def shocked_structure(scaling, structure, stem):
     """(a) v_S over each path's prediction for the structure study's packings, against
-    u_P/u_P*; (b) for every quenched strong run, the stress rise behind the front over the
-    relaxed path's at the same strain (less 1: the excess), the quenched structure's, and the
-    structure's plus the thermal stress of the measured heat (heated relaxed states' Gamma)."""
+    u_P/u_P*; (b) for every quenched strong run, the stress rise the front carries over the
+    relaxed path's at the same strain (less 1: the excess), the quenched structure's over its
+    control's, and that plus the thermal stress of the measured heat (heated relaxed states'
+    Gamma) over the relaxed stress rise."""
     fig, (left, right) = plt.subplots(1, 2, figsize=(11, 4.2))
     x = scaling.data_u_p_ratio.values
     used = scaling.in_hertz_range.values.astype(bool)
@@ -547,7 +548,7 @@ def shocked_structure(scaling, structure, stem):
     left.set_ylabel("$v_S$ / the path's prediction")
     left.legend(fontsize=7, loc="upper left")
     run, structural = structure.run_excess.values, structure.structural_excess.values
-    combined = structural + run * structure.thermal_share_gruneisen.values
+    combined = structural + structure.thermal_excess.values
     for i, colour in enumerate(_colors(structure.sizes["delta0"])):
         keep = np.isfinite(structural[i])
         right.plot(x[i][keep], run[i][keep], "o", ms=4, color=colour, label=f"$\\delta_0$ = {float(structure.delta0[i]):.0e}")
@@ -557,10 +558,10 @@ def shocked_structure(scaling, structure, stem):
     right.set_xscale("log")
     _plain_log_ticks(right, "x")
     right.set_xlabel("$u_P / u_P^*$")
-    right.set_ylabel("stress rise / relaxed path's at the same strain $-$ 1")
+    right.set_ylabel("excess over the relaxed stress rise")
     keys = (_key(ms=4, label="behind the front, $\\rho_0 v_S u_P$"),
-            _key(ms=4, filled=False, label="quenched structure"),
-            _key(marker="x", ms=4, label="quenched structure + $\\Gamma$ heat / $v$"))
+            _key(ms=4, filled=False, label="quenched structure / its control"),
+            _key(marker="x", ms=4, label="structure + $\\Gamma$ heat / $v$"))
     plotted, labels = right.get_legend_handles_labels()
     right.legend(handles=plotted + list(keys), labels=labels + [k.get_label() for k in keys], fontsize=7, ncol=2,
                  loc="upper left")

@@ -345,7 +345,8 @@ def heating_summary(hugoniot):
             heat_ratio=float(np.nanmedian(by_heat.isel(heat_fraction=-1).values / by_heat.isel(heat_fraction=0).values)),
             kinetic_share=float(np.nanmedian(one.heated_kinetic_energy.values / one.heat.values)),
             contacts_changed=float(np.nanmedian(one.quenched_contacts_changed.values)),
-            quench_change=float(np.nanmedian((one.quenched_stress_xx / one.stress_xx_quasistatic - 1.0).values)),
+            quench_change=float(np.nanmedian(((one.quenched_stress_xx - one.stress_xx_initial)
+                                              / (one.stress_xx_quasistatic - one.stress_xx_initial) - 1.0).values)),
         ))
     return dict(rows=rows, fractions=[float(f) for f in fractions])
 
@@ -378,8 +379,12 @@ def stability_summary(scaling, curved=None):
     out = dict(kinds=kinds, by_kind={k["kind"]: k for k in kinds}, verdicts=[STABILITY[name] for name in VERDICTS],
                runs=int(np.isfinite(scaling.strain.values).sum()))
     if curved is not None:
-        shock = curved.stable.sel(drive="shock")
+        shock, weak = curved.stable.sel(drive="shock"), curved.stable.sel(drive="weak")
+        first = RANGES["weak"]
+        in_weak = used & np.isfinite(scaling.dyakov_runs.values) & (position >= first[0]) & (position < first[1])
         out["curved"] = dict(stable=int(shock.sum()), cases=int(shock.size), up_ratio=float(curved.attrs["up_ratio"]),
+                             control_stable=int(weak.sum()), control_up_ratio=float(curved.attrs["control_up_ratio"]),
+                             weak_h=float(np.median(scaling.dyakov_runs.values[in_weak])) if in_weak.any() else np.nan,
                              delta0=[float(d) for d in curved.delta0.values],
                              decay=(float(curved.decay_rate.sel(drive="shock").min()),
                                     float(curved.decay_rate.sel(drive="shock").max())))

@@ -35,20 +35,23 @@ def structure_summary(structure):
     left_out = dict(states=int(keep.sum()), within=int((actual[keep] <= stated[keep]).sum()),
                     within_twice=int((actual[keep] <= 2.0 * stated[keep]).sum()),
                     median_actual=_median(actual[keep]), median_stated=_median(stated[keep]))
-    quench = [dict(delta0=float(d), **{name: float(structure[f"{name}_median_per_delta0"].sel(delta0=d)) for name in (
-        "run_excess", "structural_excess", "structural_share", "thermal_share_gruneisen")},
-        runs=int(np.isfinite(structure.structural_excess.sel(delta0=d).values).sum()))
-        for d in structure.delta0.values]
+    parts = ("run_excess", "structural_excess", "thermal_excess", "control_excess", "quench_over_relaxed")
+    shares = ("structural_share", "thermal_share")
+    quench = [dict(delta0=float(d), runs=int(np.isfinite(structure.structural_excess.sel(delta0=d).values).sum()),
+                   **{name: (float(structure[f"{name}_mean_per_delta0"].sel(delta0=d)),
+                             float(structure[f"{name}_error_per_delta0"].sel(delta0=d))) for name in parts},
+                   **{name: (float(structure[f"{name}_per_delta0"].sel(delta0=d)),
+                             float(structure[f"{name}_error_per_delta0"].sel(delta0=d))) for name in shares})
+              for d in structure.delta0.values]
+    overall = {name: (float(structure[f"{name}_mean"]), float(structure[f"{name}_error"])) for name in parts}
+    overall |= {name: (float(structure[name]), float(structure[f"{name}_error"])) for name in shares}
     strong = np.isfinite(structure.structural_excess.values)
-    changed = structure.quench_contacts_changed.values[strong] / structure.quenched_grains.values[strong]
-    return dict(paths=paths, ranges=ranges, steps=steps, left_out=left_out, quench=quench,
+    differing = structure.quench_contacts_differing.values[strong] / structure.quench_contacts.values[strong]
+    return dict(paths=paths, ranges=ranges, steps=steps, left_out=left_out, quench=quench, overall=overall,
                 default=structure.attrs["default_path"], seeds=[int(s) for s in structure.path_seed.values],
-                quenched=int(structure.quenched_runs),
-                overall={name: float(structure[f"{name}_median"]) for name in (
-                    "run_excess", "structural_excess", "structural_share", "thermal_share_gruneisen")},
-                contacts_changed_per_grain=_median(changed),
+                quenched=int(structure.quenched_runs), contacts_differing=_median(differing),
                 residual_max=float(np.nanmax(structure.quenched_residual.values[strong])) if strong.any() else np.nan,
                 grains=_median(structure.quenched_grains.values[strong]),
                 strain_over_run=_median(structure.quenched_strain.values[strong] / structure.run_strain.values[strong]),
-                incremental_at_quench={str(label): _median(structure.path_excess_at_quench.sel(path=label).values)
-                                       for label in structure.path.values})
+                other_paths_at_quench={str(label): _median(structure.path_excess_at_quench.sel(path=label).values)
+                                       for label in structure.path.values if str(label) != structure.attrs["default_path"]})

@@ -10,15 +10,15 @@ Some packings' relaxed states are also heated at their strain (`systems.heating`
 thermal stress gives the Grüneisen parameter Gamma(eps), and with the energy jump across the
 front it closes the shock Hugoniot (`model.hugoniot.mie_gruneisen_stress`), the prediction
 "shock" beside the relaxed ("quasistatic") and the affine ones.  Every packing of a delta0 takes
-the mean Gamma of that delta0's heated packings: Gamma is a property of the material's state,
-measured on a few samples of it.
+the mean Gamma of that delta0's heated packings, at the shocked state's own heat: Gamma is a
+property of the material's state, measured on a few samples of it.
 """
 
 import numpy as np
 import xarray as xr
 
 from ..md.observables import contact_pairs
-from ..model.hugoniot import mie_gruneisen_stress, rayleigh_line, strain_grid
+from ..model.hugoniot import gruneisen_at, mie_gruneisen_stress, rayleigh_line, strain_grid
 from ..piston.parameters import time_step
 from ..systems.compression import uniaxial_path
 from ..systems.heating import heat
@@ -163,37 +163,71 @@ def combined_paths(cases):
 
 
 def gruneisen_along(hugoniot):
-    """Gamma(delta0, strain) at the strains each delta0's paths reach: the mean over the heated
-    packings and heat fractions of each delta0, interpolated in log strain between its heated
-    strains and held at the end values beyond them; NaN for a delta0 with no heated state."""
-    measured = hugoniot.gruneisen.mean(["seed", "heat_fraction"]).values
+    """Gamma(delta0, heat_fraction, strain) at the strains each delta0's paths reach: for each
+    heat, the mean over the delta0's heated packings between its heated strains (a decade
+    apart), held at the end values beyond them; NaN for a delta0 with no heated state.
+
+    Between the heated strains Gamma is read as Gamma delta / delta, linear in log strain, with
+    delta the delta0's mean relaxed overlap there: a Hertz contact's quasi-harmonic Gamma goes
+    as 1 / overlap (in the default run Gamma delta stayed between 0.09 and 0.15 over four
+    decades of strain while Gamma fell a thousandfold), and Gamma itself read linearly between
+    the decades overstates its mid-decade values by up to 1.75 times."""
+    measured = hugoniot.gruneisen.mean("seed").transpose("delta0", "heat_fraction", "strain").values
+    overlap = hugoniot.overlap_quasistatic.mean("seed").values
     reached = np.isfinite(hugoniot.stress_xx_quasistatic.values).any(axis=1)
-    strain = hugoniot.strain.values
+    log_strain = np.log(hugoniot.strain.values)
     out = np.full(measured.shape, np.nan)
-    for i, row in enumerate(measured):
-        keep = np.isfinite(row)
-        if keep.any():
-            out[i] = np.where(reached[i], np.interp(np.log(strain), np.log(strain[keep]), row[keep]), np.nan)
+    for i in range(measured.shape[0]):
+        for f, row in enumerate(measured[i]):
+            keep = np.isfinite(row) & np.isfinite(overlap[i])
+            if keep.any():
+                scaled = np.interp(log_strain, log_strain[keep], row[keep] * overlap[i][keep])
+                out[i, f] = np.where(reached[i], scaled / overlap[i], np.nan)
     return out
 
 
-def shock_hugoniot(hugoniot):
+def shock_hugoniot(hugoniot, iterations=100, tolerance=1e-12):
     """`hugoniot` with each packing's shock Hugoniot: the relaxed path as the cold curve
-    (sigma_c, e_c), the delta0's Gamma(eps) (`gruneisen_along`) and the energy jump across the
-    front give sigma_S(eps) and the heat behind the front (`mie_gruneisen_stress`), and the
-    Rayleigh line to it v_S and u_P: the prediction "shock"."""
-    gamma = gruneisen_along(hugoniot)[:, None, :]
+    (sigma_c, e_c), the delta0's Gamma (`gruneisen_along`) at the shocked state's own heat and
+    the energy jump across the front give sigma_S(eps) and the heat behind the front
+    (`mie_gruneisen_stress`), and the Rayleigh line to it v_S and u_P: the prediction "shock".
+    Gamma depends on the heat, and the heat on the shocked state: solved by iteration from the
+    heats' mean Gamma until Gamma changes by less than `tolerance` relative (a Gamma independent
+    of the heat needs one step).  The heat is counted, as the heated states' was, in units of
+    (1/2) m u_P^2 with the relaxed path's own u_P at that strain."""
+    by_heat = gruneisen_along(hugoniot).transpose(1, 0, 2)[:, :, None, :]
+    fractions = hugoniot.heat_fraction.values
     scalar = {name: hugoniot[name].values[:, :, None] for name in (
         "stress_xx_initial", "energy_initial", "area_per_grain", "density")}
-    stress, heat_s = mie_gruneisen_stress(hugoniot.strain.values, hugoniot.stress_xx_quasistatic.values,
-                                          hugoniot.energy_quasistatic.values, gamma, scalar["stress_xx_initial"],
-                                          scalar["energy_initial"], scalar["area_per_grain"])
-    u_p, v_s = rayleigh_line(hugoniot.strain.values, stress, scalar["stress_xx_initial"], scalar["density"])
+    strain = hugoniot.strain.values
+    gamma = np.broadcast_to(by_heat.mean(axis=0), hugoniot.stress_xx_quasistatic.shape)
+    for _ in range(iterations):
+        stress, heat_s = mie_gruneisen_stress(strain, hugoniot.stress_xx_quasistatic.values,
+                                              hugoniot.energy_quasistatic.values, gamma, scalar["stress_xx_initial"],
+                                              scalar["energy_initial"], scalar["area_per_grain"])
+        u_p, v_s = rayleigh_line(strain, stress, scalar["stress_xx_initial"], scalar["density"])
+        with np.errstate(invalid="ignore", divide="ignore"):
+            fraction = heat_s / (0.5 * MEAN_GRAIN_MASS * hugoniot.u_p_quasistatic.values**2)
+        updated = gruneisen_at(by_heat, fractions, np.nan_to_num(fraction, nan=fractions[0]))
+        updated = np.where(np.isfinite(gamma), updated, np.nan)
+        with np.errstate(invalid="ignore"):
+            change = np.nanmax(np.abs(updated - gamma) / np.maximum(np.abs(gamma), 1e-300), initial=0.0)
+        gamma = updated
+        if change <= tolerance:
+            break
+    else:
+        raise RuntimeError(f"the shock Hugoniot's Gamma did not settle in {iterations} iterations (last change "
+                           f"{change:.1e}): Gamma changes too fast with the heat for this iteration")
     dims = ("delta0", "seed", "strain")
     return hugoniot.assign(
-        gruneisen_path=(("delta0", "strain"), gamma[:, 0, :], cf_attrs(
-            "Grueneisen parameter of the delta0's heated states (mean over packings and heats), interpolated in log "
-            "strain and held beyond the heated strains", "1")),
+        gruneisen_heat=(("heat_fraction", "delta0", "strain"), by_heat[:, :, 0, :], cf_attrs(
+            "Grueneisen parameter of the delta0's heated states at each heat (mean over packings), interpolated in "
+            "log strain and held beyond the heated strains", "1")),
+        gruneisen_path=(dims, gamma, cf_attrs(
+            "Grueneisen parameter at the shock Hugoniot's own heat (gruneisen_heat, linear in the heat between the "
+            "heated states' and held beyond them)", "1")),
+        heat_fraction_shock=(dims, fraction, cf_attrs("the shock Hugoniot's heat over (1/2) m u_P^2, u_P the relaxed "
+                                                      "path's at that strain (as the heated states' heats)", "1")),
         stress_xx_shock=(dims, stress, cf_attrs("sigma_xx of the shocked state: relaxed cold curve, Gamma and the energy "
                                                 "jump (Mie-Grueneisen)", "E*")),
         heat_shock=(dims, heat_s, cf_attrs("heat per grain behind the front on the shock Hugoniot: the energy jump less "

@@ -17,9 +17,9 @@ the part of the front's excess stress that is structure; the rest is heat.
 import numpy as np
 import xarray as xr
 
-from ..analysis.prediction import packing_paths, path_rise_at, predicted_speeds, range_medians, shocked_state
+from ..analysis.prediction import packing_paths, path_rise_at, predicted_speeds, range_medians, shocked_heat
 from ..analysis.scaling import per_packing, range_coordinate
-from ..model.hugoniot import speed_at_strain, speed_error_at
+from ..model.hugoniot import speed_at, speed_error_at
 from ..systems.packing import packing_from_dataset
 from ..systems.quench import front_position, quench_behind_front
 from ..units import cf_attrs
@@ -31,14 +31,18 @@ QUENCHED_VARIABLES = {
     "grains": ("quenched_grains", "shocked grains quenched (between the piston and the cut behind the front)", "1"),
     "strain": ("quenched_strain", "strain of the quenched material, from its length at rest", "1"),
     "stress_xx": ("quenched_stress_xx", "force of the quenched material on the piston per width", "E*"),
+    "control_stress": ("control_stress_xx", "the same for the control: the same grains from rest, compressed affinely "
+                       "to the quenched strain in one step between the same piston and frozen grains, relaxed", "E*"),
     "snapshot_stress": ("snapshot_piston_stress", "force on the piston per width in the snapshot, before the quench",
                         "E*"),
-    "residual": ("quenched_residual", "max |F_i| of the quenched grains over their mean contact force", "1"),
+    "residual": ("quenched_residual", "max |F_i| of the quenched grains over their mean contact force (the larger of "
+                 "quench and control)", "1"),
     "iterations": ("quench_iterations", "FIRE iterations of the quench", "1"),
-    "contacts_changed": ("quench_contacts_changed", "contacts between quenched grains made or broken by the quench",
-                         "1"),
-    "kinetic_energy": ("quenched_kinetic_energy", "kinetic energy per quenched grain in the snapshot",
-                       "E* diameter^2"),
+    "contacts_differing": ("quench_contacts_differing", "contacts between quenched grains in one of the quenched and "
+                           "control structures and not in the other", "1"),
+    "contacts": ("quench_contacts", "contacts between quenched grains in the quenched structure", "1"),
+    "fluctuation_energy": ("quenched_fluctuation_energy", "kinetic energy per quenched grain in the snapshot, about "
+                           "their mean velocity", "E* diameter^2"),
 }
 
 
@@ -105,10 +109,12 @@ def step_errors(shocks, path):
 
 
 def left_out_check(hugoniot):
-    """The stated step error checked on known truth: each interior state of each packing's
-    relaxed path predicted from the path without it (its strain's Rayleigh speed, in log-log
-    between its neighbours, a step twice as wide), against the error stated for that
-    prediction.  Returns (actual |log| error, stated error), flat over every such state."""
+    """The stated step error checked on the packings' own paths: each interior state at a
+    strain of at least the packing's delta0 (below it the path is nearly linear, and easy to
+    read between its states) predicted from the path without it, at its own u_P as a run's
+    prediction is read (`speed_at`, across a step twice as wide), against the error stated for
+    that prediction (`speed_error_at`).  Returns (actual |log| error, stated error), flat over
+    every such state."""
     actual, stated = [], []
     for d in hugoniot.delta0.values:
         for s in hugoniot.seed.values:
@@ -117,11 +123,14 @@ def left_out_check(hugoniot):
             strain, v_s = one.strain.values[keep], one.v_s_quasistatic.values[keep]
             c = float(one.c_modulus)
             for k in range(1, strain.size - 1):
+                if strain[k] < float(one.delta0_measured):
+                    continue
                 others = np.delete(np.arange(strain.size), k)
-                u = strain[k] * v_s[k]
-                guess = speed_at_strain(strain[k], strain[others], v_s[others], c)
-                actual.append(abs(np.log(guess / v_s[k])))
-                stated.append(float(speed_error_at(u, strain[others], v_s[others], c)))
+                u = np.array([strain[k] * v_s[k]])
+                guess = speed_at(u, strain[others], v_s[others], c)[0]
+                if np.isfinite(guess):
+                    actual.append(abs(np.log(guess / v_s[k])))
+                    stated.append(float(speed_error_at(u, strain[others], v_s[others], c)[0]))
     return np.array(actual), np.array(stated)
 
 
@@ -223,8 +232,31 @@ def _path_variables(sub, combined, labels, weak_max, strong_min, strain_max, alp
     return v
 
 
+def mean_and_error(values):
+    """Mean and standard error of the finite values of an array."""
+    values = values[np.isfinite(values)]
+    if values.size < 2:
+        return (float(values.mean()) if values.size else np.nan), np.nan
+    return float(values.mean()), float(values.std(ddof=1) / np.sqrt(values.size))
+
+
+def ratio_of_means(numerator, denominator):
+    """mean(numerator) / mean(denominator) over the entries where both are finite, and its
+    standard error by the delta method (the ratio of two correlated means)."""
+    keep = np.isfinite(numerator) & np.isfinite(denominator)
+    a, b = numerator[keep], denominator[keep]
+    if a.size < 2:
+        return np.nan, np.nan
+    ratio = a.mean() / b.mean()
+    return float(ratio), float((a - ratio * b).std(ddof=1) / (np.sqrt(a.size) * abs(b.mean())))
+
+
 def _quench_variables(shocks, hugoniot, quenched, weak_max, strong_min, strain_max, alpha):
-    """The quenched shocked material set against the relaxed path (see `structure_dataset`)."""
+    """The quenched shocked material against its control and the relaxed path, and the split
+    of the strong fronts' excess stress into structure and heat (see `structure_dataset`).
+    Every excess is relative to the relaxed path's stress rise at the strain it is taken at:
+    the front's, rho0 v_S u_P (momentum) at the run's strain; the structure's, the quenched
+    stress over its control's, at the quenched strain (the same grains, volume and walls)."""
     q = xr.combine_by_coords([ds.expand_dims(delta0=[d], seed=[s]) for d, s, ds in quenched],
                              combine_attrs="drop_conflicts").reindex_like(shocks[["delta0", "seed", "up_ratio"]])
     dims3 = ("delta0", "seed", "up_ratio")
@@ -234,29 +266,45 @@ def _quench_variables(shocks, hugoniot, quenched, weak_max, strong_min, strain_m
               & (shocks.up_ratio.values >= strong_min))
     sigma0 = shocks.stress0_xx.values[:, :, None]
     rise = hugoniot.stress_xx_quasistatic - hugoniot.stress_xx_initial
-    rankine = shocks.density0.values[:, :, None] * shocks.v_s.values * shocks.u_p.values
+    _, thermal, static, rankine = shocked_heat(shocks, hugoniot, p["strain"])
     with np.errstate(invalid="ignore", divide="ignore"):
-        total = rankine / path_rise_at(shocks, rise, p["strain"]) - 1.0
-        structural = (q.quenched_stress_xx.values - sigma0) / path_rise_at(shocks, rise, q.quenched_strain.values) - 1.0
-        share = structural / total
-    thermal = shocked_state(shocks, hugoniot, p["strain"])["thermal_over_excess"]
-    for name, value, long_name in (
-        ("run_excess", total, "stress rise behind the front (rho0 v_S u_P) over the relaxed path's at the run's strain, "
-         "less 1"),
-        ("structural_excess", structural, "quenched stress rise over the relaxed path's at the quenched strain, less 1"),
-        ("structural_share", share, "structural_excess over run_excess: the part of the excess the quenched structure "
-         "keeps (the rest is heat)"),
-        ("thermal_share_gruneisen", thermal, "Gamma heat / v of the measured heat over the excess (the heated relaxed "
-         "states' thermal stress)"),
-    ):
+        control = q.control_stress_xx.values - sigma0
+        relaxed_at_quench = path_rise_at(shocks, rise, q.quenched_strain.values)
+        parts = {
+            "run_excess": (rankine / static - 1.0, "stress rise the front carries, rho0 v_S u_P, over the relaxed path's "
+                           "at the run's strain, less 1"),
+            "structural_excess": ((q.quenched_stress_xx.values - sigma0) / control - 1.0, "quenched stress rise over its "
+                                  "control's (the same grains from rest in one step), less 1"),
+            "thermal_excess": (thermal / static, "thermal stress Gamma heat / v of the heat measured behind the front over "
+                               "the relaxed path's stress rise at the run's strain"),
+            "control_excess": (control / relaxed_at_quench - 1.0, "the control's stress rise over the whole packing's "
+                               "relaxed path's at the quenched strain, less 1 (the sample and the frozen grains' wall)"),
+            "quench_over_relaxed": ((q.quenched_stress_xx.values - sigma0) / relaxed_at_quench - 1.0,
+                                    "quenched stress rise over the whole packing's relaxed path's at the quenched "
+                                    "strain, less 1"),
+        }
+    for name, (value, long_name) in parts.items():
         value = np.where(strong, value, np.nan)
         v[name] = (dims3, value, cf_attrs(f"{long_name}; strong runs only", "1"))
-        flat = value.reshape(value.shape[0], -1)
-        v[f"{name}_median_per_delta0"] = (("delta0",), np.array(
-            [np.median(row[np.isfinite(row)]) if np.isfinite(row).any() else np.nan for row in flat]),
-            cf_attrs(f"median {name} per delta0 over its quenched strong runs", "1"))
-        v[f"{name}_median"] = ((), float(np.median(value[strong])) if strong.any() else np.nan,
-                               cf_attrs(f"median {name} over the quenched strong runs", "1"))
+        per = [mean_and_error(value[i]) for i in range(value.shape[0])]
+        v[f"{name}_mean_per_delta0"] = (("delta0",), np.array([m for m, _ in per]),
+                                        cf_attrs(f"mean {name} per delta0 over its quenched strong runs", "1"))
+        v[f"{name}_error_per_delta0"] = (("delta0",), np.array([e for _, e in per]),
+                                         cf_attrs(f"standard error of {name}_mean_per_delta0", "1"))
+        mean, error = mean_and_error(value)
+        v[f"{name}_mean"] = ((), mean, cf_attrs(f"mean {name} over the quenched strong runs", "1"))
+        v[f"{name}_error"] = ((), error, cf_attrs(f"standard error of {name}_mean", "1"))
+    for share, numerator, what in (("structural_share", "structural_excess", "the quenched structure keeps"),
+                                   ("thermal_share", "thermal_excess", "the heat's thermal stress (Gamma) carries")):
+        per = [ratio_of_means(v[numerator][1][i], v["run_excess"][1][i]) for i in range(shocks.sizes["delta0"])]
+        v[f"{share}_per_delta0"] = (("delta0",), np.array([m for m, _ in per]), cf_attrs(
+            f"the part of the strong fronts' excess that {what}: mean {numerator} over mean run_excess, per delta0", "1"))
+        v[f"{share}_error_per_delta0"] = (("delta0",), np.array([e for _, e in per]),
+                                          cf_attrs(f"standard error of {share}_per_delta0 (delta method)", "1"))
+        ratio, error = ratio_of_means(v[numerator][1], v["run_excess"][1])
+        v[share] = ((), ratio, cf_attrs(f"the part of the strong fronts' excess that {what}: mean {numerator} over "
+                                        "mean run_excess", "1"))
+        v[f"{share}_error"] = ((), error, cf_attrs(f"standard error of {share} (delta method)", "1"))
     v["run_strain"] = (dims3, p["strain"], cf_attrs("the run's strain u_P / v_S", "1"))
     v["quenched_runs"] = ((), int(strong.sum()), cf_attrs("strong runs quenched (in Hertz's range, with a v_S)", "1"))
     return v

@@ -7,7 +7,8 @@ next strain (x and the box length L scaled by (1 - eps_k) / (1 - eps_(k-1)), i.e
 moved in by eps L with the grains following it uniformly), then FIRE relaxes it between the
 fixed walls to the packing tolerance (`packing.relax`): each state carries the history of the
 steps before it.  The jump path applies each strain to the initial packing in one affine step
-and relaxes that, as a front does: its states do not depend on the other strains.  The same strains applied to the initial packing with no
+and relaxes that: like a front's material it goes from rest to its strain at once (though
+cold), and its states do not depend on the other strains.  The same strains applied to the initial packing with no
 relaxation give the affine path, for reference: it is what a chain-like, non-rearranging
 material would do.  Reduced units (`jamshock.units`); strain eps = 1 - L / L0.
 """

@@ -28,7 +28,7 @@ from .packing import Packing, fire_parameters
 
 @dataclass
 class QuenchedState:
-    """The quenched shocked material of one snapshot (scalars).
+    """The quenched shocked material of one snapshot and its control (scalars).
 
     front             front position in the snapshot: the far edge of the last bin whose mean
                       v_x is at least u_P / 2 (diameters from the piston)
@@ -36,22 +36,30 @@ class QuenchedState:
     strain            the quenched material's strain, 1 - (its length) / (its length at rest)
     stress_xx         force of the quenched grains on the piston per width (E*): sigma_xx of the
                       quenched structure, uniform across it at equilibrium
-    snapshot_stress   the same force in the snapshot, before the quench (E*, instantaneous)
-    residual          max |F_i| of the quenched grains over their mean contact force
-    iterations        FIRE iterations
-    contacts_changed  contacts between quenched grains made or broken by the quench
-    kinetic_energy    kinetic energy per quenched grain in the snapshot (E* diameter^2)
+    control_stress    the same for the control: the same grains taken from rest, compressed
+                      affinely to `strain` in one step between the same piston and frozen
+                      grains, and relaxed (the jump protocol's state of this very material)
+    snapshot_stress   the piston's force per width in the snapshot, before the quench (E*)
+    residual          the larger of the two relaxations' max |F_i| over their mean contact force
+    iterations        FIRE iterations of the quench
+    contacts_differing  contacts between quenched grains in one of the two relaxed structures,
+                      quenched and control, and not in the other
+    contacts          contacts between quenched grains in the quenched structure
+    fluctuation_energy  kinetic energy per quenched grain in the snapshot about their mean
+                      velocity (E* diameter^2)
     """
 
     front: float
     grains: int
     strain: float
     stress_xx: float
+    control_stress: float
     snapshot_stress: float
     residual: float
     iterations: int
-    contacts_changed: int
-    kinetic_energy: float
+    contacts_differing: int
+    contacts: int
+    fluctuation_energy: float
 
 
 def front_position(x, v_x, u_p, bin_width=1.0):
@@ -93,16 +101,38 @@ def material_strain(x, initial_x, piston, cut, reach=1.0):
     return float(1.0 - (cut - piston) / (cut - np.mean(x[near] - initial_x[near])))
 
 
+def _relax_mobile(sample, frozen, mobile, tolerance, max_rounds):
+    """FIRE on `sample` (in place) with the grains `frozen` held, until the residual of the
+    `mobile` grains (max |F_i| over their mean contact force) is below tolerance.  Returns
+    (piston stress, residual, iterations, contact set)."""
+    nl = sample.neighbor_list()
+    _, mean_force, overlap = _contacts(sample, nl, mobile)
+    params = fire_parameters(sample, overlap)
+    iterations = 0
+    for _ in range(max_rounds):
+        result = minimise(sample.positions, sample.radii, sample.width, sample.length, sample.contact_law(),
+                          0.5 * tolerance * mean_force, params, neighbor_list=nl, frozen=frozen)
+        iterations += result.iterations
+        contacts, mean_force, _ = _contacts(sample, nl, mobile)
+        residual = result.max_force / mean_force
+        if residual <= tolerance:
+            break
+    return _piston_force(sample, nl)[0] / sample.width, residual, iterations, contacts
+
+
 def quench_behind_front(packing, positions, velocities, initial, piston, u_p, margin, tolerance, masses,
                         max_rounds=4):
-    """Quench the shocked material of one snapshot.
+    """Quench the shocked material of one snapshot, and its control.
 
     packing: the run's `Packing` at rest (radii, box, contact law); positions, velocities
-    (N, 2) of the snapshot, initial (N, 2) the grains' positions at rest; piston: the piston's
-    x then; u_p: the piston speed; margin: the
-    cut's distance behind the front (diameters); tolerance: the residual to reach (max |F_i|
-    of the quenched grains over their mean contact force); masses (N,).  FIRE's step is set
-    by the shocked grains' mean overlap.  Returns a QuenchedState."""
+    (N, 2) of the snapshot, initial (N, 2) the grains' positions at rest (the piston then at
+    x = 0); piston: the piston's x at the snapshot; u_p: the piston speed; margin: the cut's
+    distance behind the front (diameters); tolerance: the residual to reach (max |F_i| of the
+    quenched grains over their mean contact force); masses (N,).  FIRE's step is set by the
+    grains' mean overlap.  The control differs from the quench in the material's history
+    only: the same grains, walls, frozen grains and volume, but reached from rest in one
+    affine step, so the sample's own fluctuations and the rough wall of frozen grains cancel
+    in their ratio.  Returns a QuenchedState."""
     shifted = positions - np.array([piston, 0.0])
     front = front_position(shifted[:, 0], velocities[:, 0], u_p)
     cut = front - margin
@@ -110,27 +140,20 @@ def quench_behind_front(packing, positions, velocities, initial, piston, u_p, ma
     if mobile.sum() < 10 * packing.width:
         raise ValueError(f"only {int(mobile.sum())} grains lie between the piston and {margin} diameters behind the "
                          f"front at {front:.1f}: take the snapshot later or the margin smaller")
+    frozen = np.flatnonzero(~mobile)
+    strain = material_strain(positions[:, 0], initial[:, 0], piston, piston + cut)
     sample = Packing(shifted, packing.radii.copy(), packing.width, packing.length - piston, packing.alpha,
                      packing.prefactor_form)
-    nl = sample.neighbor_list()
-    snapshot_stress = _piston_force(sample, nl)[0] / sample.width
-    before, mean_force, overlap = _contacts(sample, nl, mobile)
-    params = fire_parameters(sample, overlap)
-    frozen = np.flatnonzero(~mobile)
-    iterations = 0
-    for _ in range(max_rounds):
-        result = minimise(sample.positions, sample.radii, sample.width, sample.length, sample.contact_law(),
-                          0.5 * tolerance * mean_force, params, neighbor_list=nl, frozen=frozen)
-        iterations += result.iterations
-        after, mean_force, _ = _contacts(sample, nl, mobile)
-        residual = result.max_force / mean_force
-        if residual <= tolerance:
-            break
-    left, _ = _piston_force(sample, nl)
-    moving = velocities[mobile]
+    snapshot_stress = _piston_force(sample, sample.neighbor_list())[0] / sample.width
+    stress, residual, iterations, quenched = _relax_mobile(sample, frozen, mobile, tolerance, max_rounds)
+    control = Packing(shifted.copy(), packing.radii.copy(), packing.width, packing.length - piston, packing.alpha,
+                      packing.prefactor_form)
+    control.positions[mobile] = initial[mobile] * np.array([1.0 - strain, 1.0])
+    control_stress, control_residual, _, jumped = _relax_mobile(control, frozen, mobile, tolerance, max_rounds)
+    moving = velocities[mobile] - velocities[mobile].mean(axis=0)
     return QuenchedState(
-        front=front, grains=int(mobile.sum()),
-        strain=material_strain(positions[:, 0], initial[:, 0], piston, piston + cut), stress_xx=left / sample.width, snapshot_stress=snapshot_stress,
-        residual=float(residual), iterations=int(iterations), contacts_changed=len(after ^ before),
-        kinetic_energy=float(0.5 * (masses[mobile] * (moving**2).sum(axis=1)).sum() / mobile.sum()),
+        front=front, grains=int(mobile.sum()), strain=strain, stress_xx=stress, control_stress=control_stress,
+        snapshot_stress=snapshot_stress, residual=float(max(residual, control_residual)), iterations=int(iterations),
+        contacts_differing=len(quenched ^ jumped), contacts=len(quenched),
+        fluctuation_energy=float(0.5 * (masses[mobile] * (moving**2).sum(axis=1)).sum() / mobile.sum()),
     )

@@ -242,10 +242,11 @@ def quench_job(params, inputs, outputs):
                         params["tolerance"])
     for ratio in params["ratios"]:
         one = ds.sel(up_ratio=ratio)
-        log.info("quench: u_P ratio %g, %d grains at strain %.4e: sigma_xx %.4e (snapshot %.4e), %d contacts "
-                 "changed, residual %.1e in %d iterations", ratio, int(one.quenched_grains),
-                 float(one.quenched_strain), float(one.quenched_stress_xx), float(one.snapshot_piston_stress),
-                 int(one.quench_contacts_changed), float(one.quenched_residual), int(one.quench_iterations))
+        log.info("quench: u_P ratio %g, %d grains at strain %.4e: sigma_xx %.4e (control %.4e, snapshot %.4e), "
+                 "%d of %d contacts differ from the control's, residual %.1e in %d iterations", ratio,
+                 int(one.quenched_grains), float(one.quenched_strain), float(one.quenched_stress_xx),
+                 float(one.control_stress_xx), float(one.snapshot_piston_stress), int(one.quench_contacts_differing),
+                 int(one.quench_contacts), float(one.quenched_residual), int(one.quench_iterations))
     write_dataset(ds, outputs["quench"], params)
 
 
@@ -266,8 +267,9 @@ def structure_job(params, inputs, outputs):
         log.info("structure: path %s, v_S over its prediction %s (weak to strong), %d stress drops, %d sub-sonic "
                  "states", name, np.round(ds.data_over_path_median.sel(path=name).values, 4),
                  int(ds.stress_drops.sel(path=name).sum()), int(ds.subsonic_states.sel(path=name).sum()))
-    log.info("structure: %d strong runs quenched, median excess %.4f, structural share %.3f", int(ds.quenched_runs),
-             float(ds.run_excess_median), float(ds.structural_share_median))
+    log.info("structure: %d strong runs quenched, mean excess %.4f, structural share %.3f +- %.3f, thermal share "
+             "%.3f +- %.3f", int(ds.quenched_runs), float(ds.run_excess_mean), float(ds.structural_share),
+             float(ds.structural_share_error), float(ds.thermal_share), float(ds.thermal_share_error))
     write_dataset(ds, outputs["structure"], params)
 
 
