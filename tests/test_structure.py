@@ -129,3 +129,22 @@ def test_stated_step_error_bounds_a_finer_path():
     assert speed_error_at(low, coarse, v_coarse, c)[0] == pytest.approx(np.log(speed_at(low, coarse, v_coarse, c)[0] / c))
     assert abs(np.log(speed_at(low, coarse, v_coarse, c) / speed_at(low, fine, v_fine, c)))[0] <= np.log(
         speed_at(low, coarse, v_coarse, c)[0] / c)
+
+
+def test_ratio_of_means_and_its_error():
+    """The shares' estimator on data of known truth: a numerator exactly twice its denominator
+    gives 2 with no error; on noisy pairs whose true ratio of means is 0.5 the 95 % interval of
+    the delta method covers it in 93-97 % of 2000 replicas (binomial spread 0.5 %)."""
+    from jamshock.studies.structure import ratio_of_means
+
+    rng = np.random.default_rng(4)
+    b = rng.uniform(0.05, 0.2, 50)
+    assert ratio_of_means(2 * b, b) == pytest.approx((2.0, 0.0), abs=1e-12)
+    hits = 0
+    for _ in range(2000):
+        b = rng.uniform(0.05, 0.2, 40)
+        a = 0.5 * b + rng.normal(0, 0.03, 40)
+        ratio, error = ratio_of_means(a, b)
+        # the truth for this draw's denominators: E[a] / E[b] = 0.5
+        hits += abs(ratio - 0.5) <= 1.96 * error
+    assert 0.93 <= hits / 2000 <= 0.97
