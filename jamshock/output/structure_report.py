@@ -50,6 +50,8 @@ def structure_summary(structure):
     return dict(paths=paths, ranges=ranges, steps=steps, left_out=left_out, quench=quench, overall=overall,
                 default=structure.attrs["default_path"], seeds=[int(s) for s in structure.path_seed.values],
                 quenched=int(structure.quenched_runs), contacts_differing=_median(differing),
+                heat_kinetic_share=_median(structure.heat_kinetic_share.values),
+                heated_kinetic_share=float(structure.heated_kinetic_share),
                 residual_max=float(np.nanmax(structure.quenched_residual.values[strong])) if strong.any() else np.nan,
                 grains=_median(structure.quenched_grains.values[strong]),
                 strain_over_run=_median(structure.quenched_strain.values[strong] / structure.run_strain.values[strong]),

@@ -266,7 +266,7 @@ def _quench_variables(shocks, hugoniot, quenched, weak_max, strong_min, strain_m
               & (shocks.up_ratio.values >= strong_min))
     sigma0 = shocks.stress0_xx.values[:, :, None]
     rise = hugoniot.stress_xx_quasistatic - hugoniot.stress_xx_initial
-    _, thermal, static, rankine = shocked_heat(shocks, hugoniot, p["strain"])
+    heat, thermal, static, rankine = shocked_heat(shocks, hugoniot, p["strain"])
     with np.errstate(invalid="ignore", divide="ignore"):
         control = q.control_stress_xx.values - sigma0
         relaxed_at_quench = path_rise_at(shocks, rise, q.quenched_strain.values)
@@ -306,6 +306,13 @@ def _quench_variables(shocks, hugoniot, quenched, weak_max, strong_min, strain_m
                                         "mean run_excess", "1"))
         v[f"{share}_error"] = ((), error, cf_attrs(f"standard error of {share} (delta method)", "1"))
     v["run_strain"] = (dims3, p["strain"], cf_attrs("the run's strain u_P / v_S", "1"))
+    with np.errstate(invalid="ignore", divide="ignore"):
+        kinetic = np.where(strong, shocks.fluctuation_kinetic_energy.values / heat, np.nan)
+        heated = (hugoniot.heated_kinetic_energy / hugoniot.heat).values
+    v["heat_kinetic_share"] = (dims3, kinetic, cf_attrs("fluctuation kinetic energy over the heat behind the front; "
+                                                        "strong runs only", "1"))
+    v["heated_kinetic_share"] = ((), float(np.nanmedian(heated)) if np.isfinite(heated).any() else np.nan, cf_attrs(
+        "median kinetic energy over the heat of the heated relaxed states (hugoniot.nc)", "1"))
     v["quenched_runs"] = ((), int(strong.sum()), cf_attrs("strong runs quenched (in Hertz's range, with a v_S)", "1"))
     return v
 
