@@ -235,7 +235,7 @@ def hugoniot_job(params, inputs, outputs):
 def quench_job(params, inputs, outputs):
     """The shocked material of one packing's strong runs quenched behind the front (inputs
     packing, runs; params "ratios", "margin", "tolerance"); outputs: quench."""
-    from ..studies.structure import quench_dataset
+    from ..studies.quench import quench_dataset
 
     runs = read_runs(inputs["runs"], params["ratios"])
     ds = quench_dataset(read_dataset(inputs["packing"]), runs, params["ratios"], params["margin"],

@@ -192,7 +192,8 @@ def test_reruns_follow_the_code_each_rule_runs(smoke_run, tmp_path):
     for module, rules in (
         ("output/figures.py", {"figures", "report", "all"}),
         ("output/report.py", {"report", "all"}),
-        ("analysis/scaling.py", {"scaling", "finite_size", "figures", "report", "all"}),
+        ("analysis/scaling.py", {"scaling", "finite_size", "structure", "figures", "report", "all"}),
+        ("systems/quench.py", {"quench", "structure", "figures", "report", "all"}),
         ("studies/finite_size.py", {"finite_size", "figures", "report", "all"}),
         ("md/forces.py", everything),
     ):
