@@ -115,14 +115,22 @@ def shocked_heat(shocks, hugoniot, strain):
     relaxed_speed = path_speed_at_strain(shocks, hugoniot, strain)
     cold = path_rise_at(shocks, hugoniot.energy_quasistatic - hugoniot.energy_initial, strain)
     heat = shocks.fluctuation_kinetic_energy.values + shocks.potential_energy.values - cold
-    by_heat = [path_rise_at(shocks, hugoniot.gruneisen_heat.isel(heat_fraction=k).broadcast_like(hugoniot.energy_quasistatic),
-                            strain) for k in range(hugoniot.sizes["heat_fraction"])]
     area = hugoniot.area_per_grain.sel(delta0=shocks.delta0, seed=shocks.seed).values[:, :, None] * (1.0 - strain)
     with np.errstate(invalid="ignore", divide="ignore"):
-        gamma = gruneisen_at(np.array(by_heat), hugoniot.heat_fraction.values,
-                             heat / (0.5 * MEAN_GRAIN_MASS * (strain * relaxed_speed) ** 2))
-        thermal = gamma * heat / area
+        thermal = heated_gruneisen(shocks, hugoniot, strain, heat) * heat / area
     return heat, thermal, density * strain * relaxed_speed**2, density * shocks.v_s.values * shocks.u_p.values
+
+
+def heated_gruneisen(shocks, hugoniot, strain, heat):
+    """The heated relaxed states' Gamma at each run's `strain` and `heat` per grain (arrays over
+    (delta0, seed, up_ratio)): the delta0's Gamma at each heat read at that strain, and between
+    the heats at this one (`gruneisen_at`), the heat counted in 1/2 m u_P^2 of the relaxed path
+    there, as the heated states' heats were."""
+    u_p = strain * path_speed_at_strain(shocks, hugoniot, strain)
+    by_heat = [path_rise_at(shocks, hugoniot.gruneisen_heat.isel(heat_fraction=k).broadcast_like(hugoniot.energy_quasistatic),
+                            strain) for k in range(hugoniot.sizes["heat_fraction"])]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return gruneisen_at(np.array(by_heat), hugoniot.heat_fraction.values, heat / (0.5 * MEAN_GRAIN_MASS * u_p**2))
 
 
 def shocked_state(shocks, hugoniot, strain):

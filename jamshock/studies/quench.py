@@ -26,6 +26,9 @@ QUENCHED_VARIABLES = {
     "contacts": ("quench_contacts", "contacts between quenched grains in the quenched structure", "1"),
     "fluctuation_energy": ("quenched_fluctuation_energy", "kinetic energy per quenched grain in the snapshot, about "
                            "their mean velocity", "E* diameter^2"),
+    "released_energy": ("quench_released_energy", "contact energy per quenched grain that the quench released",
+                        "E* diameter^2"),
+    "area": ("quenched_area", "area per quenched grain in the snapshot", "diameter^2"),
 }
 
 

@@ -17,7 +17,8 @@ the part of the front's excess stress that is structure; the rest is heat.
 import numpy as np
 import xarray as xr
 
-from ..analysis.prediction import packing_paths, path_rise_at, predicted_speeds, range_medians, shocked_heat
+from ..analysis.prediction import (heated_gruneisen, packing_paths, path_rise_at, predicted_speeds, range_medians,
+                                   shocked_heat)
 from ..analysis.scaling import per_packing, range_coordinate
 from ..model.hugoniot import speed_at, speed_error_at
 from ..units import cf_attrs
@@ -250,6 +251,26 @@ def _quench_variables(shocks, hugoniot, quenched, weak_max, strong_min, strain_m
         v[share] = ((), ratio, cf_attrs(f"the part of the strong fronts' excess that {what}: mean {numerator} over "
                                         "mean run_excess", "1"))
         v[f"{share}_error"] = ((), error, cf_attrs(f"standard error of {share} (delta method)", "1"))
+    # the quenched material's own Gamma: the stress the quench took out per heat it took out
+    heat_q = q.quenched_fluctuation_energy.values + q.quench_released_energy.values
+    with np.errstate(invalid="ignore", divide="ignore"):
+        gamma_q = (q.snapshot_piston_stress.values - q.quenched_stress_xx.values) * q.quenched_area.values / heat_q
+        gamma_ratio = gamma_q / heated_gruneisen(shocks, hugoniot, q.quenched_strain.values, heat_q)
+    for name, value, long_name in (
+        ("quench_heat", heat_q, "heat per grain the quench took out (snapshot fluctuation energy plus released contact "
+         "energy)"),
+        ("quench_heat_over_fields", heat_q / heat, "quench_heat over the heat the fronts' fields measure behind the "
+         "front"),
+        ("quench_gruneisen_ratio", gamma_ratio, "the quenched material's own Gamma, (snapshot - quenched stress) area / "
+         "quench_heat, over the heated relaxed states' at its strain and heat"),
+    ):
+        value = np.where(strong, value, np.nan)
+        v[name] = (dims3, value, cf_attrs(f"{long_name}; strong runs only", "1"))
+        mean, error = mean_and_error(value)
+        v[f"{name}_mean"] = ((), mean, cf_attrs(f"mean {name} over the quenched strong runs", "1"))
+        v[f"{name}_error"] = ((), error, cf_attrs(f"standard error of {name}_mean", "1"))
+        v[f"{name}_median"] = ((), float(np.nanmedian(value)) if np.isfinite(value).any() else np.nan,
+                               cf_attrs(f"median {name} over the quenched strong runs", "1"))
     v["run_strain"] = (dims3, p["strain"], cf_attrs("the run's strain u_P / v_S", "1"))
     with np.errstate(invalid="ignore", divide="ignore"):
         kinetic = np.where(strong, shocks.fluctuation_kinetic_energy.values / heat, np.nan)

@@ -23,6 +23,7 @@ import numpy as np
 from ..md.fire import minimise
 from ..md.forces import compute_forces, force_buffers
 from ..md.observables import contact_pairs
+from .compression import energy_per_grain
 from .packing import Packing, fire_parameters
 
 
@@ -47,6 +48,9 @@ class QuenchedState:
     contacts          contacts between quenched grains in the quenched structure
     fluctuation_energy  kinetic energy per quenched grain in the snapshot about their mean
                       velocity (E* diameter^2)
+    released_energy   contact energy per quenched grain that the quench released (E* diameter^2):
+                      with fluctuation_energy, the heat the quench took out of the material
+    area              area per quenched grain, W (cut - piston) / grains (diameter^2)
     """
 
     front: float
@@ -60,6 +64,8 @@ class QuenchedState:
     contacts_differing: int
     contacts: int
     fluctuation_energy: float
+    released_energy: float
+    area: float
 
 
 def front_position(x, v_x, u_p, bin_width=1.0):
@@ -145,7 +151,9 @@ def quench_behind_front(packing, positions, velocities, initial, piston, u_p, ma
     sample = Packing(shifted, packing.radii.copy(), packing.width, packing.length - piston, packing.alpha,
                      packing.prefactor_form)
     snapshot_stress = _piston_force(sample, sample.neighbor_list())[0] / sample.width
+    hot = energy_per_grain(sample, sample.neighbor_list()) * sample.n
     stress, residual, iterations, quenched = _relax_mobile(sample, frozen, mobile, tolerance, max_rounds)
+    released = (hot - energy_per_grain(sample, sample.neighbor_list()) * sample.n) / mobile.sum()
     control = Packing(shifted.copy(), packing.radii.copy(), packing.width, packing.length - piston, packing.alpha,
                       packing.prefactor_form)
     control.positions[mobile] = initial[mobile] * np.array([1.0 - strain, 1.0])
@@ -156,4 +164,5 @@ def quench_behind_front(packing, positions, velocities, initial, piston, u_p, ma
         snapshot_stress=snapshot_stress, residual=float(max(residual, control_residual)), iterations=int(iterations),
         contacts_differing=len(quenched ^ jumped), contacts=len(quenched),
         fluctuation_energy=float(0.5 * (masses[mobile] * (moving**2).sum(axis=1)).sum() / mobile.sum()),
+        released_energy=float(released), area=float(packing.width * cut / mobile.sum()),
     )
