@@ -172,6 +172,15 @@ def test_a_sub_sonic_path_predicts_nothing():
     assert (strain[past[i, j]] >= hugoniot.strain.values[first]).all()
 
 
+def _hertz_cold_curve(strains, delta0, c, density, stress0, area0):
+    """Hertz's sigma(eps) with kappa = 1 at `strains`, and its cold energy per grain: the work
+    along it from rest, by the trapezoid rule on 20 001 strains from 1e-9."""
+    fine = np.geomspace(1e-9, 0.05, 20001)
+    cold_fine = hertz_stress(fine, stress0, delta0, density, c)
+    work = np.concatenate([[0.0], np.cumsum(0.5 * (cold_fine[1:] + cold_fine[:-1]) * np.diff(fine))]) * area0
+    return hertz_stress(strains, stress0, delta0, density, c), np.interp(strains, fine, work)
+
+
 def test_mie_gruneisen_solve_is_the_energy_jump():
     """A Mie–Grüneisen material with Hertz's cold curve, its cold energy the work along it, and
     a constant Gamma: the closed form gives back, at every strain, the state that an independent
@@ -184,11 +193,7 @@ def test_mie_gruneisen_solve_is_the_energy_jump():
 
     delta0, c, density, stress0, area0 = 1e-4, 0.05, 0.84, 3e-7, 0.93
     strains = np.geomspace(1e-6, 0.05, 25)
-    fine = np.geomspace(1e-9, 0.05, 20001)
-    cold_fine = hertz_stress(fine, stress0, delta0, density, c)
-    work = np.concatenate([[0.0], np.cumsum(0.5 * (cold_fine[1:] + cold_fine[:-1]) * np.diff(fine))]) * area0
-    cold_energy = np.interp(strains, fine, work)
-    cold = hertz_stress(strains, stress0, delta0, density, c)
+    cold, cold_energy = _hertz_cold_curve(strains, delta0, c, density, stress0, area0)
     for gamma in (0.0, 0.5, 2.0):
         stress, heat = mie_gruneisen_stress(strains, cold, cold_energy, gamma, stress0, 0.0, area0)
         for k, eps in enumerate(strains):
@@ -211,17 +216,14 @@ def _heated_hugoniot(gammas, fractions=(0.1, 0.4)):
 
     delta0, c, density, stress0, area0 = 1e-4, 0.05, 0.84, 3e-7, 0.93
     strains = np.geomspace(1e-5, 0.05, 12)
-    fine = np.geomspace(1e-9, 0.05, 20001)
-    cold_fine = hertz_stress(fine, stress0, delta0, density, c)
-    work = np.concatenate([[0.0], np.cumsum(0.5 * (cold_fine[1:] + cold_fine[:-1]) * np.diff(fine))]) * area0
     one = lambda a: a[None, None]  # noqa: E731
     gamma = np.broadcast_to(np.asarray(gammas, dtype=float), (strains.size, len(fractions)))
-    cold = hertz_stress(strains, stress0, delta0, density, c)
+    cold, cold_energy = _hertz_cold_curve(strains, delta0, c, density, stress0, area0)
     return xr.Dataset(
         {"stress_xx_quasistatic": (("delta0", "seed", "strain"), one(cold)),
          "u_p_quasistatic": (("delta0", "seed", "strain"), one(rayleigh_line(strains, cold, stress0, density)[0])),
          "overlap_quasistatic": (("delta0", "seed", "strain"), one(delta0 + strains * (1.0 - delta0))),
-         "energy_quasistatic": (("delta0", "seed", "strain"), one(np.interp(strains, fine, work))),
+         "energy_quasistatic": (("delta0", "seed", "strain"), one(cold_energy)),
          "gruneisen": (("delta0", "seed", "strain", "heat_fraction"), one(gamma)),
          **{name: (("delta0", "seed"), [[value]]) for name, value in (
              ("stress_xx_initial", stress0), ("energy_initial", 0.0), ("area_per_grain", area0), ("density", density))}},

@@ -49,6 +49,14 @@ def predicted_speeds(shocks, hugoniot, kind):
     return np.where(subsonic, np.nan, out), subsonic
 
 
+def stress_drops(path):
+    """How many strains of a path Dataset its relaxed stress did not rise at (a rearrangement
+    that gave way), counted along its last axis, strain: per packing of a combined path
+    Dataset (delta0, seed), or per seed of one delta0's."""
+    rise = np.diff(path.stress_xx_quasistatic.values, axis=-1)
+    return (np.isfinite(rise) & (rise <= 0)).sum(axis=-1)
+
+
 def past_a_stress_drop(shocks, hugoniot, strain):
     """Whether the relaxed path's stress fell (a rearrangement that gave way) at or below each
     run's strain (delta0, seed, up_ratio): the Rayleigh line to such a state crosses a softened
@@ -117,16 +125,17 @@ def shocked_heat(shocks, hugoniot, strain):
     heat = shocks.fluctuation_kinetic_energy.values + shocks.potential_energy.values - cold
     area = hugoniot.area_per_grain.sel(delta0=shocks.delta0, seed=shocks.seed).values[:, :, None] * (1.0 - strain)
     with np.errstate(invalid="ignore", divide="ignore"):
-        thermal = heated_gruneisen(shocks, hugoniot, strain, heat) * heat / area
+        thermal = heated_gruneisen(shocks, hugoniot, strain, heat, relaxed_speed) * heat / area
     return heat, thermal, density * strain * relaxed_speed**2, density * shocks.v_s.values * shocks.u_p.values
 
 
-def heated_gruneisen(shocks, hugoniot, strain, heat):
+def heated_gruneisen(shocks, hugoniot, strain, heat, relaxed_speed):
     """The heated relaxed states' Gamma at each run's `strain` and `heat` per grain (arrays over
     (delta0, seed, up_ratio)): the delta0's Gamma at each heat read at that strain, and between
     the heats at this one (`gruneisen_at`), the heat counted in 1/2 m u_P^2 of the relaxed path
-    there, as the heated states' heats were."""
-    u_p = strain * path_speed_at_strain(shocks, hugoniot, strain)
+    there, as the heated states' heats were (relaxed_speed: its Rayleigh speed at that strain,
+    `path_speed_at_strain`)."""
+    u_p = strain * relaxed_speed
     by_heat = [path_rise_at(shocks, hugoniot.gruneisen_heat.isel(heat_fraction=k).broadcast_like(hugoniot.energy_quasistatic),
                             strain) for k in range(hugoniot.sizes["heat_fraction"])]
     with np.errstate(invalid="ignore", divide="ignore"):

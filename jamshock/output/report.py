@@ -12,15 +12,15 @@ import markupsafe
 import numpy as np
 import yaml
 
-from ..analysis.prediction import KINDS
+from ..analysis.prediction import KINDS, stress_drops
 from ..analysis.scaling import NO_CLAIM, RANGES, format_interval, model_ratio
 from ..analysis.stability import HUGONIOTS
 from ..model import claims
 from ..model.stability import STABILITY, VERDICTS
-from .structure_report import structure_summary
 from ..model.theory import crossover_factor
 from ..units import MEAN_GRAIN_AREA
 from .io import provenance, write_atomically
+from .structure_report import structure_summary
 
 def _interval(scaling, name):
     return format_interval(*(float(scaling[name + suffix]) for suffix in ("", "_low", "_high")))
@@ -380,11 +380,9 @@ def stability_summary(scaling, curved=None):
                runs=int(np.isfinite(scaling.strain.values).sum()))
     if curved is not None:
         shock, weak = curved.stable.sel(drive="shock"), curved.stable.sel(drive="weak")
-        first = RANGES["weak"]
-        in_weak = used & np.isfinite(scaling.dyakov_runs.values) & (position >= first[0]) & (position < first[1])
         out["curved"] = dict(stable=int(shock.sum()), cases=int(shock.size), up_ratio=float(curved.attrs["up_ratio"]),
                              control_stable=int(weak.sum()), control_up_ratio=float(curved.attrs["control_up_ratio"]),
-                             weak_h=float(np.median(scaling.dyakov_runs.values[in_weak])) if in_weak.any() else np.nan,
+                             weak_h=next(r["median"] for r in out["by_kind"]["runs"]["rows"] if r["range"] == "weak"),
                              delta0=[float(d) for d in curved.delta0.values],
                              decay=(float(curved.decay_rate.sel(drive="shock").min()),
                                     float(curved.decay_rate.sel(drive="shock").max())))
@@ -404,9 +402,8 @@ def path_summary(hugoniot):
         stress = (path.stress_xx_quasistatic - path.stress_xx_initial) / (path.stress_xx_affine - path.stress_xx_initial)
         energy = (path.energy_quasistatic - path.energy_initial) / (path.energy_affine - path.energy_initial)
         changes = path.contacts_made + path.contacts_broken
-        drops = path.stress_xx_quasistatic.diff("strain") <= 0
         rows.append(dict(
-            stress_drops=int(drops.sum()), steps=int(np.isfinite(path.stress_xx_quasistatic.values).sum()),
+            stress_drops=int(stress_drops(path).sum()), steps=int(np.isfinite(path.stress_xx_quasistatic.values).sum()),
             delta0=float(d), first=float(strains[0]), last=float(strains[-1]), states=int(strains.size),
             stress_first=float(stress.isel(strain=0).median()), stress_last=float(stress.isel(strain=-1).median()),
             energy_first=float(energy.isel(strain=0).median()), energy_last=float(energy.isel(strain=-1).median()),

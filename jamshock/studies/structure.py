@@ -9,33 +9,27 @@ states) and by how far one protocol's prediction moves with its step, against th
 step is stated to leave (`model.hugoniot.speed_error_at`).  That stated error is also checked
 on every packing's own path by leaving each state out and predicting it from the others.
 
-The shocked structure.  The shocked material of every strong run is quenched at its own strain
-behind the front (`systems.quench`).  Its stress over the relaxed path's at the same strain is
-the part of the front's excess stress that is structure; the rest is heat.
+The shocked structure.  The shocked material of every strong run is quenched at its own volume
+behind the front, and so is its control, the same grains brought from rest in one affine step
+(`systems.quench`).  The quenched stress over the control's is the part of the front's excess
+stress that is structure; the rest is heat, set beside the heated relaxed states' Gamma.
 """
 
 import numpy as np
 import xarray as xr
 
-from ..analysis.prediction import (heated_gruneisen, packing_paths, path_rise_at, predicted_speeds, range_medians,
-                                   shocked_heat)
-from ..analysis.scaling import per_packing, range_coordinate
+from ..analysis.prediction import (heated_gruneisen, packing_paths, path_rise_at, path_speed_at_strain,
+                                   predicted_speeds, range_medians, shocked_heat, stress_drops)
+from ..analysis.scaling import mean_and_error, per_packing, range_coordinate
 from ..model.hugoniot import speed_at, speed_error_at
 from ..units import cf_attrs
 from .hugoniot import combined_paths
 from .quench import QUENCHED_VARIABLES
 
+
 def path_label(protocol, per_decade):
     """The name of a path: its protocol and strains per decade, e.g. "incremental_12"."""
     return f"{protocol}_{per_decade}"
-
-
-def stress_drops(path):
-    """Strains of a path Dataset at which its relaxed stress did not rise (a rearrangement that
-    gave way): (delta0, seed) counts of a combined path Dataset."""
-    stress = path.stress_xx_quasistatic.values
-    rise = np.diff(stress, axis=-1)
-    return (np.isfinite(rise) & (rise <= 0)).sum(axis=-1)
 
 
 def subsonic_states(path):
@@ -45,7 +39,7 @@ def subsonic_states(path):
 
 
 def step_errors(shocks, path):
-    """(error, relative error (delta0, seed, up_ratio)) that the step of each packing's `path`
+    """The relative error (delta0, seed, up_ratio) that the step of each packing's `path`
     leaves in its prediction at each run's u_P (`speed_error_at`)."""
     out = np.full(shocks.u_p.shape, np.nan)
     for i, j, one in packing_paths(shocks, path):
@@ -178,14 +172,6 @@ def _path_variables(sub, combined, labels, weak_max, strong_min, strain_max, alp
     return v
 
 
-def mean_and_error(values):
-    """Mean and standard error of the finite values of an array."""
-    values = values[np.isfinite(values)]
-    if values.size < 2:
-        return (float(values.mean()) if values.size else np.nan), np.nan
-    return float(values.mean()), float(values.std(ddof=1) / np.sqrt(values.size))
-
-
 def ratio_of_means(numerator, denominator):
     """mean(numerator) / mean(denominator) over the entries where both are finite, and its
     standard error by the delta method (the ratio of two correlated means)."""
@@ -229,17 +215,27 @@ def _quench_variables(shocks, hugoniot, quenched, weak_max, strong_min, strain_m
                                     "quenched stress rise over the whole packing's relaxed path's at the quenched "
                                     "strain, less 1"),
         }
-    for name, (value, long_name) in parts.items():
+
+    def summarised(name, value, long_name, per_delta0):
+        """A per-run quantity of the strong runs, its mean and standard error over them (per
+        delta0 too, or the median instead)."""
         value = np.where(strong, value, np.nan)
         v[name] = (dims3, value, cf_attrs(f"{long_name}; strong runs only", "1"))
-        per = [mean_and_error(value[i]) for i in range(value.shape[0])]
-        v[f"{name}_mean_per_delta0"] = (("delta0",), np.array([m for m, _ in per]),
-                                        cf_attrs(f"mean {name} per delta0 over its quenched strong runs", "1"))
-        v[f"{name}_error_per_delta0"] = (("delta0",), np.array([e for _, e in per]),
-                                         cf_attrs(f"standard error of {name}_mean_per_delta0", "1"))
-        mean, error = mean_and_error(value)
-        v[f"{name}_mean"] = ((), mean, cf_attrs(f"mean {name} over the quenched strong runs", "1"))
-        v[f"{name}_error"] = ((), error, cf_attrs(f"standard error of {name}_mean", "1"))
+        mean, error = mean_and_error(value.reshape(1, -1))
+        v[f"{name}_mean"] = ((), float(mean[0]), cf_attrs(f"mean {name} over the quenched strong runs", "1"))
+        v[f"{name}_error"] = ((), float(error[0]), cf_attrs(f"standard error of {name}_mean", "1"))
+        if per_delta0:
+            mean, error = mean_and_error(value.reshape(value.shape[0], -1))
+            v[f"{name}_mean_per_delta0"] = (("delta0",), mean, cf_attrs(
+                f"mean {name} per delta0 over its quenched strong runs", "1"))
+            v[f"{name}_error_per_delta0"] = (("delta0",), error, cf_attrs(
+                f"standard error of {name}_mean_per_delta0", "1"))
+        else:
+            v[f"{name}_median"] = ((), float(np.nanmedian(value)) if np.isfinite(value).any() else np.nan,
+                                   cf_attrs(f"median {name} over the quenched strong runs", "1"))
+
+    for name, (value, long_name) in parts.items():
+        summarised(name, value, long_name, per_delta0=True)
     for share, numerator, what in (("structural_share", "structural_excess", "the quenched structure keeps"),
                                    ("thermal_share", "thermal_excess", "the heat's thermal stress (Gamma) carries")):
         per = [ratio_of_means(v[numerator][1][i], v["run_excess"][1][i]) for i in range(shocks.sizes["delta0"])]
@@ -255,7 +251,8 @@ def _quench_variables(shocks, hugoniot, quenched, weak_max, strong_min, strain_m
     heat_q = q.quenched_fluctuation_energy.values + q.quench_released_energy.values
     with np.errstate(invalid="ignore", divide="ignore"):
         gamma_q = (q.snapshot_piston_stress.values - q.quenched_stress_xx.values) * q.quenched_area.values / heat_q
-        gamma_ratio = gamma_q / heated_gruneisen(shocks, hugoniot, q.quenched_strain.values, heat_q)
+        gamma_ratio = gamma_q / heated_gruneisen(shocks, hugoniot, q.quenched_strain.values, heat_q,
+                                                 path_speed_at_strain(shocks, hugoniot, q.quenched_strain.values))
     for name, value, long_name in (
         ("quench_heat", heat_q, "heat per grain the quench took out (snapshot fluctuation energy plus released contact "
          "energy)"),
@@ -264,13 +261,7 @@ def _quench_variables(shocks, hugoniot, quenched, weak_max, strong_min, strain_m
         ("quench_gruneisen_ratio", gamma_ratio, "the quenched material's own Gamma, (snapshot - quenched stress) area / "
          "quench_heat, over the heated relaxed states' at its strain and heat"),
     ):
-        value = np.where(strong, value, np.nan)
-        v[name] = (dims3, value, cf_attrs(f"{long_name}; strong runs only", "1"))
-        mean, error = mean_and_error(value)
-        v[f"{name}_mean"] = ((), mean, cf_attrs(f"mean {name} over the quenched strong runs", "1"))
-        v[f"{name}_error"] = ((), error, cf_attrs(f"standard error of {name}_mean", "1"))
-        v[f"{name}_median"] = ((), float(np.nanmedian(value)) if np.isfinite(value).any() else np.nan,
-                               cf_attrs(f"median {name} over the quenched strong runs", "1"))
+        summarised(name, value, long_name, per_delta0=False)
     v["run_strain"] = (dims3, p["strain"], cf_attrs("the run's strain u_P / v_S", "1"))
     with np.errstate(invalid="ignore", divide="ignore"):
         kinetic = np.where(strong, shocks.fluctuation_kinetic_energy.values / heat, np.nan)

@@ -150,8 +150,9 @@ def quench_behind_front(packing, positions, velocities, initial, piston, u_p, ma
     strain = material_strain(positions[:, 0], initial[:, 0], piston, piston + cut)
     sample = Packing(shifted, packing.radii.copy(), packing.width, packing.length - piston, packing.alpha,
                      packing.prefactor_form)
-    snapshot_stress = _piston_force(sample, sample.neighbor_list())[0] / sample.width
-    hot = energy_per_grain(sample, sample.neighbor_list()) * sample.n
+    snapshot = sample.neighbor_list()
+    snapshot_stress = _piston_force(sample, snapshot)[0] / sample.width
+    hot = energy_per_grain(sample, snapshot) * sample.n
     stress, residual, iterations, quenched = _relax_mobile(sample, frozen, mobile, tolerance, max_rounds)
     released = (hot - energy_per_grain(sample, sample.neighbor_list()) * sample.n) / mobile.sum()
     control = Packing(shifted.copy(), packing.radii.copy(), packing.width, packing.length - piston, packing.alpha,
