@@ -32,6 +32,17 @@ if ALPHA_STUDY:
         input:
             report="results/alpha/index.html",
 
+elif THREE_D:
+
+    include: "rules/finite_size.smk"
+    include: "rules/dimension.smk"
+
+    rule all:
+        default_target: True
+        input:
+            report=study_path("report/index.html"),
+            trajectory=rules.dimension_trajectory.output,
+
 else:
 
     include: "rules/convergence.smk"

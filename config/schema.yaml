@@ -36,12 +36,17 @@ properties:
     additionalProperties: false
     required: [n, aspect, delta0, seeds, tolerance]
     properties:
+      dimension:
+        description: 2 for disks in a W x L box (the paper's), 3 for spheres in a W x W x L box.
+        type: integer
+        enum: [2, 3]
+        default: 2
       n:
         description: Number of grains per packing.
         type: integer
         minimum: 2
       aspect:
-        description: Box length over width L/W (L along the piston's motion).
+        description: Box length over width L/W (L along the piston's motion; 3D boxes have a square W x W cross-section).
         type: number
         exclusiveMinimum: 0
       delta0:

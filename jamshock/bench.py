@@ -1,10 +1,11 @@
-"""Benchmarks (not tests): `python -m jamshock.bench md --n N --threads T` and
+"""Benchmarks (not tests): `python -m jamshock.bench md --n N --threads T [--dimension 3]` and
 `python -m jamshock.bench packing --n N --delta0 D --seed S`,
 `python -m jamshock.bench series --n N --delta0 D1,D2 --seeds 1,2,...`; `python -m jamshock.bench lammps --n N`
 runs the same packing in LAMMPS (Debian's `lammps`) for comparison.  Each prints one JSON object.
 
 md: ns per particle-step of the piston integrator (median of repeats, compilation excluded),
-on a packing at delta0 (a 10 000-grain packing tiled along the periodic y for larger N);
+on a packing of disks (or, with --dimension 3, spheres) at delta0 (a 10 000-grain packing tiled
+along the periodic y for larger N);
 `--threads 1,2` times both counts in turns in one process and prints the speed-up.
 packing: wall time, FIRE iterations, final delta0 and residual of `make_packing` (`--seed`).
 series: one decompression series per seed against independent packings (Z, phi, c_M).
@@ -17,20 +18,23 @@ import sys
 import time
 
 
-def _packing_for_md(n, delta0, seed):
+def _packing_for_md(n, delta0, seed, dimension=2):
     import numpy as np
 
-    from .systems.packing import Packing, make_packing, spatially_sorted
+    from .systems.packing import make_packing, spatially_sorted
 
     tiles = max(1, n // 10_000)
     base, _ = make_packing(n // tiles, delta0=delta0, aspect=1.0 / tiles if tiles == 1 else 1.0,
-                           seed=seed, tolerance=1e-3, target_accuracy=2e-2)
-    positions = np.concatenate([base.positions + [0.0, k * base.width] for k in range(tiles)])
-    return spatially_sorted(Packing(positions, np.tile(base.radii, tiles), base.width * tiles,
-                                    base.length, base.alpha, base.prefactor_form))
+                           seed=seed, tolerance=1e-3, target_accuracy=2e-2, dimension=dimension)
+    shift = np.zeros(dimension)
+    shift[1] = base.width
+    positions = np.concatenate([base.positions + k * shift for k in range(tiles)])
+    return spatially_sorted(base.replaced(positions, radii=np.tile(base.radii, tiles),
+                                          width=base.width * tiles))
 
 
-def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=0):
+def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=0,
+             dimension=2):
     """ns per particle-step on each thread count in `threads`.  With several counts the repeats
     take turns (1, 2, 1, 2, ...), so that every count sees the machine in the same state, and
     `speedup` is the median over rounds of the first count's time over each count's."""
@@ -40,15 +44,15 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
     from .md.contact import mean_pair_prefactor
     from .md.forces import compute_forces, force_buffers
     from .md.integrator import Grains, Walls, verlet_steps
-    from .md.neighbors import VerletList
     from .model.theory import chain_sound_speed, crossover_speed
     from .piston.parameters import expected_max_overlap, time_step
-    from .units import MEAN_GRAIN_MASS
+    from .units import mean_grain_mass
 
-    packing = _packing_for_md(n, delta0, seed)
+    packing = _packing_for_md(n, delta0, seed, dimension)
     eps = mean_pair_prefactor(packing.form)
-    u_p = up_ratio * crossover_speed(chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS), delta0)
-    grains = (packing.alpha, packing.form)
+    u_p = up_ratio * crossover_speed(chain_sound_speed(delta0, eps, mean_grain_mass(dimension)),
+                                     delta0)
+    grains = (packing.alpha, packing.form, dimension)
     dt = time_step(packing.radii, expected_max_overlap(delta0, u_p, 0.0, *grains), 0.05, *grains)
     threads = [int(t) for t in np.atleast_1d(threads)]
 
@@ -57,15 +61,15 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
         positions = packing.positions.copy()
         velocities = np.zeros_like(positions)
         forces = np.zeros_like(positions)
-        nl = VerletList(packing.radii, packing.width, -1.0, packing.length + 1.0)
-        nl.build(positions)
+        nl = packing.neighbor_list(-1.0, packing.length + 1.0)
         compute_forces(positions, velocities, packing.radii, nl.pairs, nl.n_pairs,
-                       packing.width, packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length,
-                       0.0, forces, force_buffers(packing.n, nl.pairs.shape[1], count))
+                       packing.width, packing.depth, packing.alpha, packing.form, 0.0, 0.0, 1.0,
+                       packing.length, 0.0, forces,
+                       force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], count))
         start = time.perf_counter()
         rebuilds = verlet_steps(
             Grains(positions, velocities, forces, nl.radii, 1.0 / packing.masses), packing.width,
-            packing.contact_law(), Walls(float(u_p), 0.0, 1.0, packing.length), nl.table(),
+            packing.depth, packing.contact_law(), Walls(float(u_p), 0.0, 1.0, packing.length), nl.table(),
             nl.n_pairs, count, 0.0, dt, n_steps, 0.0, 0.0,
         )[-1]
         return time.perf_counter() - start, rebuilds, nl.n_pairs / packing.n
@@ -79,7 +83,8 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
             timings[count].append(seconds)
     numba.set_num_threads(previous)
     ns = [1e9 * float(np.median(timings[count])) / (steps * packing.n) for count in threads]
-    result = {"benchmark": "md", "n": packing.n, "threads": threads, "steps": steps,
+    result = {"benchmark": "md", "dimension": dimension, "n": packing.n, "threads": threads,
+              "steps": steps,
               "delta0": delta0, "u_p": u_p, "dt": dt, "ns_per_particle_step": ns,
               "repeats_s": [timings[count] for count in threads],
               "verlet_rebuilds": rebuilds, "pairs_per_grain": pairs_per_grain}
@@ -200,6 +205,8 @@ def main(argv=None):
     md.add_argument("--delta0", type=float, default=1e-2)
     md.add_argument("--steps", type=int, default=2000)
     md.add_argument("--repeats", type=int, default=3)
+    md.add_argument("--dimension", type=int, choices=(2, 3), default=2,
+                    help="2: disks (the default), 3: spheres")
     lm = sub.add_parser("lammps", help="the same packing in LAMMPS, for comparison")
     lm.add_argument("--n", type=int, default=10_000)
     lm.add_argument("--delta0", type=float, default=1e-2)
@@ -218,7 +225,8 @@ def main(argv=None):
     if args.which == "md":
         threads = [int(t) for t in args.threads.split(",")]
         os.environ.setdefault("NUMBA_NUM_THREADS", str(max(threads)))
-        result = bench_md(args.n, threads, args.delta0, steps=args.steps, repeats=args.repeats)
+        result = bench_md(args.n, threads, args.delta0, steps=args.steps, repeats=args.repeats,
+                          dimension=args.dimension)
     elif args.which == "lammps":
         result = bench_lammps(args.n, args.delta0, steps=args.steps)
     elif args.which == "series":

@@ -32,6 +32,18 @@ def label(value):
     return f"{value:.4g}"
 
 
+DIMENSION = config["packing"]["dimension"]
+# a box too narrow for its grains fails here, before any job runs
+try:
+    check_packing_parameters(
+        config["packing"]["n"],
+        min(config["packing"]["delta0"]),
+        aspect=config["packing"]["aspect"],
+        dimension=DIMENSION,
+    )
+except ValueError as error:
+    raise ValueError(f"config packing: {error}") from None
+
 DELTA0 = {label(d): d for d in config["packing"]["delta0"]}
 SEEDS = {str(s): s for s in config["packing"]["seeds"]}
 for _seed in config["hugoniot"]["heating"]["seeds"]:
@@ -52,14 +64,19 @@ ALPHAS = {
     label(a): float(a)
     for a in (config["model"]["alpha"] if ALPHA_STUDY else [config["model"]["alpha"]])
 }
-RESULTS = "results/alpha_{alpha}" if ALPHA_STUDY else "results"
-LOGS = "logs/alpha_{alpha}" if ALPHA_STUDY else "logs"
+# packing.dimension 3: spheres, under results/3d/ (logs/3d/), with the studies that 3D has
+# (rules/dimension.smk); a 2D project's results/ beside it are read for the 2D/3D comparison.
+THREE_D = DIMENSION == 3
+RESULTS = (
+    "results/alpha_{alpha}" if ALPHA_STUDY else ("results/3d" if THREE_D else "results")
+)
+LOGS = "logs/alpha_{alpha}" if ALPHA_STUDY else ("logs/3d" if THREE_D else "logs")
 
 
 def study_path(path, alpha=None, **values):
     """results/<path> of one alpha's part of the workflow (results/alpha_{alpha}/<path> in the
-    alpha study): a pattern for a rule, or, given the alpha label and the values of the other
-    wildcards, one file."""
+    alpha study, results/3d/<path> for spheres): a pattern for a rule, or, given the alpha
+    label and the values of the other wildcards, one file."""
     pattern = f"{RESULTS}/{path}"
     return pattern if alpha is None else pattern.format(alpha=alpha, **values)
 
@@ -118,7 +135,7 @@ def to_json(params):
 
 def packing_args(n, aspect, delta0, seed, model):
     """The packing job's params: N grains at L/W = aspect, delta0, seed, the config's tolerance
-    and the contact law `model` (`model_of`)."""
+    and dimension, and the contact law `model` (`model_of`)."""
     return to_json(
         dict(
             n=n,
@@ -126,6 +143,7 @@ def packing_args(n, aspect, delta0, seed, model):
             delta0=delta0,
             seed=seed,
             tolerance=config["packing"]["tolerance"],
+            dimension=DIMENSION,
             **model,
         )
     )
@@ -243,6 +261,7 @@ def shock_steps(delta0, ratio, model):
         ratio,
         config["shock"]["dt_factor"],
         config["shock"]["stop_fraction"],
+        dimension=DIMENSION,
         **model,
     )
 
@@ -311,7 +330,8 @@ def shock_memory_mb(wildcards):
     """MB for the grains and the recorded fields (frames x bins along x) of every run of a
     packing, which its job holds until it writes them."""
     bins = (
-        sizing.box_length(N, config["packing"]["aspect"]) / config["shock"]["bin_width"]
+        sizing.box_length(N, config["packing"]["aspect"], DIMENSION)
+        / config["shock"]["bin_width"]
     )
     runs = max(len(r) for r in RUN_RATIOS[alpha_label(wildcards)].values())
     return sizing.memory_mb(N, runs * config["shock"]["frames"], int(bins) + 1)
@@ -570,7 +590,9 @@ FS_DELTA0 = {label(d): d for d in FINITE_SIZE["delta0"]}
 FS_WIDTHS = {label(f): f for f in FINITE_SIZE["width_factors"]}
 FS_SEEDS = {str(s): s for s in FINITE_SIZE["seeds"]}
 #: nominal width and length of the default's box (diameters), near jamming
-DEFAULT_BOX = box_size(N, sizing.PHI_JAMMED, config["packing"]["aspect"])
+DEFAULT_BOX = box_size(
+    N, sizing.PHI_JAMMED[DIMENSION], config["packing"]["aspect"], dimension=DIMENSION
+)
 
 
 wildcard_constraints:
@@ -580,8 +602,12 @@ wildcard_constraints:
 
 
 def scaled_box(factor):
-    """(N, L/W) of the default's box with its width scaled by `factor` and its length kept."""
-    return int(round(N * factor)), config["packing"]["aspect"] / factor
+    """(N, L/W) of the default's box with its width (and in 3D its depth) scaled by `factor`
+    and its length kept."""
+    return (
+        int(round(N * factor ** (DIMENSION - 1))),
+        config["packing"]["aspect"] / factor,
+    )
 
 
 def finite_size_box(wildcards):
@@ -614,12 +640,12 @@ def finite_size_packing_file(wildcards):
     ):
         return packing_file(wildcards.fs_delta0, wildcards.fs_seed)
     d, w, s = wildcards.fs_delta0, wildcards.width, wildcards.fs_seed
-    return f"results/finite_size/packings/delta0_{d}/width_x{w}/seed_{s}.nc"
+    return study_path(f"finite_size/packings/delta0_{d}/width_x{w}/seed_{s}.nc")
 
 
 def finite_size_files(wildcards=None):
     return [
-        f"results/finite_size/delta0_{d}/width_x{w}/seed_{s}.nc"
+        study_path(f"finite_size/delta0_{d}/width_x{w}/seed_{s}.nc")
         for d in FS_DELTA0
         for w in FS_WIDTHS
         for s in FS_SEEDS
@@ -657,7 +683,7 @@ def finite_size_params(wildcards):
             cases=[
                 (
                     nominal_width(w),
-                    f"results/finite_size/delta0_{d}/width_x{w}/seed_{s}.nc",
+                    study_path(f"finite_size/delta0_{d}/width_x{w}/seed_{s}.nc"),
                 )
                 for d in FS_DELTA0
                 for w in FS_WIDTHS
@@ -691,6 +717,7 @@ def finite_size_runtime(wildcards):
             ratio,
             config["shock"]["dt_factor"],
             config["shock"]["stop_fraction"],
+            dimension=DIMENSION,
             **MODEL,
         )
         seconds += sizing.md_seconds(steps, n, THREADS)

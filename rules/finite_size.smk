@@ -1,10 +1,16 @@
 rule finite_size_packing:
     output:
-        packing="results/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.nc",
+        packing=study_path(
+            "finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.nc"
+        ),
     log:
-        "logs/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.log",
+        log_path(
+            "finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.log"
+        ),
     benchmark:
-        "results/benchmarks/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.tsv"
+        study_path(
+            "benchmarks/finite_size/packings/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.tsv"
+        )
     priority: PRIORITY["packing"]
     conda:
         "envs/jamshock.yaml"
@@ -23,11 +29,15 @@ rule finite_size_case:
     input:
         packing=finite_size_packing_file,
     output:
-        case="results/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.nc",
+        case=study_path(
+            "finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.nc"
+        ),
     log:
-        "logs/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.log",
+        log_path("finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.log"),
     benchmark:
-        "results/benchmarks/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.tsv"
+        study_path(
+            "benchmarks/finite_size/delta0_{fs_delta0}/width_x{width}/seed_{fs_seed}.tsv"
+        )
     priority: PRIORITY["run"]
     conda:
         "envs/jamshock.yaml"
@@ -46,11 +56,11 @@ rule finite_size:
     input:
         cases=finite_size_files,
     output:
-        finite_size="results/finite_size.nc",
+        finite_size=study_path("finite_size.nc"),
     log:
-        "logs/finite_size.log",
+        log_path("finite_size.log"),
     benchmark:
-        "results/benchmarks/finite_size/finite_size.tsv"
+        study_path("benchmarks/finite_size/finite_size.tsv")
     priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"

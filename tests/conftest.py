@@ -10,12 +10,21 @@ def small_packing():
     return make_packing(300, delta0=1e-2, aspect=3.0, seed=7, tolerance=1e-6)
 
 
-def random_overlapping(n, width, length, seed, radius_scale=1.0):
-    """Random disk configuration with many overlaps, for force checks."""
+@pytest.fixture(scope="session")
+def small_sphere_packing():
+    """A 600-sphere packing at delta0 = 1e-2, aspect 4 (the 3D counterpart of small_packing)."""
+    return make_packing(600, delta0=1e-2, aspect=4.0, seed=7, tolerance=1e-6, dimension=3)
+
+
+def random_overlapping(n, width, length, seed, radius_scale=1.0, depth=None):
+    """Random disk configuration with many overlaps, for force checks; spheres (positions
+    (n, 3), z in [0, depth)) when depth is given."""
     rng = np.random.default_rng(seed)
     radii = radius_scale * rng.uniform(0.4, 0.6, n)
-    positions = np.column_stack([rng.uniform(0.2, length - 0.2, n), rng.uniform(0, width, n)])
-    return positions, radii
+    columns = [rng.uniform(0.2, length - 0.2, n), rng.uniform(0, width, n)]
+    if depth is not None:
+        columns.append(rng.uniform(0, depth, n))
+    return np.column_stack(columns), radii
 
 
 def pytest_collection_modifyitems(items):

@@ -21,7 +21,7 @@ def test_slab_speeds_of_a_front_with_known_speeds():
 @pytest.fixture(scope="module")
 def packing():
     return jammed_packing_dataset(dict(n=150, aspect=12.0, delta0=4e-3, seed=1, tolerance=1e-5,
-                                       alpha=2.5, prefactor_form="paper"))
+                                       alpha=2.5, prefactor_form="paper", dimension=2))
 
 
 def test_mirrored_packing_is_the_same_packing_read_from_the_other_end(packing):

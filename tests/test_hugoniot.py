@@ -227,7 +227,8 @@ def _heated_hugoniot(gammas, fractions=(0.1, 0.4)):
          "gruneisen": (("delta0", "seed", "strain", "heat_fraction"), one(gamma)),
          **{name: (("delta0", "seed"), [[value]]) for name, value in (
              ("stress_xx_initial", stress0), ("energy_initial", 0.0), ("area_per_grain", area0), ("density", density))}},
-        coords={"delta0": [delta0], "seed": [1], "strain": strains, "heat_fraction": list(fractions)})
+        coords={"delta0": [delta0], "seed": [1], "strain": strains, "heat_fraction": list(fractions)},
+        attrs={"dimension": 2})
 
 
 def test_shock_hugoniot_takes_gamma_at_its_own_heat():

@@ -27,6 +27,7 @@ import numpy as np
 import xarray as xr
 
 from ..piston.online_front import front_position, past_startup
+from ..units import box_cross_section
 from .locate import (
     block_error,
     blocks_of,
@@ -96,6 +97,7 @@ def measure_front(run, window=(0.3, 0.75), margin=2.0):
     u_p = float(run.attrs["u_p"])
     length = float(run.attrs["box_length"])
     width = float(run.attrs["box_width"])
+    cross_section = box_cross_section(run.attrs)
     velocity = run.velocity_x.values
     piston = run.piston_position.values
     centre, front_width, plateau = fitted_fronts(run)
@@ -119,8 +121,8 @@ def measure_front(run, window=(0.3, 0.75), margin=2.0):
         rise, rise_err = np.nan, np.nan
         kinetic = potential = (np.nan, np.nan)
         split = {name: (np.nan, np.nan) for name in STRESS_SPLIT}
-    stress = (float(np.mean(run.piston_force.values[steady]) / width) if steady.any() else np.nan,
-              block_error([np.mean(run.piston_force.values[b]) / width for b in blocks_of(frames)])
+    stress = (float(np.mean(run.piston_force.values[steady]) / cross_section) if steady.any() else np.nan,
+              block_error([np.mean(run.piston_force.values[b]) / cross_section for b in blocks_of(frames)])
               if frames.size else np.nan)
 
     scalars = {
@@ -185,7 +187,8 @@ def measure_front(run, window=(0.3, 0.75), margin=2.0):
         ds[name] = ("time", values, {"long_name": ln, "units": units})
     ds = ds.assign_coords(time=("time", t, dict(run.time.attrs)))
     ds.attrs.update({"window": np.asarray(window, dtype=float), "margin": margin,
-                     "delta0": delta0, "box_length": length, "box_width": width})
+                     "delta0": delta0, "box_length": length, "box_width": width,
+                     **{k: run.attrs[k] for k in ("box_depth",) if k in run.attrs}})
     return ds
 
 

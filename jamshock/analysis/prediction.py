@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from ..model.hugoniot import gruneisen_at, speed_at, speed_at_strain
-from ..units import MEAN_GRAIN_AREA, MEAN_GRAIN_MASS
+from ..units import dimension_of, mean_grain_mass, mean_grain_volume
 from .scaling import RANGES, jackknife, per_packing, range_coordinate, statistics
 
 KINDS = {"quasistatic": "relaxed quasi-static path", "affine": "affine path (no relaxation)",
@@ -139,7 +139,8 @@ def heated_gruneisen(shocks, hugoniot, strain, heat, relaxed_speed):
     by_heat = [path_rise_at(shocks, hugoniot.gruneisen_heat.isel(heat_fraction=k).broadcast_like(hugoniot.energy_quasistatic),
                             strain) for k in range(hugoniot.sizes["heat_fraction"])]
     with np.errstate(invalid="ignore", divide="ignore"):
-        return gruneisen_at(np.array(by_heat), hugoniot.heat_fraction.values, heat / (0.5 * MEAN_GRAIN_MASS * u_p**2))
+        return gruneisen_at(np.array(by_heat), hugoniot.heat_fraction.values,
+                            heat / (0.5 * mean_grain_mass(dimension_of(hugoniot)) * u_p**2))
 
 
 def shocked_state(shocks, hugoniot, strain):
@@ -171,7 +172,8 @@ def shocked_state(shocks, hugoniot, strain):
             "kinetic_stress_share": shocks.kinetic_stress.values / total,
             "contact_over_quasistatic": contact / static,
             "stress_balance": total / rankine,
-            "fluctuation_share": shocks.fluctuation_kinetic_energy.values / (0.5 * MEAN_GRAIN_AREA * shocks.u_p.values**2),
+            "fluctuation_share": shocks.fluctuation_kinetic_energy.values
+            / (0.5 * mean_grain_volume(dimension_of(shocks)) * shocks.u_p.values**2),
         }
 
 

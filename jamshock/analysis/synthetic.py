@@ -94,6 +94,7 @@ def model_shocks(law, n_seeds=8, seed_scatter=0.015, run_noise=0.003, rng_seed=0
             "seed": ("seed", np.arange(1, n_seeds + 1), {"long_name": "packing seed", "units": "1"}),
             "up_ratio": ("up_ratio", ratios, {"long_name": "u_P over u_P*_est", "units": "1"}),
         },
+        attrs={"dimension": 2},
     )
 
 
@@ -139,4 +140,5 @@ def model_hugoniot(shocks, per_decade=12, alpha=2.5, largest=0.06):
            "energy_initial": (dims[:2], np.zeros(shape[:2])), "area_per_grain": (dims[:2], area0[:, :, 0]),
            "density": (dims[:2], density[:, :, 0]), "delta0_measured": (dims[:2], d[:, :, 0] * np.ones(shape[:2]))},
         coords={"delta0": shocks.delta0, "seed": shocks.seed, "strain": ("strain", strains), "heat_fraction": [0.2]},
+        attrs={"dimension": 2},
     )

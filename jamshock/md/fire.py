@@ -3,7 +3,8 @@
 
 Semi-implicit Euler steps with unit masses, velocity mixing towards the force, a delay of
 N_delay downhill steps before the time step grows, and half a step back on every uphill move
-(P = F . v <= 0).  The box is static: flat walls at x = 0 and x = length, periodic y.  No grain
+(P = F . v <= 0).  The box is static: flat walls at x = 0 and x = length, periodic y (and z in
+3D: `depth`, see `neighbors`).  No grain
 moves more than `max_step` in one iteration, which keeps the first steps from a random
 configuration (overlaps of order a radius) from throwing grains through each other.  Grains
 can be held in place (`frozen`): their forces are zeroed, so they neither move nor count in
@@ -19,7 +20,13 @@ import numba as nb
 import numpy as np
 
 from .forces import compute_forces, force_buffers
-from .neighbors import VerletList, rebuild_verlet_lists, squared_displacement, wrapped
+from .neighbors import (
+    VerletList,
+    rebuild_verlet_lists,
+    separation_from,
+    squared_distance,
+    wrap_transverse,
+)
 
 CONVERGED = 0
 NOT_CONVERGED = 1
@@ -98,7 +105,7 @@ def _combined(partial):
 
 
 @nb.njit(cache=True, parallel=True)
-def _reductions(forces, velocities, parts):
+def _reductions(forces, velocities, parts, depth):
     """(max_i |F_i|^2, P = F . v, |v|^2, |F|^2) in one pass."""
     n = forces.shape[0]
     partial = np.empty((parts, 4))
@@ -111,9 +118,16 @@ def _reductions(forces, velocities, parts):
             fx, fy = forces[i, 0], forces[i, 1]
             vx, vy = velocities[i, 0], velocities[i, 1]
             ff = fx * fx + fy * fy
+            fv = fx * vx + fy * vy
+            vv = vx * vx + vy * vy
+            if depth is not None:
+                fz, vz = forces[i, 2], velocities[i, 2]
+                ff += fz * fz
+                fv += fz * vz
+                vv += vz * vz
             largest = max(largest, ff)
-            power += fx * vx + fy * vy
-            v2 += vx * vx + vy * vy
+            power += fv
+            v2 += vv
             f2 += ff
         partial[t, 0] = largest
         partial[t, 1] = power
@@ -123,7 +137,8 @@ def _reductions(forces, velocities, parts):
 
 
 @nb.njit(cache=True, parallel=True)
-def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_step, retreat, parts):
+def _step(positions, velocities, forces, reference, width, depth, dt, keep, scale, max_step,
+          retreat, parts):
     """One FIRE 2.0 move for every grain: optional half step back (uphill), semi-implicit Euler
     kick, mixing v <- keep v + scale F, and a drift capped at max_step per grain.
 
@@ -134,25 +149,39 @@ def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_
         largest = 0.0
         for i in range(t * n // parts, (t + 1) * n // parts):
             vx, vy = velocities[i, 0], velocities[i, 1]
+            vz = velocities[i, 2] if depth is not None else 0.0
             if retreat:
                 positions[i, 0] -= 0.5 * dt * vx
                 positions[i, 1] -= 0.5 * dt * vy
                 vx = 0.0
                 vy = 0.0
+                if depth is not None:
+                    positions[i, 2] -= 0.5 * dt * vz
+                    vz = 0.0
             vx = keep * (vx + dt * forces[i, 0]) + scale * forces[i, 0]
             vy = keep * (vy + dt * forces[i, 1]) + scale * forces[i, 1]
             velocities[i, 0] = vx
             velocities[i, 1] = vy
             dx, dy = dt * vx, dt * vy
-            squared = dx * dx + dy * dy
+            dz = 0.0
+            if depth is not None:
+                vz = keep * (vz + dt * forces[i, 2]) + scale * forces[i, 2]
+                velocities[i, 2] = vz
+                dz = dt * vz
+            squared = squared_distance(dx, dy, dz, depth)
             if squared > max_step * max_step:  # the square root only for grains that may be capped
                 length = math.sqrt(squared)
                 if length > max_step:
                     dx *= max_step / length
                     dy *= max_step / length
+                    dz *= max_step / length
             positions[i, 0] += dx
-            positions[i, 1] = wrapped(positions[i, 1] + dy, width)
-            largest = max(largest, squared_displacement(positions, reference, i, width))
+            positions[i, 1] += dy
+            if depth is not None:
+                positions[i, 2] += dz
+            wrap_transverse(positions, i, width, depth)
+            sx, sy, sz = separation_from(positions, reference, i, width, depth)
+            largest = max(largest, squared_distance(sx, sy, sz, depth))
         partial[t] = largest
     return math.sqrt(_largest(partial))
 
@@ -161,16 +190,16 @@ def _step(positions, velocities, forces, reference, width, dt, keep, scale, max_
 def _hold(forces, frozen):
     """Zero the forces of the grains `frozen` (indices (F,))."""
     for k in range(frozen.shape[0]):
-        forces[frozen[k], 0] = 0.0
-        forces[frozen[k], 1] = 0.0
+        forces[frozen[k], :] = 0.0
 
 
 @nb.njit(cache=True)
-def fire_loop(positions, radii, width, length, law, table, count, threads, force_tolerance,
-              max_iterations, settings, frozen):
+def fire_loop(positions, radii, width, depth, length, law, table, count, threads,
+              force_tolerance, max_iterations, settings, frozen):
     """Minimise the energy in place until max_i |F_i| < force_tolerance.
 
-    positions (N, 2), radii (N,) in a W x length box (flat walls at x = 0 and x = length);
+    positions (N, d), radii (N,) in a W x length (x D in 3D) box (flat walls at x = 0 and
+    x = length; depth: None in 2D, see `neighbors`);
     law: `contact.ContactLaw` (its damping plays no part: FIRE follows the energy); table,
     count: the Verlet list (`neighbors.VerletTable` and its number of pairs), rebuilt here as
     grains move; threads: see `forces.force_buffers`; settings: `FireSettings`; frozen: indices
@@ -184,20 +213,21 @@ def fire_loop(positions, radii, width, length, law, table, count, threads, force
     alpha_start = settings.alpha_start
     pairs = table.pairs
     n = positions.shape[0]
-    buffers = force_buffers(n, pairs.shape[1], threads)
-    velocities = np.zeros((n, 2))
-    forces = np.zeros((n, 2))
+    d = positions.shape[1]
+    buffers = force_buffers(n, d, pairs.shape[1], threads)
+    velocities = np.zeros((n, d))
+    forces = np.zeros((n, d))
     dt = settings.dt_start
     mix = alpha_start
     downhill = 0
     compute_forces(
-        positions, None, radii, pairs, count, width, alpha, form,
+        positions, None, radii, pairs, count, width, depth, alpha, form,
         0.0, 0.0, 0.0, length, 0.0, forces, buffers,
     )
     _hold(forces, frozen)
     fmax2 = 0.0
     for it in range(max_iterations):
-        fmax2, power, v2, f2 = _reductions(forces, velocities, threads)
+        fmax2, power, v2, f2 = _reductions(forces, velocities, threads, depth)
         if fmax2 < force_tolerance * force_tolerance:
             return CONVERGED, it, math.sqrt(fmax2), count
         retreat = power <= 0.0
@@ -214,18 +244,18 @@ def fire_loop(positions, radii, width, length, law, table, count, threads, force
         # |v + dt F|^2 from the reductions, so the mixing needs no extra pass
         kicked2 = dt * dt * f2 if retreat else v2 + 2.0 * dt * power + dt * dt * f2
         scale = mix * math.sqrt(kicked2 / f2) if f2 > 0.0 else 0.0
-        moved = _step(positions, velocities, forces, table.reference, width, dt, 1.0 - mix,
+        moved = _step(positions, velocities, forces, table.reference, width, depth, dt, 1.0 - mix,
                       scale, settings.max_step, retreat, threads)
         if moved > 0.5 * table.skin:
-            count = rebuild_verlet_lists(positions, radii, width, table)
+            count = rebuild_verlet_lists(positions, radii, width, depth, table)
             if count < 0:
                 return LIST_OVERFLOW, it + 1, math.sqrt(fmax2), count
         compute_forces(
-            positions, None, radii, pairs, count, width, alpha, form,
+            positions, None, radii, pairs, count, width, depth, alpha, form,
             0.0, 0.0, 0.0, length, 0.0, forces, buffers,
         )
         _hold(forces, frozen)
-    fmax = math.sqrt(_reductions(forces, velocities, threads)[0])
+    fmax = math.sqrt(_reductions(forces, velocities, threads, depth)[0])
     return NOT_CONVERGED, max_iterations, fmax, count
 
 
@@ -240,21 +270,21 @@ class MinimisationResult:
 
 
 def minimise(positions, radii, width, length, law, force_tolerance, params,
-             max_iterations=2_000_000, neighbor_list=None, frozen=None):
-    """Relax `positions` (N, 2) in place between walls at x = 0 and x = length, for grains
+             max_iterations=2_000_000, neighbor_list=None, frozen=None, depth=None):
+    """Relax `positions` (N, d) in place between walls at x = 0 and x = length, for grains
     of the `contact.ContactLaw` law; params: `FireParameters`; frozen: indices of grains held
-    in place (default none).
+    in place (default none); depth: the periodic z extent of a 3D box (None: 2D).
 
     Returns a MinimisationResult; positions are left at the last iterate either way.
     """
-    nl = neighbor_list or VerletList(radii, width, 0.0, length)
+    nl = neighbor_list or VerletList(radii, width, 0.0, length, depth=depth)
     nl.build(positions)
     frozen = np.zeros(0, dtype=np.int64) if frozen is None else np.asarray(frozen, dtype=np.int64)
     start = time.perf_counter()
     done = 0
     while True:
         status, iterations, fmax, count = fire_loop(
-            positions, nl.radii, width, length, law, nl.table(), nl.n_pairs,
+            positions, nl.radii, width, depth, length, law, nl.table(), nl.n_pairs,
             nb.get_num_threads(), force_tolerance, max_iterations - done, params.settings(), frozen,
         )
         done += iterations

@@ -1,8 +1,9 @@
-"""Forces on the grains of a disk system between two walls: the hot path of FIRE and of the
-piston runs (what is measured of the contacts is in `observables`).
+"""Forces on the grains of a disk (2D) or sphere (3D) system between two walls: the hot path of
+FIRE and of the piston runs (what is measured of the contacts is in `observables`).
 
 The box: a left wall (the piston) whose face sits at x_w(y) = piston_x + A (sin(q y) - 1), a flat right
-wall at x = wall_x, periodic y of width W.  A grain touching the left wall has overlap
+wall at x = wall_x, periodic y of width W and, in 3D, periodic z of depth D (`depth`: None in 2D,
+see `neighbors`; the curved face is 2D only).  A grain touching the left wall has overlap
 delta = R_i - d_i, d_i its centre's distance to the face along the face's normal
 (`piston_contact`); the force eps delta**(alpha - 1) acts along that normal, so a curved piston
 pushes sideways too and the force stays conservative.  A = 0 gives the flat piston.
@@ -10,7 +11,7 @@ pushes sideways too and the force stays conservative.  A = 0 gives the flat pist
 Viscous damping (optional, coefficient gamma) acts along the normal between touching grains,
 F_i = -gamma ((v_i - v_j) . n) n; it is what makes the 1D chain's front steady.
 
-Arrays: positions, velocities, forces (N, 2); radii (N,); pairs (2, capacity) and their count
+Arrays: positions, velocities, forces (N, d); radii (N,); pairs (2, capacity) and their count
 from `neighbors.VerletList`.
 """
 
@@ -20,7 +21,7 @@ import numba as nb
 import numpy as np
 
 from .contact import _power, contact_force, pair_prefactor, wall_prefactor
-from .neighbors import minimum_image
+from .neighbors import separation, squared_distance
 
 
 @nb.njit(cache=True, inline="always")
@@ -59,9 +60,9 @@ def piston_contact(x, y, piston_x, amplitude, wavenumber):
 
 
 @nb.njit(inline="always")
-def _pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, damping,
+def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
                  pair_force, hertz):
-    """Force on i of every listed pair (i, j) into pair_force (2, count); returns the dashpot
+    """Force on i of every listed pair (i, j) into pair_force (d, count); returns the dashpot
     power.  One iteration per pair with no writes shared between pairs, so that the parallel
     loop is also a SIMD loop; `hertz` (a constant where this is inlined) makes the exponent a
     constant 3/2, so that no pow is left in the loop for alpha = 5/2."""
@@ -69,25 +70,30 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, alpha, form,
     for p in nb.prange(count):
         i = pairs[0, p]
         j = pairs[1, p]
-        dx = positions[i, 0] - positions[j, 0]
-        dy = minimum_image(positions[i, 1] - positions[j, 1], width)
+        dx, dy, dz = separation(positions, i, j, width, depth)
+        r2 = squared_distance(dx, dy, dz, depth)
         # one division per pair: 1/r, from which r and the unit vector follow
-        inv_dist = 1.0 / math.sqrt(dx * dx + dy * dy)
+        inv_dist = 1.0 / math.sqrt(r2)
         # Branch-free for grains out of contact (delta <= 0 gives f = 0): the contact test is a
         # coin toss for Verlet neighbours, and a branch would stop the loop being vectorised.
-        delta = max(radii[i] + radii[j] - (dx * dx + dy * dy) * inv_dist, 0.0)
+        delta = max(radii[i] + radii[j] - r2 * inv_dist, 0.0)
         f = pair_prefactor(radii[i], radii[j], form) * _power(delta, 1.5 if hertz else alpha - 1.0)
         if velocities is not None:
             if delta > 0.0:
                 vn = (
                     (velocities[i, 0] - velocities[j, 0]) * dx
                     + (velocities[i, 1] - velocities[j, 1]) * dy
-                ) * inv_dist
+                )
+                if depth is not None:
+                    vn += (velocities[i, 2] - velocities[j, 2]) * dz
+                vn *= inv_dist
                 f -= damping * vn
                 dissipation += damping * vn * vn
         f *= inv_dist
         pair_force[0, p] = f * dx
         pair_force[1, p] = f * dy
+        if depth is not None:
+            pair_force[2, p] = f * dz
     return dissipation
 
 
@@ -113,7 +119,7 @@ def _bands(pairs, count, n, parts):
 
 
 @nb.njit(cache=True, inline="always")
-def _scatter(pairs, lo, hi, pair_force, first, end, total, spill):
+def _scatter(pairs, lo, hi, pair_force, first, end, total, spill, depth):
     """Add the pairs lo..hi, whose first grains lie in [first, end), to the grains: +f on i and
     -f on j (Newton's third law).  Grains of the band [first, end) are zeroed and summed in
     `total`, grains j >= end in `spill`; returns one past the last grain written in `spill`."""
@@ -127,30 +133,38 @@ def _scatter(pairs, lo, hi, pair_force, first, end, total, spill):
         j = pairs[1, p]
         total[i, 0] += pair_force[0, p]
         total[i, 1] += pair_force[1, p]
+        if depth is not None:
+            total[i, 2] += pair_force[2, p]
         if j < end:
             total[j, 0] -= pair_force[0, p]
             total[j, 1] -= pair_force[1, p]
+            if depth is not None:
+                total[j, 2] -= pair_force[2, p]
         else:
             spill[j, 0] -= pair_force[0, p]
             spill[j, 1] -= pair_force[1, p]
+            if depth is not None:
+                spill[j, 2] -= pair_force[2, p]
     return last
 
 
 @nb.njit(cache=True)
-def force_buffers(n, capacity, threads):
-    """Work arrays of `pair_forces` for n grains, a pair table of `capacity` columns and
-    `threads` shares (numba.get_num_threads() of the caller: asking for it inside a jitted
-    kernel would keep Numba from caching it): (pair_force (2, capacity), pair_total (n, 2),
-    spill (threads, n, 2)).  Loops allocate them once, not at every step: arrays this large
+def force_buffers(n, dimension, capacity, threads):
+    """Work arrays of `pair_forces` for n grains in `dimension` (2 or 3), a pair table of
+    `capacity` columns and `threads` shares (numba.get_num_threads() of the caller: asking for
+    it inside a jitted kernel would keep Numba from caching it): (pair_force (d, capacity),
+    pair_total (n, d), spill (threads, n, d)).  Loops allocate them once, not at every step: arrays this large
     come fresh from the kernel each time, and at N = 100 000 their page faults took all of the
     second thread's gain (47 ns per particle-step on 2 threads as on 1; 27 ns with the buffers
     kept)."""
-    return np.empty((2, capacity)), np.empty((n, 2)), np.empty((threads, n, 2))
+    return (np.empty((dimension, capacity)), np.empty((n, dimension)),
+            np.empty((threads, n, dimension)))
 
 
 @nb.njit(cache=True, parallel=True, fastmath=True)
-def pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, damping, buffers):
-    """Grain-grain force on every grain: returns (pair_total (N, 2), dissipation), the sum of
+def pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
+                buffers):
+    """Grain-grain force on every grain: returns (pair_total (N, d), dissipation), the sum of
     the listed pairs' forces on each grain and the power dissipated by the dashpots;
     pair_total is a view of `buffers` (`force_buffers`), valid until the next call.
 
@@ -166,20 +180,22 @@ def pair_forces(positions, velocities, radii, pairs, count, width, alpha, form, 
     pair_force, pair_total, spill = buffers
     threads = spill.shape[0]  # share t spills into spill[t, j], band[t + 1] <= j < spilled[t]
     if alpha == 2.5:
-        dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, alpha,
-                                   form, damping, pair_force, True)
+        dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, depth,
+                                   alpha, form, damping, pair_force, True)
     else:
-        dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, alpha,
-                                   form, damping, pair_force, False)
+        dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, depth,
+                                   alpha, form, damping, pair_force, False)
     pair_start, band = _bands(pairs, count, n, threads)
     spilled = np.empty(threads, dtype=np.int64)
     for t in nb.prange(threads):
         spilled[t] = _scatter(pairs, pair_start[t], pair_start[t + 1], pair_force, band[t],
-                              band[t + 1], pair_total, spill[t])
+                              band[t + 1], pair_total, spill[t], depth)
     for t in range(threads - 1):
         for j in range(band[t + 1], spilled[t]):
             pair_total[j, 0] += spill[t, j, 0]
             pair_total[j, 1] += spill[t, j, 1]
+            if depth is not None:
+                pair_total[j, 2] += spill[t, j, 2]
     return pair_total, dissipation
 
 
@@ -205,10 +221,11 @@ def wall_forces(i, positions, radii, alpha, form, piston_x, amplitude, wavenumbe
 
 @nb.njit(cache=True, inline="always")
 def grain_force(i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber,
-                wall_x, forces):
+                wall_x, forces, depth):
     """Total force (fx, fy) on grain i, the pairs' (`pair_forces`) plus the walls', written to
     forces[i] and returned with the x force of the piston on it and its x force on the right
-    wall (both >= 0)."""
+    wall (both >= 0).  In 3D forces[i, 2] is the pairs' z force (the walls push along x and y
+    only) and is not returned."""
     fx = pair_total[i, 0]
     fy = pair_total[i, 1]
     pushed = 0.0
@@ -223,30 +240,32 @@ def grain_force(i, pair_total, positions, radii, alpha, form, piston_x, amplitud
         fy += wall_y_force
     forces[i, 0] = fx
     forces[i, 1] = fy
+    if depth is not None:
+        forces[i, 2] = pair_total[i, 2]
     return fx, fy, pushed, resisted
 
 
 @nb.njit(cache=True, parallel=True, fastmath=True)
 def compute_forces(
-    positions, velocities, radii, pairs, count, width, alpha, form,
+    positions, velocities, radii, pairs, count, width, depth, alpha, form,
     piston_x, amplitude, wavenumber, wall_x, damping, forces, buffers,
 ):
-    """Total force on every grain, written into `forces` (N, 2): `pair_forces` (see there for
-    velocities and buffers), then the walls' by `grain_force`.
+    """Total force on every grain, written into `forces` (N, d): `pair_forces` (see there for
+    velocities, depth and buffers), then the walls' by `grain_force`.
 
     Returns (piston_force, wall_force, dissipation): the x force the piston exerts on the grains
     (>= 0), the x force the grains exert on the right wall (>= 0), and the power dissipated by
     the dashpots (>= 0).
     """
     pair_total, dissipation = pair_forces(
-        positions, velocities, radii, pairs, count, width, alpha, form, damping, buffers
+        positions, velocities, radii, pairs, count, width, depth, alpha, form, damping, buffers
     )
     pushed = 0.0
     resisted = 0.0
     for i in nb.prange(positions.shape[0]):
         _, _, on_piston, on_wall = grain_force(
             i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x,
-            forces,
+            forces, depth,
         )
         pushed += on_piston
         resisted += on_wall

@@ -1,10 +1,11 @@
-"""Velocity Verlet for grains between a moving piston and a fixed wall (periodic y), as
-compiled loops over many steps: `verlet_steps` and the passes it makes over the grains.
+"""Velocity Verlet for grains between a moving piston and a fixed wall (periodic y, and z in 3D:
+`depth`, see `neighbors`), as compiled loops over many steps: `verlet_steps` and the passes it
+makes over the grains.
 
 Each step is one pass for the pairs' forces (`forces.pair_forces`) and one that adds the
 walls' forces, closes the step's kick and opens the next step's kick and drift (`_close_step`),
 so a step reads the grains twice instead of four times.  Reduced units as everywhere: lengths
-in diameters, masses pi R_i^2, E* = 1, times in diameter / v_g.
+in diameters, masses pi R_i^2 (disks) or 4/3 pi R_i^3 (spheres), E* = 1, times in diameter / v_g.
 """
 
 import math
@@ -14,17 +15,17 @@ import numba as nb
 import numpy as np
 
 from .forces import force_buffers, grain_force, pair_forces
-from .neighbors import rebuild_verlet_lists, squared_displacement, wrapped
+from .neighbors import rebuild_verlet_lists, squared_displacement, wrap_transverse
 
 
 class Grains(NamedTuple):
     """The grains' state as the integrator takes it; the arrays change in place."""
 
-    positions: np.ndarray     # (N, 2), diameters; y in [0, W)
-    velocities: np.ndarray    # (N, 2), v_g
-    forces: np.ndarray        # (N, 2), E* diameter: F at the current time
+    positions: np.ndarray     # (N, d), diameters; y in [0, W) (and z in [0, D))
+    velocities: np.ndarray    # (N, d), v_g
+    forces: np.ndarray        # (N, d), E* diameter: F at the current time
     radii: np.ndarray         # (N,), diameters
-    inv_masses: np.ndarray    # (N,), 1 / (pi R_i^2)
+    inv_masses: np.ndarray    # (N,), 1 / m_i
 
 
 class Walls(NamedTuple):
@@ -37,23 +38,29 @@ class Walls(NamedTuple):
 
 
 @nb.njit(cache=True, inline="always")
-def _kick_drift_grain(i, positions, velocities, fx, fy, inv_masses, h, dt, width, reference):
-    """v_i += h F_i / m_i, then x_i += dt v_i (y wrapped); returns |x_i - reference_i|^2."""
+def _kick_drift_grain(i, positions, velocities, forces, fx, fy, inv_masses, h, dt, width, depth,
+                      reference):
+    """v_i += h F_i / m_i, then x_i += dt v_i (y, z wrapped); returns |x_i - reference_i|^2.
+    (fx, fy): F_i's x and y; its z is read from forces[i, 2] in 3D."""
     velocities[i, 0] += h * fx * inv_masses[i]
     velocities[i, 1] += h * fy * inv_masses[i]
     positions[i, 0] += dt * velocities[i, 0]
-    positions[i, 1] = wrapped(positions[i, 1] + dt * velocities[i, 1], width)
-    return squared_displacement(positions, reference, i, width)
+    positions[i, 1] += dt * velocities[i, 1]
+    if depth is not None:
+        velocities[i, 2] += h * forces[i, 2] * inv_masses[i]
+        positions[i, 2] += dt * velocities[i, 2]
+    wrap_transverse(positions, i, width, depth)
+    return squared_displacement(positions, reference, i, width, depth)
 
 
 @nb.njit(cache=True, parallel=True, fastmath=True)
-def _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, reference):
+def _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, depth, reference):
     """The opening half kick and drift of a step, for all grains; returns the largest
     displacement from `reference`."""
     largest = 0.0
     for i in nb.prange(positions.shape[0]):
-        moved = _kick_drift_grain(i, positions, velocities, forces[i, 0], forces[i, 1],
-                                  inv_masses, h, dt, width, reference)
+        moved = _kick_drift_grain(i, positions, velocities, forces, forces[i, 0], forces[i, 1],
+                                  inv_masses, h, dt, width, depth, reference)
         largest = max(largest, moved)
     return math.sqrt(largest)
 
@@ -61,7 +68,7 @@ def _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, referen
 @nb.njit(cache=True, parallel=True, fastmath=True)
 def _close_step(
     positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
-    piston_x, amplitude, wavenumber, wall_x, h, dt, width, reference, go_on,
+    piston_x, amplitude, wavenumber, wall_x, h, dt, width, depth, reference, go_on,
 ):
     """End a step and, if go_on, open the next one, in one pass over the grains: forces =
     F(t + dt) from the pairs' forces (`forces.pair_forces`) and the walls, the closing half
@@ -74,26 +81,29 @@ def _close_step(
     for i in nb.prange(positions.shape[0]):
         fx, fy, on_piston, on_wall = grain_force(
             i, pair_total, positions, radii, alpha, form, piston_x, amplitude, wavenumber, wall_x,
-            forces,
+            forces, depth,
         )
         pushed += on_piston
         resisted += on_wall
         velocities[i, 0] += h * fx * inv_masses[i]
         velocities[i, 1] += h * fy * inv_masses[i]
+        if depth is not None:
+            velocities[i, 2] += h * forces[i, 2] * inv_masses[i]
         if go_on:
-            moved = _kick_drift_grain(i, positions, velocities, fx, fy, inv_masses, h, dt,
-                                      width, reference)
+            moved = _kick_drift_grain(i, positions, velocities, forces, fx, fy, inv_masses, h,
+                                      dt, width, depth, reference)
             largest = max(largest, moved)
     return pushed, resisted, math.sqrt(largest)
 
 
 @nb.njit(cache=True)
-def verlet_steps(grains, width, law, walls, table, count, threads, t0, dt, steps, piston_force,
-                 dissipation):
+def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt, steps,
+                 piston_force, dissipation):
     """Advance `steps` velocity-Verlet steps from time t0; grains.forces must hold F(t0) on
     entry, and hold F(t0 + steps dt) on return, with the velocities at that time.
 
-    grains: `Grains` (changed in place); width: the periodic box width W; law: `ContactLaw`;
+    grains: `Grains` (changed in place); width: the periodic box width W; depth: its periodic
+    depth D in 3D (None: 2D); law: `ContactLaw`;
     walls: `Walls`, the piston face at u_P t; table, count: the Verlet list
     (`neighbors.VerletTable` and its number of pairs), rebuilt here as grains move; threads:
     see `forces.force_buffers`.  Returns (count, piston_force, dissipation, wall_force, work,
@@ -109,32 +119,33 @@ def verlet_steps(grains, width, law, walls, table, count, threads, t0, dt, steps
     alpha, form, damping = law.alpha, law.form, law.damping
     u_p, amplitude, wavenumber, wall_x = walls.u_p, walls.amplitude, walls.wavenumber, walls.wall_x
     reference, skin = table.reference, table.skin
-    buffers = force_buffers(positions.shape[0], table.pairs.shape[1], threads)
+    buffers = force_buffers(positions.shape[0], positions.shape[1], table.pairs.shape[1], threads)
     h = 0.5 * dt
     wall_force = 0.0
     work = 0.0
     dissipated = 0.0
     rebuilds = 0
-    moved = _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, reference)
+    moved = _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, depth, reference)
     for s in range(steps):
         if moved > 0.5 * skin:
-            count = rebuild_verlet_lists(positions, radii, width, table)
+            count = rebuild_verlet_lists(positions, radii, width, depth, table)
             if count < 0:
                 return -1, piston_force, dissipation, wall_force, work, dissipated, rebuilds
             rebuilds += 1
         if damping > 0.0:
             pair_total, new_dissipation = pair_forces(
-                positions, velocities, radii, table.pairs, count, width, alpha, form, damping,
-                buffers,
+                positions, velocities, radii, table.pairs, count, width, depth, alpha, form,
+                damping, buffers,
             )
         else:
             pair_total, new_dissipation = pair_forces(
-                positions, None, radii, table.pairs, count, width, alpha, form, 0.0, buffers
+                positions, None, radii, table.pairs, count, width, depth, alpha, form, 0.0,
+                buffers,
             )
         new_force, wall_force, moved = _close_step(
             positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
-            u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, reference,
-            s + 1 < steps,
+            u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, depth,
+            reference, s + 1 < steps,
         )
         work += 0.5 * (piston_force + new_force) * u_p * dt
         dissipated += 0.5 * (dissipation + new_dissipation) * dt

@@ -1,14 +1,20 @@
 """Neighbour search: cell lists feeding Verlet lists with a skin.
 
 Geometry shared by FIRE and the piston runs: walls bound x (the cells cover [x_lo, x_hi]; a
-particle pushed slightly beyond is put in the edge cell), y is periodic with width W.  Two disks
-are neighbours when their centre distance is below R_i + R_j + skin (polydisperse cut-off), so
-a list stays complete until some particle has moved more than skin / 2 since it was built.
+particle pushed slightly beyond is put in the edge cell), y is periodic with width W and, in 3D,
+z with depth D.  Two grains are neighbours when their centre distance is below R_i + R_j + skin
+(polydisperse cut-off), so a list stays complete until some particle has moved more than
+skin / 2 since it was built.
+
+The dimension is the kernels' `depth` argument: None for disks in 2D (positions (N, 2)), the
+periodic depth D for spheres in 3D (positions (N, 3)).  Numba compiles each kernel once per
+type of `depth` and prunes the branches `if depth is not None` from the 2D version, so 2D runs
+the same machine code as a 2D-only engine would, and 3D adds z where 2D has nothing.
 
 The list is a flat half list of pairs (i, j), i < j, in order of i, so each pair is evaluated
 once; the force kernels compute every pair's force in one vectorised pass and then let each
 thread add up a share of the pairs over its own band of grains (`forces.pair_forces`).
-Minimum-image distances in y are exact for W >= 2 (2 R_max + skin).
+Minimum-image distances in y (and z) are exact for W (and D) >= 2 (2 R_max + skin).
 """
 
 from typing import NamedTuple
@@ -38,38 +44,46 @@ def wrapped(y, width):
     return y
 
 
-@nb.njit(cache=True)
-def cell_grid(x_lo, x_hi, width, cell_size):
-    """Number of cells (n_x, n_y) of side at least cell_size.
+@nb.njit(cache=True, inline="always")
+def _periodic_cells(extent, cell_size):
+    # Fewer than 3 cells across a periodic direction would visit a cell twice, so a narrow box
+    # uses a single cell row there and the minimum image picks the nearest copy.
+    cells = int(extent / cell_size)
+    return cells if cells >= 3 else 1
 
-    Fewer than 3 cells across the periodic direction would visit a cell twice, so a narrow box
-    uses a single cell row in y and the minimum image picks the nearest copy.
-    """
+
+@nb.njit(cache=True)
+def cell_grid(x_lo, x_hi, width, depth, cell_size):
+    """Number of cells (n_x, n_y, n_z) of side at least cell_size; n_z = 1 in 2D."""
     n_x = max(1, int((x_hi - x_lo) / cell_size))
-    n_y = int(width / cell_size)
-    if n_y < 3:
-        n_y = 1
-    return n_x, n_y
+    n_z = 1
+    if depth is not None:
+        n_z = _periodic_cells(depth, cell_size)
+    return n_x, _periodic_cells(width, cell_size), n_z
+
+
+@nb.njit(cache=True, inline="always")
+def _cell_index(extent, coordinate, count):
+    return min(max(int(coordinate / (extent / count)), 0), count - 1)
 
 
 @nb.njit(cache=True)
-def sort_into_cells(positions, x_lo, x_hi, width, n_x, n_y):
+def sort_into_cells(positions, x_lo, x_hi, width, depth, n_x, n_y, n_z):
     """Counting sort of particles into cells.
 
     Returns (cell_start, members): the particles of cell c are members[cell_start[c]:cell_start[c+1]],
-    cells numbered c = i_x * n_y + i_y.
+    cells numbered c = (i_x n_y + i_y) n_z + i_z (i_z = 0 in 2D).
     """
     n = positions.shape[0]
-    cell_w = (x_hi - x_lo) / n_x
-    cell_h = width / n_y
     cell_of = np.empty(n, dtype=np.int64)
-    counts = np.zeros(n_x * n_y + 1, dtype=np.int64)
+    counts = np.zeros(n_x * n_y * n_z + 1, dtype=np.int64)
     for i in range(n):
-        ix = int((positions[i, 0] - x_lo) / cell_w)
-        ix = min(max(ix, 0), n_x - 1)
-        iy = int(positions[i, 1] / cell_h)
-        iy = min(max(iy, 0), n_y - 1)
-        c = ix * n_y + iy
+        ix = _cell_index(x_hi - x_lo, positions[i, 0] - x_lo, n_x)
+        iy = _cell_index(width, positions[i, 1], n_y)
+        iz = 0
+        if depth is not None:
+            iz = _cell_index(depth, positions[i, 2], n_z)
+        c = (ix * n_y + iy) * n_z + iz
         cell_of[i] = c
         counts[c + 1] += 1
     cell_start = np.cumsum(counts)
@@ -83,39 +97,75 @@ def sort_into_cells(positions, x_lo, x_hi, width, n_x, n_y):
 
 
 @nb.njit(cache=True, inline="always")
-def _row_pairs(i, positions, radii, width, skin, x_lo, cell_w, cell_h, n_x, n_y,
+def separation(positions, i, j, width, depth):
+    """(dx, dy, dz) = r_i - r_j with the periodic images in y (and z); dz = 0 in 2D."""
+    dx = positions[i, 0] - positions[j, 0]
+    dy = minimum_image(positions[i, 1] - positions[j, 1], width)
+    dz = 0.0
+    if depth is not None:
+        dz = minimum_image(positions[i, 2] - positions[j, 2], depth)
+    return dx, dy, dz
+
+
+@nb.njit(cache=True, inline="always")
+def squared_distance(dx, dy, dz, depth):
+    """|r|^2 of a `separation`: dx^2 + dy^2 (+ dz^2 in 3D), summed in that order."""
+    r2 = dx * dx + dy * dy
+    if depth is not None:
+        r2 += dz * dz
+    return r2
+
+
+@nb.njit(cache=True, inline="always")
+def _cell_pairs(i, c, positions, radii, width, depth, skin, cell_start, members, pairs, at, write):
+    """Neighbours j > i of grain i in cell c, written to pairs[:, at:] if `write`; returns how
+    many there are."""
+    k = 0
+    for m in range(cell_start[c], cell_start[c + 1]):
+        j = members[m]
+        if j <= i:
+            continue
+        dx, dy, dz = separation(positions, i, j, width, depth)
+        cut = radii[i] + radii[j] + skin
+        if squared_distance(dx, dy, dz, depth) < cut * cut:
+            if write:
+                pairs[0, at + k] = i
+                pairs[1, at + k] = j
+            k += 1
+    return k
+
+
+@nb.njit(cache=True, inline="always")
+def _row_pairs(i, positions, radii, width, depth, skin, x_lo, x_hi, n_x, n_y, n_z,
                cell_start, members, pairs, at, write):
-    """Scan the cells around grain i for neighbours j > i; write them to pairs[:, at:] if
-    `write`, and return how many there are."""
-    xi = positions[i, 0]
-    yi = positions[i, 1]
-    ix = min(max(int((xi - x_lo) / cell_w), 0), n_x - 1)
-    iy = min(max(int(yi / cell_h), 0), n_y - 1)
+    """Scan the cells around grain i (x, then y, then z) for neighbours j > i; write them to
+    pairs[:, at:] if `write`, and return how many there are."""
+    ix = _cell_index(x_hi - x_lo, positions[i, 0] - x_lo, n_x)
+    iy = _cell_index(width, positions[i, 1], n_y)
+    iz = 0
+    if depth is not None:
+        iz = _cell_index(depth, positions[i, 2], n_z)
     dy_range = 1 if n_y >= 3 else 0
+    dz_range = 1 if n_z >= 3 else 0
     k = 0
     for ox in range(-1, 2):
         jx = ix + ox
         if jx < 0 or jx >= n_x:
             continue
         for oy in range(-dy_range, dy_range + 1):
-            c = jx * n_y + (iy + oy) % n_y
-            for m in range(cell_start[c], cell_start[c + 1]):
-                j = members[m]
-                if j <= i:
-                    continue
-                dx = xi - positions[j, 0]
-                dy = minimum_image(yi - positions[j, 1], width)
-                cut = radii[i] + radii[j] + skin
-                if dx * dx + dy * dy < cut * cut:
-                    if write:
-                        pairs[0, at + k] = i
-                        pairs[1, at + k] = j
-                    k += 1
+            row = jx * n_y + (iy + oy) % n_y
+            if depth is None:
+                k += _cell_pairs(i, row, positions, radii, width, depth, skin, cell_start,
+                                 members, pairs, at + k, write)
+            else:
+                for oz in range(-dz_range, dz_range + 1):
+                    k += _cell_pairs(i, row * n_z + (iz + oz) % n_z, positions, radii, width,
+                                     depth, skin, cell_start, members, pairs, at + k, write)
     return k
 
 
 @nb.njit(cache=True, parallel=True)
-def fill_pairs(positions, radii, width, skin, x_lo, x_hi, cell_size, pairs):
+def fill_pairs(positions, radii, width, depth, skin, x_lo, x_hi, cell_size, pairs):
     """Fill the half Verlet list `pairs` (2, capacity) from a cell list: column p holds a pair
     i < j closer than R_i + R_j + skin, in order of i.
 
@@ -124,38 +174,54 @@ def fill_pairs(positions, radii, width, skin, x_lo, x_hi, cell_size, pairs):
     and the caller must enlarge the table.
     """
     n = positions.shape[0]
-    n_x, n_y = cell_grid(x_lo, x_hi, width, cell_size)
-    cell_start, members = sort_into_cells(positions, x_lo, x_hi, width, n_x, n_y)
-    cell_w = (x_hi - x_lo) / n_x
-    cell_h = width / n_y
+    n_x, n_y, n_z = cell_grid(x_lo, x_hi, width, depth, cell_size)
+    cell_start, members = sort_into_cells(positions, x_lo, x_hi, width, depth, n_x, n_y, n_z)
     found = np.zeros(n + 1, dtype=np.int64)
     for i in nb.prange(n):
-        found[i + 1] = _row_pairs(i, positions, radii, width, skin, x_lo, cell_w, cell_h,
-                                  n_x, n_y, cell_start, members, pairs, 0, False)
+        found[i + 1] = _row_pairs(i, positions, radii, width, depth, skin, x_lo, x_hi, n_x, n_y,
+                                  n_z, cell_start, members, pairs, 0, False)
     offset = np.cumsum(found)
     if offset[n] > pairs.shape[1]:
         return offset[n]
     for i in nb.prange(n):
-        _row_pairs(i, positions, radii, width, skin, x_lo, cell_w, cell_h, n_x, n_y,
+        _row_pairs(i, positions, radii, width, depth, skin, x_lo, x_hi, n_x, n_y, n_z,
                    cell_start, members, pairs, offset[i], True)
     return offset[n]
 
 
 @nb.njit(cache=True, inline="always")
-def squared_displacement(positions, reference, i, width):
-    """|x_i - x_i(reference)|^2 with the periodic image in y."""
+def squared_displacement(positions, reference, i, width, depth):
+    """|x_i - x_i(reference)|^2 with the periodic images in y (and z)."""
+    dx, dy, dz = separation_from(positions, reference, i, width, depth)
+    return squared_distance(dx, dy, dz, depth)
+
+
+@nb.njit(cache=True, inline="always")
+def separation_from(positions, reference, i, width, depth):
+    """x_i - x_i(reference) as (dx, dy, dz), periodic images in y (and z); dz = 0 in 2D."""
     dx = positions[i, 0] - reference[i, 0]
     dy = minimum_image(positions[i, 1] - reference[i, 1], width)
-    return dx * dx + dy * dy
+    dz = 0.0
+    if depth is not None:
+        dz = minimum_image(positions[i, 2] - reference[i, 2], depth)
+    return dx, dy, dz
 
 
 @nb.njit(cache=True)
-def max_displacement(positions, reference, width):
+def max_displacement(positions, reference, width, depth):
     """Largest displacement of any particle from its position at the last list build."""
     largest = 0.0
     for i in range(positions.shape[0]):
-        largest = max(largest, squared_displacement(positions, reference, i, width))
+        largest = max(largest, squared_displacement(positions, reference, i, width, depth))
     return np.sqrt(largest)
+
+
+@nb.njit(cache=True, inline="always")
+def wrap_transverse(positions, i, width, depth):
+    """Fold grain i's y (and z) back into the periodic box after a move."""
+    positions[i, 1] = wrapped(positions[i, 1], width)
+    if depth is not None:
+        positions[i, 2] = wrapped(positions[i, 2], depth)
 
 
 class VerletTable(NamedTuple):
@@ -166,17 +232,17 @@ class VerletTable(NamedTuple):
     x_lo: float              # the cells cover [x_lo, x_hi]
     x_hi: float
     cell_size: float
-    reference: np.ndarray    # (N, 2) positions at the last build
+    reference: np.ndarray    # (N, d) positions at the last build
     pairs: np.ndarray        # (2, capacity) uint32; the first `count` columns are the pairs
 
 
 @nb.njit(cache=True)
-def rebuild_verlet_lists(positions, radii, width, table):
+def rebuild_verlet_lists(positions, radii, width, depth, table):
     """Rebuild the list at `positions` inside a compiled loop and make them the reference.
 
     Returns the number of pairs, or -1 if they overflow the table: the caller must then leave
     the loop and enlarge it (`VerletList.build`)."""
-    count = fill_pairs(positions, radii, width, table.skin, table.x_lo, table.x_hi,
+    count = fill_pairs(positions, radii, width, depth, table.skin, table.x_lo, table.x_hi,
                        table.cell_size, table.pairs)
     if count > table.pairs.shape[1]:
         return -1
@@ -185,32 +251,35 @@ def rebuild_verlet_lists(positions, radii, width, table):
 
 
 class VerletList:
-    """Verlet list with a skin over a box with walls in x and periodic y.
+    """Verlet list with a skin over a box with walls in x, periodic y and, in 3D (depth not
+    None), periodic z.
 
     Properties after `build`: `pairs` (2, capacity) uint32 table whose first `n_pairs` columns
-    are the pairs (i, j), i < j; `reference` (N, 2) positions at the build.  `update` rebuilds
+    are the pairs (i, j), i < j; `reference` (N, d) positions at the build.  `update` rebuilds
     only when some particle has moved more than skin / 2 since the last build, and returns
     whether it did.  Unsigned indices let Numba drop its negative-index check from the force
     loops, which otherwise costs about half of their scattered writes.
     """
 
-    def __init__(self, radii, width, x_lo, x_hi, skin=0.2, capacity=None):
+    def __init__(self, radii, width, x_lo, x_hi, skin=0.2, capacity=None, depth=None):
         self.radii = np.ascontiguousarray(radii, dtype=np.float64)
         self.width = float(width)
+        self.depth = None if depth is None else float(depth)
         self.x_lo = float(x_lo)
         self.x_hi = float(x_hi)
         self.skin = float(skin)
         self.cell_size = 2.0 * float(self.radii.max()) + self.skin
         n = self.radii.size
-        self.pairs = np.zeros((2, capacity or 4 * n), dtype=np.uint32)
+        # a sphere has about 6 Verlet neighbours j > i where a disk has 3 (4 n: room for 2D)
+        self.pairs = np.zeros((2, capacity or (4 if depth is None else 8) * n), dtype=np.uint32)
         self.n_pairs = 0
-        self.reference = np.zeros((n, 2))
+        self.reference = np.zeros((n, 2 if depth is None else 3))
         self.builds = 0
 
     def build(self, positions):
         while True:
-            count = fill_pairs(positions, self.radii, self.width, self.skin, self.x_lo,
-                               self.x_hi, self.cell_size, self.pairs)
+            count = fill_pairs(positions, self.radii, self.width, self.depth, self.skin,
+                               self.x_lo, self.x_hi, self.cell_size, self.pairs)
             if count <= self.pairs.shape[1]:
                 break
             self.pairs = np.zeros((2, count + count // 2), dtype=np.uint32)
@@ -224,7 +293,7 @@ class VerletList:
                            self.pairs)
 
     def update(self, positions):
-        if max_displacement(positions, self.reference, self.width) > 0.5 * self.skin:
+        if max_displacement(positions, self.reference, self.width, self.depth) > 0.5 * self.skin:
             self.build(positions)
             return True
         return False
@@ -237,13 +306,14 @@ class VerletList:
             self.build(positions)
 
 
-def brute_force_pairs(positions, radii, width, skin):
+def brute_force_pairs(positions, radii, width, skin, depth=None):
     """All pairs i < j closer than R_i + R_j + skin, by the O(N^2) search (reference for tests)."""
-    dx = positions[:, None, 0] - positions[None, :, 0]
-    dy = positions[:, None, 1] - positions[None, :, 1]
-    dy -= width * np.floor(dy / width + 0.5)
+    separation = positions[:, None, :] - positions[None, :, :]
+    periods = [width] if depth is None else [width, depth]
+    for k, period in enumerate(periods, start=1):
+        separation[..., k] -= period * np.floor(separation[..., k] / period + 0.5)
     cut = radii[:, None] + radii[None, :] + skin
-    close = dx**2 + dy**2 < cut**2
+    close = (separation**2).sum(axis=-1) < cut**2
     i, j = np.nonzero(np.triu(close, k=1))
     return set(zip(i.tolist(), j.tolist()))
 

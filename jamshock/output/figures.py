@@ -80,6 +80,28 @@ def _colors(n):
     return plt.cm.viridis(np.linspace(0.0, 0.85, n))
 
 
+def dimension_collapse(scalings, stem):
+    """The collapse in 2D and 3D on one figure ({dimension: scaling dataset}): v_S/V0 against
+    u_P/u_P* (each packing's own fit) of every run in Hertz's range, disks as circles and spheres
+    as triangles, with the model's master curve (Eqs. 2 and 5), which has no dimension in it."""
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    markers = {2: "o", 3: "^"}
+    keys = []
+    for dimension, scaling in sorted(scalings.items()):
+        used = scaling.in_hertz_range.values.astype(bool)
+        for i, colour in enumerate(_colors(scaling.sizes["delta0"])):
+            ax.plot(scaling.data_u_p_ratio.values[i][used[i]], scaling.data_v_s_ratio.values[i][used[i]],
+                    markers[dimension], ms=4, color=colour, mfc="none" if dimension == 3 else colour, alpha=0.8)
+        keys.append(_key(marker=markers[dimension], label=f"{'disks, 2D' if dimension == 2 else 'spheres, 3D'}: "
+                         f"$\\delta_0$ from {float(scaling.delta0[0]):.0e} to {float(scaling.delta0[-1]):.0e} "
+                         "(colour: $\\delta_0$, light to dark)", filled=dimension == 2))
+    first = scalings[min(scalings)]
+    ax.plot(first.theory_u_p_ratio, first.theory_v_s_ratio, "k-", lw=1.5)
+    keys.append(_key(marker="", line="-", colour="k", label="model, Eqs. 2 + 5 (no dimension)"))
+    _log_axes(ax, "$u_P / u_P^*$", "$v_S / v_S(0)$", legend_size=7, handles=keys)
+    return save(fig, stem)
+
+
 def _disks(ax, positions, diameters, values, cmap, norm=None):
     """Disks of these diameters at positions (N, 2), coloured by values (NaN: no colour)."""
     coll = EllipseCollection(diameters, diameters, np.zeros_like(diameters), units="xy",
@@ -107,12 +129,26 @@ def _snapshot_fronts(run):
     return np.interp(run.snapshot_time.values, run.time.values, run.front_position_online.values)
 
 
+def _mid_slab(positions, radii, values, depth, thickness=1.0):
+    """Spheres whose centres lie within thickness / 2 of mid-depth, as disks: (x, y) positions,
+    the diameters of their cross-sections with the mid plane, and their values."""
+    offset = positions[:, 2] - 0.5 * depth
+    inside = np.abs(offset) < 0.5 * thickness
+    chords = 2.0 * np.sqrt(np.maximum(radii[inside] ** 2 - offset[inside] ** 2, 0.0))
+    return positions[inside, :2], chords, values[inside]
+
+
 def _draw_snapshot(ax, run, k, norm):
-    """Grains of snapshot k coloured by pressure (colour scale `norm`), piston and front."""
-    pos = run.snapshot_position.values[k]
+    """Grains of snapshot k coloured by pressure (colour scale `norm`), piston and front; for
+    spheres the slab about mid-depth (`_mid_slab`)."""
+    pos, diameters, pressure = (run.snapshot_position.values[k], 2 * run.radius.values,
+                                run.snapshot_pressure.values[k])
+    if "box_depth" in run.attrs:
+        pos, diameters, pressure = _mid_slab(pos, run.radius.values, pressure, float(run.attrs["box_depth"]))
+        ax.text(0.01, 1.02, "spheres with |z - D/2| < 1/2, cut at z = D/2", transform=ax.transAxes, fontsize=8)
     t = float(run.snapshot_time.values[k])
     u_p = float(run.attrs["u_p"])
-    coll = _grains(ax, pos, 2 * run.radius.values, run.snapshot_pressure.values[k], norm=norm)
+    coll = _grains(ax, pos, diameters, pressure, norm=norm)
     piston = u_p * t
     profile_t = int(np.argmin(np.abs(run.time.values - t)))
     front = fitted_front(run.x.values, run.velocity_x.values[profile_t], piston, u_p)[0]
@@ -810,3 +846,4 @@ def curved_fronts(curved, stem):
     right.set_ylabel("front modulation $a$ (diameters)")
     right.legend(fontsize=6)
     return save(fig, stem)
+

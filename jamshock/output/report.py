@@ -59,7 +59,7 @@ def exponent_table(scaling):
          f"the model at the same u_P/u_P* with c ~ δ0^{sound}: {float(scaling.model_strong_prefactor):.3f}"),
         ("slope_energy", "K ~ U^k behind strong fronts", claim("slope_energy", " (linear)"), "",
          f"the 1D model at the same δ_S/δ0: {float(scaling.model_energy):.3f}"),
-        ("exponent_delta_z", "Δz = Z − 4 ~ δ0^z (load-bearing grains)", claim("exponent_delta_z", " (jamming)"),
+        ("exponent_delta_z", "Δz = Z − Z_iso ~ δ0^z (load-bearing grains)", claim("exponent_delta_z", " (jamming)"),
          "Δz per δ0: " + _per_delta0(scaling, scaling.delta_z.values), ""),
         ("exponent_v_s0_asymptotic", "asymptotic a of v_S(0) (corrections fit)", sound, "", ""),
     ]

@@ -29,8 +29,8 @@ def budget_error(kinetic_change, potential_change, dissipated, work):
 
 
 @nb.njit(cache=True)
-def largest_overlaps(positions, radii, pairs, count, width, piston_x, amplitude, wavenumber,
-                     wall_x):
+def largest_overlaps(positions, radii, pairs, count, width, depth, piston_x, amplitude,
+                     wavenumber, wall_x):
     """Largest overlap of any contact, grain-grain (the `count` listed pairs (2, capacity) of a
     `neighbors.VerletList`) or with either wall, and the largest overlap relative to the radius
     of the smaller body in its contact (a wall counts as infinitely large): above 1 a grain's
@@ -40,7 +40,7 @@ def largest_overlaps(positions, radii, pairs, count, width, piston_x, amplitude,
     largest = 0.0
     relative = 0.0
     for p in range(count):
-        i, j, delta = pair_overlap(positions, radii, pairs, p, width)
+        i, j, delta = pair_overlap(positions, radii, pairs, p, width, depth)
         if delta > 0.0:
             largest = max(largest, delta)
             relative = max(relative, delta / min(radii[i], radii[j]))

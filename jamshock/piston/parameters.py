@@ -1,7 +1,8 @@
 """The parameters of a piston run, and the 1D chain's estimates that size its time step and
 its length before the run.
 
-Reduced units: lengths in diameters, grain density 1 (m_i = pi R_i^2), E* = 1, speeds in v_g.
+Reduced units: lengths in diameters, grain density 1 (m_i = pi R_i^2, or 4/3 pi R_i^3 for
+spheres: `dimension`), E* = 1, speeds in v_g.
 """
 
 import math
@@ -11,7 +12,7 @@ import numpy as np
 
 from ..md.contact import PAPER, contact_stiffness, mean_pair_prefactor, wall_prefactor
 from ..model.theory import chain_sound_speed, compression_ratio, crossover_speed, front_speed_ratio
-from ..units import MEAN_GRAIN_MASS
+from ..units import grain_masses, mean_grain_mass
 
 
 @dataclass
@@ -71,26 +72,27 @@ class PistonParameters:
                 raise ValueError(f"{name}={getattr(self, name)!r} is not allowed; it must be {allowed}")
 
 
-def expected_front(delta0, u_p, alpha=2.5, form=PAPER):
+def expected_front(delta0, u_p, alpha=2.5, form=PAPER, dimension=2):
     """1D-chain estimates (speed, overlap behind) of the front a piston at u_p drives into a
-    packing of mean overlap delta0 (Eqs. 2 and 5 with the chain's sound speed)."""
+    packing of mean overlap delta0 (Eqs. 2 and 5 with the sound speed of a chain of mean disks,
+    or spheres in dimension 3)."""
     # Zero precompression (the lattice of Fig. 2b) is the sonic vacuum: the strong limit, which
     # a vanishing but positive delta0 reproduces.
     delta0 = max(delta0, 1e-9)
-    c = chain_sound_speed(delta0, mean_pair_prefactor(form), MEAN_GRAIN_MASS, alpha)
+    c = chain_sound_speed(delta0, mean_pair_prefactor(form), mean_grain_mass(dimension), alpha)
     x = compression_ratio(u_p / crossover_speed(c, delta0), alpha)
     return c * float(front_speed_ratio(x, alpha)), x * delta0
 
 
-def expected_max_overlap(delta0, u_p, initial_max, alpha=2.5, form=PAPER):
+def expected_max_overlap(delta0, u_p, initial_max, alpha=2.5, form=PAPER, dimension=2):
     """Largest overlap to size the time step for: three times the chain's delta_S (contact
     forces are broadly distributed), and never less than the packing's own largest overlap."""
-    return max(3.0 * expected_front(delta0, u_p, alpha, form)[1], initial_max)
+    return max(3.0 * expected_front(delta0, u_p, alpha, form, dimension)[1], initial_max)
 
 
-def time_step(radii, overlap, dt_factor, alpha=2.5, form=PAPER):
-    """dt = f sqrt(m_min / k_max) for grains of these radii: k_max is the wall stiffness of the
-    largest grain at `overlap`, the stiffest contact there is (a wall's eps = 4/3 R_i exceeds
-    any pair's)."""
+def time_step(radii, overlap, dt_factor, alpha=2.5, form=PAPER, dimension=2):
+    """dt = f sqrt(m_min / k_max) for grains (disks, or spheres in dimension 3) of these radii:
+    k_max is the wall stiffness of the largest grain at `overlap`, the stiffest contact there
+    is (a wall's eps = 4/3 R_i exceeds any pair's)."""
     k_max = contact_stiffness(wall_prefactor(np.max(radii), form), overlap, alpha)
-    return dt_factor * math.sqrt(np.pi * np.min(radii) ** 2 / k_max)
+    return dt_factor * math.sqrt(grain_masses(np.min(radii), dimension) / k_max)

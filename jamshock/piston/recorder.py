@@ -1,9 +1,10 @@
-"""What a piston run records: y-averaged fields along x in bins, the series over time (forces,
+"""What a piston run records: fields averaged over the cross-section (y, and z in 3D) along x in
+bins, the series over time (forces,
 energies, the on-line front), each grain's arrival time, and full snapshots, with their CF
 names and units.
 
 A bin's field is a mean over the grains whose centre lies in the bin (the overlap: over their
-contact ends; the stress: the bin's virial over its area; the kinetic stress and the
+contact ends; the stress: the bin's virial over its volume, bin width times cross-section; the kinetic stress and the
 fluctuation energy: about the bin's mass-weighted mean velocity, so that the bin's momentum
 flux is contact stress plus kinetic stress plus the mean flow's).  Reduced units as in the netCDF
 files (`jamshock.units`).
@@ -12,12 +13,12 @@ files (`jamshock.units`).
 import numpy as np
 import xarray as xr
 
-from ..md.observables import kinetic_energies
+from ..md.observables import COMPONENTS, kinetic_energies, virial_trace
 from .online_front import front_position
 
 
 FIELD_ATTRS = {
-    "velocity_x": ("y-averaged longitudinal grain velocity u(x, t)", "v_g"),
+    "velocity_x": ("cross-section-averaged longitudinal grain velocity u(x, t)", "v_g"),
     "overlap": ("mean grain-grain contact overlap delta(x, t)", "diameter"),
     "stress_xx": ("contact (virial) stress sigma_xx, positive in compression", "E*"),
     "kinetic_energy": ("kinetic energy per grain", "E* diameter^2"),
@@ -49,7 +50,8 @@ class Recorder:
     def __init__(self, packing, bin_width):
         self.edges = np.arange(0.0, packing.length + bin_width, bin_width)
         self.centres = 0.5 * (self.edges[1:] + self.edges[:-1])
-        self.area = bin_width * packing.width
+        self.area = bin_width * packing.cross_section  # the bin's volume (its area in 2D)
+        self.components = COMPONENTS[packing.dimension]
         self.fields = {name: [] for name in FIELD_ATTRS}
         self.series = {name: [] for name in SERIES_ATTRS}
         self.times = []
@@ -68,11 +70,10 @@ class Recorder:
             velocity = per_grain(velocities[:, 0])
             summed = lambda w: np.bincount(which, weights=w, minlength=nbins)  # noqa: E731
             mass = summed(masses)
-            momentum_x, momentum_y = summed(masses * velocities[:, 0]), summed(masses * velocities[:, 1])
-            flux_x = summed(masses * velocities[:, 0] ** 2)
-            flux_y = summed(masses * velocities[:, 1] ** 2)
-            kinetic_stress = (flux_x - momentum_x**2 / mass) / self.area
-            fluctuation = 0.5 * (flux_x + flux_y - (momentum_x**2 + momentum_y**2) / mass) / grains
+            momentum = [summed(masses * velocities[:, k]) for k in range(velocities.shape[1])]
+            flux = [summed(masses * velocities[:, k] ** 2) for k in range(velocities.shape[1])]
+            kinetic_stress = (flux[0] - momentum[0] ** 2 / mass) / self.area
+            fluctuation = 0.5 * (sum(flux) - sum(p**2 for p in momentum) / mass) / grains
             values = {
                 "velocity_x": velocity,
                 "overlap": np.bincount(which, weights=overlap_sum, minlength=nbins) / ends,
@@ -114,7 +115,8 @@ class Recorder:
         for name, (long_name, units) in SERIES_ATTRS.items():
             data[name] = ("time", np.array(self.series[name], dtype=float), {"long_name": long_name, "units": units})
         data["initial_position"] = (("grain", "component"), self.initial_positions,
-                                    {"long_name": "grain centre (x, y) at t = 0", "units": "diameter"})
+                                    {"long_name": f"grain centre ({', '.join(self.components)}) at t = 0",
+                                     "units": "diameter"})
         data["arrival_time"] = ("grain", self.arrival, {
             "long_name": "time the grain's x velocity first reached u_P / 2 (NaN: never)",
             "units": "diameter / v_g"})
@@ -122,18 +124,21 @@ class Recorder:
 
 
 def grain_snapshot(t, positions, velocities, packing, obs):
-    virial = obs[1]
-    pressure = 0.5 * (virial[:, 0] + virial[:, 1]) / (np.pi * packing.radii**2)
+    """(t, positions, velocities, each grain's pressure: the trace of its virial over d times
+    its volume (area in 2D))."""
+    pressure = virial_trace(obs[1]) / packing.dimension / packing.masses
     return t, positions.copy(), velocities.copy(), pressure
 
 
 def snapshot_dataset(snapshots):
     times = np.array([s[0] for s in snapshots])
+    components = ", ".join(COMPONENTS[snapshots[0][1].shape[1]])
     return xr.Dataset({
         "snapshot_position": (("snapshot", "grain", "component"), np.array([s[1] for s in snapshots]),
-                              {"long_name": "grain centre (x, y)", "units": "diameter"}),
+                              {"long_name": f"grain centre ({components})", "units": "diameter"}),
         "snapshot_velocity": (("snapshot", "grain", "component"), np.array([s[2] for s in snapshots]),
-                              {"long_name": "grain velocity (x, y)", "units": "v_g"}),
+                              {"long_name": f"grain velocity ({components})", "units": "v_g"}),
         "snapshot_pressure": (("snapshot", "grain"), np.array([s[3] for s in snapshots]),
-                              {"long_name": "grain pressure: trace of its virial / (2 pi R_i^2)", "units": "E*"}),
+                              {"long_name": "grain pressure: trace of its virial / (d V_i), V_i its area "
+                               "(2D) or volume (3D)", "units": "E*"}),
     }, coords={"snapshot_time": ("snapshot", times, {"long_name": "time of the snapshot", "units": "diameter / v_g"})})

@@ -1,8 +1,9 @@
-"""Piston compression: velocity Verlet with a moving left wall, y-averaged fields on the fly.
+"""Piston compression: velocity Verlet with a moving left wall, fields averaged over the
+cross-section (y, and z in 3D) on the fly.
 
 The packing starts at rest.  The piston face x_w(y, t) = u_P t + A (sin(2 pi y / lambda) - 1)
 moves at constant u_P (its motion is prescribed: an infinitely massive piston), the right wall
-is fixed, y is periodic.  Every frame the run records profiles along x (`recorder`), the
+is fixed, y (and z) periodic; in 3D the face is flat (A = 0).  Every frame the run records profiles along x (`recorder`), the
 piston and wall forces, and the energy budget  W_piston = (K - K0) + (U - U0) + D  (D: dashpot
 dissipation).
 
@@ -21,7 +22,6 @@ import numpy as np
 from ..md.contact import check_alpha
 from ..md.forces import compute_forces, force_buffers
 from ..md.integrator import Grains, Walls, verlet_steps
-from ..md.neighbors import VerletList
 from ..md.observables import contact_observables, kinetic_energies
 from .checks import (
     SimulationError,
@@ -43,11 +43,15 @@ def run_piston(packing, params, delta0=None, log=None):
     snapshots over (snapshot, grain), and the parameters as attributes.
     """
     check_alpha(packing.alpha)
-    if packing.width < 2.0 * packing.radii.max() + params.skin:
-        raise ValueError(
-            f"width={packing.width!r} is not allowed; a grain would touch its own periodic image "
-            f"(need W >= {2.0 * packing.radii.max() + params.skin:.3f})"
-        )
+    for name, extent in (("width", packing.width), ("depth", packing.depth)):
+        if extent is not None and extent < 2.0 * packing.radii.max() + params.skin:
+            raise ValueError(
+                f"{name}={extent!r} is not allowed; a grain would touch its own periodic image "
+                f"(need at least {2.0 * packing.radii.max() + params.skin:.3f})"
+            )
+    if packing.depth is not None and params.amplitude != 0.0:
+        raise ValueError(f"amplitude={params.amplitude!r} is not allowed in 3D: the curved piston "
+                         f"is a 2D study (its face is a function of y only); use 0")
     positions = packing.positions.copy()
     velocities = np.zeros_like(positions)
     masses = packing.masses
@@ -56,8 +60,8 @@ def run_piston(packing, params, delta0=None, log=None):
     amplitude = params.amplitude
     wavenumber = 2.0 * np.pi / params.wavelength
     wall_x = packing.length
-    nl = VerletList(packing.radii, packing.width, -amplitude - 1.0, wall_x + 1.0, skin=params.skin)
-    nl.build(positions)
+    nl = packing.neighbor_list(-amplitude - 1.0, wall_x + 1.0, skin=params.skin)
+    depth = packing.depth
     forces = np.zeros_like(positions)
     grains = Grains(positions, velocities, forces, nl.radii, inv_masses)
     law = packing.contact_law(params.damping)
@@ -65,7 +69,7 @@ def run_piston(packing, params, delta0=None, log=None):
 
     def observables(t):
         return contact_observables(
-            positions, packing.radii, nl.pairs, nl.n_pairs, packing.width, packing.alpha,
+            positions, packing.radii, nl.pairs, nl.n_pairs, packing.width, depth, packing.alpha,
             packing.form, params.u_p * t, amplitude, wavenumber, wall_x,
         )
 
@@ -73,8 +77,8 @@ def run_piston(packing, params, delta0=None, log=None):
     if delta0 is None:
         delta0 = float(obs0[4].sum() / max(obs0[2].sum(), 1))
     initial_max = largest_overlaps(positions, packing.radii, nl.pairs, nl.n_pairs, packing.width,
-                                   0.0, amplitude, wavenumber, wall_x)[0]
-    contact = (packing.alpha, packing.form)
+                                   depth, 0.0, amplitude, wavenumber, wall_x)[0]
+    contact = (packing.alpha, packing.form, packing.dimension)
     v_front, delta_s = expected_front(delta0, params.u_p, *contact)
     dt = params.dt or time_step(
         packing.radii, expected_max_overlap(delta0, params.u_p, initial_max, *contact),
@@ -85,9 +89,9 @@ def run_piston(packing, params, delta0=None, log=None):
     steps_per_frame = max(1, int(round(frame_interval / dt)))
     t_max = params.t_max or 4.0 * t_expected
     piston_force, _, dissipation = compute_forces(
-        positions, velocities, packing.radii, nl.pairs, nl.n_pairs, packing.width,
+        positions, velocities, packing.radii, nl.pairs, nl.n_pairs, packing.width, depth,
         packing.alpha, packing.form, 0.0, amplitude, wavenumber, wall_x, params.damping, forces,
-        force_buffers(packing.n, nl.pairs.shape[1], nb.get_num_threads()),
+        force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], nb.get_num_threads()),
     )
     K0 = 0.0
     U0 = float(obs0[0].sum())
@@ -108,7 +112,7 @@ def run_piston(packing, params, delta0=None, log=None):
     stop_reason = "t_max"
     while t < t_max:
         count, piston_force, dissipation, wall_force, dw, dd, nb_ = verlet_steps(
-            grains, packing.width, law, walls, nl.table(), nl.n_pairs, nb.get_num_threads(),
+            grains, packing.width, depth, law, walls, nl.table(), nl.n_pairs, nb.get_num_threads(),
             t, dt, steps_per_frame, piston_force, dissipation,
         )
         if count < 0:
@@ -126,7 +130,7 @@ def run_piston(packing, params, delta0=None, log=None):
         obs = observables(t)
         check_finite(positions, velocities, step, t, dt, params.dt_factor)
         max_overlap, relative = largest_overlaps(positions, packing.radii, nl.pairs, nl.n_pairs,
-                                                 packing.width, params.u_p * t, amplitude,
+                                                 packing.width, depth, params.u_p * t, amplitude,
                                                  wavenumber, wall_x)
         check_overlaps(max_overlap, relative, step, t, dt)
         K = float(np.sum(kinetic_energies(masses, velocities)))
@@ -163,6 +167,7 @@ def run_piston(packing, params, delta0=None, log=None):
         **{f"param_{k}": _attr(v) for k, v in asdict(params).items()},
         "u_p": params.u_p, "dt": dt, "steps": step, "steps_per_frame": steps_per_frame,
         "delta0": delta0, "n_grains": n, "box_width": packing.width, "box_length": packing.length,
+        **({} if depth is None else {"box_depth": depth}),
         "alpha": packing.alpha, "prefactor_form": packing.prefactor_form,
         "expected_front_speed": v_front, "expected_delta_s": delta_s,
         "stop_reason": stop_reason, "verlet_rebuilds": rebuilds, "wall_time_s": wall_time,

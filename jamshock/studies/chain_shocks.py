@@ -28,19 +28,19 @@ from ..model.theory import (
 from ..piston.parameters import PistonParameters
 from ..piston.run import run_piston
 from ..systems.chain import precompressed_chain
-from ..units import MEAN_GRAIN_MASS
-
-MASS = MEAN_GRAIN_MASS  # a grain of diameter 1
+from ..units import mean_grain_mass
 
 
 #: front positions (fractions of the chain's length) of the snapshots delta_S is averaged over
 SNAPSHOT_FRONTS = (0.6, 0.65, 0.7, 0.75)
 
 
-def chain_run(n, delta0, up_ratio, damping, frames=300, dt_factor=0.05, snapshot_fronts=()):
-    """One piston run into the chain; returns (run dataset, u_P, c)."""
-    chain = precompressed_chain(n, delta0)
-    c = chain_sound_speed(delta0, mean_pair_prefactor(chain.form), MASS)
+def chain_run(n, delta0, up_ratio, damping, frames=300, dt_factor=0.05, snapshot_fronts=(),
+              dimension=2):
+    """One piston run into the chain of disks (or spheres, dimension 3); returns (run dataset,
+    u_P, c)."""
+    chain = precompressed_chain(n, delta0, dimension=dimension)
+    c = chain_sound_speed(delta0, mean_pair_prefactor(chain.form), mean_grain_mass(dimension))
     u_p = up_ratio * crossover_speed(c, delta0)
     run = run_piston(chain, PistonParameters(u_p=u_p, damping=damping, frames=frames,
                                              dt_factor=dt_factor, snapshot_fronts=snapshot_fronts),
@@ -114,10 +114,11 @@ def chain_study(n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, ma
     scan = np.array(scan)
     gamma_critical = _threshold_crossing(np.asarray(scan_dampings), scan, overshoot_threshold)
     # the model's critical damping at the scan's u_P
-    c = chain_sound_speed(delta0, eps, MASS)
+    mass = mean_grain_mass()  # the study's chain is of disks
+    c = chain_sound_speed(delta0, eps, mass)
     x = compression_ratio(scan_up_ratio)
     v_model = c * float(front_speed_ratio(x))
-    gamma_theory = critical_damping(x * delta0, delta0, v_model, eps, MASS)
+    gamma_theory = critical_damping(x * delta0, delta0, v_model, eps, mass)
     dims = ("damping", "up_ratio")
     attrs = {
         "u_p": ("piston speed", "v_g"),
@@ -148,10 +149,10 @@ def chain_study(n, delta0, up_ratios, dampings, scan_dampings, scan_up_ratio, ma
     v_model = c * float(front_speed_ratio(x))
     grid = np.linspace(0.7 * delta0, 1.4 * x * delta0, 400)
     ds["w_delta"] = ("w_grid", grid, {"long_name": "delta on the W curve", "units": "diameter"})
-    ds["w"] = ("w_grid", effective_potential(grid, delta0, v_model, eps, MASS),
+    ds["w"] = ("w_grid", effective_potential(grid, delta0, v_model, eps, mass),
                {"long_name": f"W(delta), Eq. 4, at u_P/u* = {ratio:g}", "units": "1 / diameter^2 x diameter^2"})
     for label, gamma in (("small", small), ("large", large)):
-        s, d, _ = trajectory(delta0, v_model, eps, MASS, gamma, length=2000.0)
+        s, d, _ = trajectory(delta0, v_model, eps, mass, gamma, length=2000.0)
         ds[f"trajectory_s_{label}"] = (f"s_{label}", s, {"long_name": f"s = v_S t - x, gamma = {gamma:g}", "units": "diameter"})
         ds[f"trajectory_delta_{label}"] = (f"s_{label}", d, {"long_name": f"effective particle delta(s), gamma = {gamma:g}", "units": "diameter"})
     ds.attrs.update({"delta0": delta0, "n_grains": n, "delta_s_model": x * delta0, "v_s_model": v_model,

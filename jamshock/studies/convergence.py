@@ -15,7 +15,7 @@ import xarray as xr
 
 from ..analysis.fronts import measure_front
 from ..piston.run import run_piston
-from ..systems.packing import Packing, relax, uniaxial_modulus
+from ..systems.packing import relax, uniaxial_modulus
 
 VARIANTS = ("half_time_step", "tighter_packing")
 MEASURED = {
@@ -26,8 +26,7 @@ MEASURED = {
 
 def tighter(packing, tolerance, delta0):
     """A copy of `packing` relaxed to the residual `tolerance`, its PackingState and c_M."""
-    copy = Packing(packing.positions.copy(), packing.radii.copy(), packing.width, packing.length,
-                   packing.alpha, packing.prefactor_form)
+    copy = packing.replaced(packing.positions.copy())
     state, _, converged = relax(copy, tolerance, delta0)
     if not converged:
         raise RuntimeError(f"the packing at delta0={delta0:.3g} did not relax to a residual of "

@@ -23,7 +23,7 @@ from ..piston.parameters import time_step
 from ..systems.compression import uniaxial_path
 from ..systems.heating import heat
 from ..systems.packing import mechanical_state, packing_from_dataset
-from ..units import MEAN_GRAIN_MASS, cf_attrs
+from ..units import cf_attrs, dimension_of, mean_grain_mass
 
 PATH_VARIABLES = {
     # UniaxialPath field: (name in the dataset, long name, units)
@@ -78,6 +78,7 @@ def path_dataset(pk, strains, tolerance, log=None, heating=None, seed=0, protoco
     and whether this packing is heated); the heated states' variables are over (strain,
     heat_fraction), NaN where not heated.  seed: the heated velocities' random seed."""
     packing = packing_from_dataset(pk)
+    mass = mean_grain_mass(packing.dimension)
     density = float(pk.density)
     fractions = np.asarray(heating["fractions"] if heating else [], dtype=float)
     heated = {name: np.full((strains.size, fractions.size), np.nan) for name, _, _ in HEATED_VARIABLES.values()}
@@ -89,12 +90,13 @@ def path_dataset(pk, strains, tolerance, log=None, heating=None, seed=0, protoco
         v_s = np.sqrt(max(relaxed.stress[0] - rest.stress[0], 0.0) / (density * strains[k]))
         u_p = strains[k] * v_s
         nl = state.neighbor_list()
-        largest = float(contact_pairs(state.positions, state.radii, nl.pairs, nl.n_pairs, state.width, state.alpha,
-                                      state.form)[2].max())
-        dt = time_step(state.radii, 2.0 * largest, heating["dt_factor"], state.alpha, state.form)
+        largest = float(contact_pairs(state.positions, state.radii, nl.pairs, nl.n_pairs, state.width, state.depth,
+                                      state.alpha, state.form)[2].max())
+        dt = time_step(state.radii, 2.0 * largest, heating["dt_factor"], state.alpha, state.form,
+                       state.dimension)
         duration = heating["crossings"] * state.length / max(float(pk.c_modulus), v_s)
         for f, fraction in enumerate(fractions):
-            one = heat(state, fraction * 0.5 * MEAN_GRAIN_MASS * u_p**2, dt, duration, tolerance,
+            one = heat(state, fraction * 0.5 * mass * u_p**2, dt, duration, tolerance,
                        seed=seed * 1000 + k * 10 + f)
             for field, (name, _, _) in HEATED_VARIABLES.items():
                 heated[name][k, f] = getattr(one, field)
@@ -127,12 +129,14 @@ def path_dataset(pk, strains, tolerance, log=None, heating=None, seed=0, protoco
         ("energy_initial", path.initial_energy, "contact energy per grain of the packing at rest", "E* diameter^2"),
         ("contact_number_initial", path.initial.contact_number, "Z of the packing at rest", "1"),
         ("delta0_measured", delta0, "mean overlap delta0 of the packing at rest", "diameter"),
-        ("density", density, "mass per area rho0 (grain density 1)", "mass / diameter^2"),
-        ("area_per_grain", packing.width * packing.length / packing.n, "area per grain at rest, W L0 / N", "diameter^2"),
+        ("density", density, "mass per area (volume in 3D) rho0 (grain density 1)",
+         f"mass / diameter^{packing.dimension}"),
+        ("area_per_grain", packing.volume / packing.n, "area (volume in 3D) per grain at rest, W L0 / N (W D L0 / N)",
+         f"diameter^{packing.dimension}"),
         ("c_modulus", float(pk.c_modulus), "linear sound speed c_M of the packing: the Hugoniot's u_P -> 0 limit", "v_g"),
     ):
         ds[name] = ((), value, cf_attrs(long_name, units))
-    ds.attrs.update(tolerance=tolerance, protocol=protocol)
+    ds.attrs.update(tolerance=tolerance, protocol=protocol, dimension=packing.dimension)
     return ds
 
 
@@ -207,7 +211,7 @@ def shock_hugoniot(hugoniot, iterations=100, tolerance=1e-12):
                                               scalar["energy_initial"], scalar["area_per_grain"])
         u_p, v_s = rayleigh_line(strain, stress, scalar["stress_xx_initial"], scalar["density"])
         with np.errstate(invalid="ignore", divide="ignore"):
-            fraction = heat_s / (0.5 * MEAN_GRAIN_MASS * hugoniot.u_p_quasistatic.values**2)
+            fraction = heat_s / (0.5 * mean_grain_mass(dimension_of(hugoniot)) * hugoniot.u_p_quasistatic.values**2)
         updated = gruneisen_at(by_heat, fractions, np.nan_to_num(fraction, nan=fractions[0]))
         updated = np.where(np.isfinite(gamma), updated, np.nan)
         with np.errstate(invalid="ignore"):

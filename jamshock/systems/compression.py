@@ -66,9 +66,9 @@ class UniaxialPath:
 
 
 def energy_per_grain(packing, nl):
-    """Contact energy (grain-grain and walls) per grain of a packing, E* diameter^2."""
+    """Contact energy (grain-grain and walls) per grain of a packing, E* diameter^d."""
     energy = contact_observables(packing.positions, packing.radii, nl.pairs, nl.n_pairs,
-                                 packing.width, packing.alpha, packing.form,
+                                 packing.width, packing.depth, packing.alpha, packing.form,
                                  0.0, 0.0, 0.0, packing.length)[0]
     return float(energy.sum() / packing.n)
 
@@ -76,7 +76,7 @@ def energy_per_grain(packing, nl):
 def contact_set(packing, nl):
     """The grain-grain contacts of a packing as a set of keys i N + j, i < j."""
     first, second, _, _ = contact_pairs(packing.positions, packing.radii, nl.pairs, nl.n_pairs,
-                                        packing.width, packing.alpha, packing.form)
+                                        packing.width, packing.depth, packing.alpha, packing.form)
     low, high = np.minimum(first, second), np.maximum(first, second)
     return set((low.astype(np.int64) * packing.n + high).tolist())
 
@@ -114,7 +114,7 @@ def uniaxial_path(packing, strains, tolerance, log=None, at_state=None, protocol
         now = contact_set(state, nl)
         energy = energy_per_grain(state, nl)
         rows.append(dict(
-            strain=strain, stress_xx=relaxed.stress[0], wall_stress=relaxed.left_wall_force / state.width,
+            strain=strain, stress_xx=relaxed.stress[0], wall_stress=relaxed.left_wall_force / state.cross_section,
             overlap=relaxed.mean_overlap, contact_number=relaxed.contact_number, energy=energy,
             residual=relaxed.residual, iterations=iterations, contacts_made=len(now - contacts),
             contacts_broken=len(contacts - now), relaxation_energy=before - energy,

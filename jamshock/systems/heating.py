@@ -18,10 +18,9 @@ import numpy as np
 
 from ..md.forces import compute_forces, force_buffers
 from ..md.integrator import Grains, Walls, verlet_steps
-from ..md.neighbors import VerletList
 from ..md.observables import contact_observables, kinetic_energies
 from .compression import contact_set
-from .packing import Packing, mechanical_state, relax
+from .packing import mechanical_state, relax
 
 
 @dataclass
@@ -58,10 +57,10 @@ class HeatedState:
     contacts_changed: int
 
 
-def random_velocities(masses, energy, rng, directions=(0, 1)):
-    """Gaussian velocities (N, 2) on the components `directions` (0: x, 1: y), with zero total
-    momentum and total kinetic energy `energy` (E* diameter^2)."""
-    velocities = np.zeros((masses.size, 2))
+def random_velocities(masses, energy, rng, directions=(0, 1), dimension=2):
+    """Gaussian velocities (N, d) on the components `directions` (0: x, 1: y, 2: z), with zero
+    total momentum and total kinetic energy `energy` (E* diameter^d)."""
+    velocities = np.zeros((masses.size, dimension))
     for d in directions:
         velocities[:, d] = rng.normal(size=masses.size) / np.sqrt(masses)
         velocities[:, d] -= np.sum(masses * velocities[:, d]) / masses.sum()
@@ -69,30 +68,31 @@ def random_velocities(masses, energy, rng, directions=(0, 1)):
 
 
 def heat(packing, heat_per_grain, dt, duration, tolerance, samples=200, settle=0.5, seed=0,
-         directions=(0, 1), drift_tolerance=1e-2):
+         directions=None, drift_tolerance=1e-2):
     """Heat the relaxed `packing` (left as it was) by `heat_per_grain` of random kinetic energy
     and run it for `duration` (diameter / v_g) at time step `dt`, sampled `samples` times;
     quench the final state to residual `tolerance`.  directions: the velocity components that
-    get heat (a chain along x: (0,)).  An energy drift above `drift_tolerance` of the heat
+    get heat (default all; a chain along x: (0,)).  An energy drift above `drift_tolerance` of the heat
     raises RuntimeError naming the time step.  Returns HeatedState."""
     positions = packing.positions.copy()
     masses = packing.masses
-    n, width, length = packing.n, packing.width, packing.length
-    velocities = random_velocities(masses, heat_per_grain * n, np.random.default_rng(seed), directions)
-    nl = VerletList(packing.radii, width, -1.0, length + 1.0)
-    nl.build(positions)
+    n, width, depth, length = packing.n, packing.width, packing.depth, packing.length
+    directions = range(packing.dimension) if directions is None else directions
+    velocities = random_velocities(masses, heat_per_grain * n, np.random.default_rng(seed), directions,
+                                   packing.dimension)
+    nl = packing.neighbor_list(-1.0, length + 1.0)
     forces = np.zeros_like(positions)
     grains = Grains(positions, velocities, forces, nl.radii, 1.0 / masses)
     law = packing.contact_law()
     walls = Walls(0.0, 0.0, 0.0, float(length))
     threads = numba.get_num_threads()
     piston_force, _, _ = compute_forces(positions, velocities, packing.radii, nl.pairs, nl.n_pairs, width,
-                                        packing.alpha, packing.form, 0.0, 0.0, 0.0, length, 0.0, forces,
-                                        force_buffers(n, nl.pairs.shape[1], threads))
+                                        depth, packing.alpha, packing.form, 0.0, 0.0, 0.0, length, 0.0,
+                                        forces, force_buffers(n, packing.dimension, nl.pairs.shape[1], threads))
 
     def energies_and_virial():
-        obs = contact_observables(positions, packing.radii, nl.pairs, nl.n_pairs, width, packing.alpha,
-                                  packing.form, 0.0, 0.0, 0.0, length)
+        obs = contact_observables(positions, packing.radii, nl.pairs, nl.n_pairs, width, depth,
+                                  packing.alpha, packing.form, 0.0, 0.0, 0.0, length)
         return float(kinetic_energies(masses, velocities).sum()), float(obs[0].sum()), float(obs[1][:, 0].sum())
 
     kinetic0, cold, _ = energies_and_virial()
@@ -102,7 +102,7 @@ def heat(packing, heat_per_grain, dt, duration, tolerance, samples=200, settle=0
     t = 0.0
     for _ in range(samples):
         count, piston_force, _, wall_force, _, _, _ = verlet_steps(
-            grains, width, law, walls, nl.table(), nl.n_pairs, threads, t, dt, steps, piston_force, 0.0)
+            grains, width, depth, law, walls, nl.table(), nl.n_pairs, threads, t, dt, steps, piston_force, 0.0)
         if count < 0:
             raise RuntimeError(f"the Verlet list overflowed while heating: lower the heat or the time step (dt={dt:.3g})")
         nl.n_pairs = count
@@ -115,9 +115,9 @@ def heat(packing, heat_per_grain, dt, duration, tolerance, samples=200, settle=0
     if drift > drift_tolerance:
         raise RuntimeError(f"the heated state's energy drifted by {drift:.2g} of the heat (tolerance "
                            f"{drift_tolerance:g}): lower the time step (dt={dt:.3g})")
-    area = width * length
+    area = packing.volume
     blocks = np.array([b.mean() for b in np.array_split(stress / area, 10)])
-    quenched = Packing(positions.copy(), packing.radii.copy(), width, length, packing.alpha, packing.prefactor_form)
+    quenched = packing.replaced(positions.copy())
     state, _, _ = relax(quenched, tolerance, max(cold_state.mean_overlap, 1e-12))
     changed = contact_set(quenched, quenched.neighbor_list()) ^ contact_set(packing, packing.neighbor_list())
     cold_stress = float(cold_state.stress[0])
@@ -125,7 +125,7 @@ def heat(packing, heat_per_grain, dt, duration, tolerance, samples=200, settle=0
     return HeatedState(
         heat=float(heat_per_grain), kinetic=float(kinetic.mean() / n), potential=float(potential.mean() - cold) / n,
         stress_xx=float(stress.mean() / area), stress_xx_error=float(blocks.std(ddof=1) / np.sqrt(blocks.size)),
-        wall_stress=float(wall.mean() / width), cold_stress_xx=cold_stress, thermal_stress=thermal,
+        wall_stress=float(wall.mean() / packing.cross_section), cold_stress_xx=cold_stress, thermal_stress=thermal,
         gruneisen=thermal * (area / n) / heat_per_grain, energy_drift=float(drift),
         quench_stress_xx=float(state.stress[0]), contacts_changed=len(changed),
     )

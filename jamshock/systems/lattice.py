@@ -1,5 +1,7 @@
 """The ordered reference of Fig. 2b: a triangular (hexagonal) lattice of equal grains that just
-touch (zero initial overlap), crystal planes perpendicular to the piston's motion."""
+touch (zero initial overlap), crystal planes perpendicular to the piston's motion; and the cubic
+lattices (square in 2D, simple cubic in 3D) whose chains along x carry the same front in either
+dimension."""
 
 import numpy as np
 
@@ -25,6 +27,24 @@ def triangular_lattice(planes, rows, alpha=2.5, prefactor_form="paper"):
     length = r + spacing * (planes - 1) + r
     return Packing(positions, np.full(positions.shape[0], r), float(rows), float(length), float(alpha),
                    prefactor_form)
+
+
+def cubic_lattice(planes, rows, dimension=2, alpha=2.5, prefactor_form="paper"):
+    """`planes` planes along x, spaced 1, each a square grid of rows (2D: a line of rows) grains
+    spaced 1 across: equal grains of diameter 1 that just touch, the walls touching the first
+    and last plane.  Every grain sits in a chain along x that touches its transverse
+    neighbours at zero overlap, so a piston drives the chains independently: a front that
+    does not depend on the dimension but through the grains' masses."""
+    if planes < 2 or rows < 3:
+        raise ValueError(f"planes={planes!r}, rows={rows!r} are not allowed; need planes >= 2 "
+                         "and rows >= 3")
+    r = MEAN_RADIUS
+    across = np.stack(np.meshgrid(*[np.arange(rows) + 0.5] * (dimension - 1), indexing="ij"),
+                      axis=-1).reshape(-1, dimension - 1)
+    x = r + np.repeat(np.arange(planes, dtype=float), across.shape[0])
+    positions = np.column_stack([x, np.tile(across, (planes, 1))])
+    return Packing(positions, np.full(positions.shape[0], r), float(rows), float(planes),
+                   float(alpha), prefactor_form, depth=None if dimension == 2 else float(rows))
 
 
 def plane_velocities(initial_x, velocity_x, spacing=PLANE_SPACING):

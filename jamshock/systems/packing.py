@@ -1,7 +1,9 @@
-"""Jammed packings of polydisperse Hertzian disks at a target mean overlap delta0 or pressure.
+"""Jammed packings of polydisperse Hertzian disks (2D) or spheres (3D) at a target mean overlap
+delta0 or pressure.
 
-A packing lives in a W x L box: flat walls at x = 0 and x = L (the piston starts at x = 0),
-periodic in y.  Radii are uniform in [0.8, 1.2] R with mean diameter 2R = 1; masses pi R_i**2.
+A packing lives in a W x L box (W x D x L in 3D, D = W): flat walls at x = 0 and x = L (the
+piston starts at x = 0), periodic in y (and z).  Radii are uniform in [0.8, 1.2] R with mean
+diameter 2R = 1 in either dimension; masses pi R_i**2 or 4/3 pi R_i**3.
 
 Protocol (`decompression_series`): random positions at a packing fraction above jamming,
 FIRE 2.0 to mechanical equilibrium, then affine decompressions of box and positions, each
@@ -30,12 +32,24 @@ from ..md.contact import (
 from ..md.fire import FireParameters, minimise
 from ..md.forces import compute_forces, force_buffers
 from ..md.neighbors import VerletList
-from ..md.observables import contact_observables, contact_pairs
-from ..units import MEAN_RADIUS, RADIUS_SPREAD, box_size
+from ..md.observables import (
+    COMPONENTS,
+    VIRIAL_COMPONENTS,
+    contact_observables,
+    contact_pairs,
+    virial_trace,
+)
+from ..units import DIMENSIONS, MEAN_RADIUS, RADIUS_SPREAD, box_size, grain_masses
 
 MIN_GRAINS_ACROSS = 3.0
 DELTA0_MAX = 0.2
-PHI_START = 0.90
+#: packing fraction of the random start, per dimension: above jamming (about 0.84 for these
+#: disks, 0.64 for these spheres) by a few percent of overlap
+PHI_START = {2: 0.90, 3: 0.70}
+#: a first guess of jamming and of d delta0 / d phi above it, per dimension: delta0 ~ (phi -
+#: phi_J) / (d phi_J) for an affine compression; the secant replaces them after two states
+PHI_JAMMING_GUESS = {2: 0.842, 3: 0.64}
+OVERLAP_SLOPE_GUESS = {2: 0.55, 3: 0.5}
 # Intermediate states of a decompression are relaxed to this residual only.  At 1e-3, states
 # near jamming were still far from their minimum along the soft modes: the final relaxation
 # then lost up to half the overlap and the secant had to start again (N = 10 000 at delta0 =
@@ -46,8 +60,10 @@ FIRE_TOLERANCE = 1e-4
 DECOMPRESSION_STEP = 4.0
 
 
-def check_packing_parameters(n, delta0=None, pressure=None, aspect=1.0, alpha=2.5):
+def check_packing_parameters(n, delta0=None, pressure=None, aspect=1.0, alpha=2.5, dimension=2):
     """Raise ValueError naming the first parameter outside its allowed range."""
+    if dimension not in DIMENSIONS:
+        raise ValueError(f"dimension={dimension!r} is not allowed; use 2 (disks) or 3 (spheres)")
     if int(n) != n or n < 2:
         raise ValueError(f"n={n!r} is not allowed; a packing needs an integer N >= 2 grains")
     if (delta0 is None) == (pressure is None):
@@ -60,7 +76,7 @@ def check_packing_parameters(n, delta0=None, pressure=None, aspect=1.0, alpha=2.
         raise ValueError(f"pressure={pressure!r} is not allowed; it must be > 0")
     if not aspect > 0.0:
         raise ValueError(f"aspect={aspect!r} is not allowed; L/W must be > 0")
-    width = box_size(n, PHI_START, aspect)[0]
+    width = box_size(n, PHI_START[dimension], aspect, dimension=dimension)[0]
     if width < MIN_GRAINS_ACROSS:
         raise ValueError(
             f"aspect={aspect!r} with n={n} leaves a box {width:.2f} diameters wide; at least "
@@ -76,7 +92,8 @@ def random_radii(n, rng):
 
 @dataclass
 class Packing:
-    """A disk configuration in its box: positions (N, 2), radii (N,), W, L, contact law."""
+    """A grain configuration in its box: positions (N, d), radii (N,), W, L, contact law, and
+    for spheres the periodic depth D (None: disks in 2D)."""
 
     positions: np.ndarray
     radii: np.ndarray
@@ -85,14 +102,29 @@ class Packing:
     alpha: float = 2.5
     prefactor_form: str = "paper"
     history: dict = field(default_factory=dict)
+    depth: float | None = None
 
     @property
     def n(self):
         return self.radii.size
 
     @property
+    def dimension(self):
+        return 2 if self.depth is None else 3
+
+    @property
+    def cross_section(self):
+        """The area (3D) or width (2D) across the piston's motion: forces per cross-section
+        are stresses."""
+        return self.width if self.depth is None else self.width * self.depth
+
+    @property
+    def volume(self):
+        return self.cross_section * self.length
+
+    @property
     def masses(self):
-        return np.pi * self.radii**2
+        return grain_masses(self.radii, self.dimension)
 
     @property
     def form(self):
@@ -104,16 +136,27 @@ class Packing:
 
     @property
     def packing_fraction(self):
-        return float(self.masses.sum() / (self.width * self.length))
+        return float(self.masses.sum() / self.volume)
 
     def rescaled(self, factor_x, factor_y):
-        """Affine copy: x coordinates and L scaled by factor_x, y and W by factor_y."""
-        positions = self.positions * np.array([factor_x, factor_y])
-        return Packing(positions, self.radii.copy(), self.width * factor_y,
-                       self.length * factor_x, self.alpha, self.prefactor_form, dict(self.history))
+        """Affine copy: x coordinates and L scaled by factor_x, y and W (and z and D) by
+        factor_y."""
+        positions = self.positions * np.array([factor_x] + [factor_y] * (self.dimension - 1))
+        return self.replaced(positions, width=self.width * factor_y, length=self.length * factor_x,
+                             depth=None if self.depth is None else self.depth * factor_y)
 
-    def neighbor_list(self):
-        nl = VerletList(self.radii, self.width, 0.0, self.length)
+    def replaced(self, positions, **changes):
+        """A copy with these positions (N, d) and the radii, box's or law's fields in `changes`
+        changed (the rest, and the history, copied)."""
+        fields = dict(radii=self.radii.copy(), width=self.width, length=self.length,
+                      alpha=self.alpha, prefactor_form=self.prefactor_form, depth=self.depth)
+        fields.update(changes)
+        return Packing(positions, history=dict(self.history), **fields)
+
+    def neighbor_list(self, x_lo=0.0, x_hi=None, skin=0.2):
+        """A built `VerletList` of the grains, its cells over [x_lo, x_hi] (default the box)."""
+        nl = VerletList(self.radii, self.width, x_lo, self.length if x_hi is None else x_hi,
+                        skin=skin, depth=self.depth)
         nl.build(self.positions)
         return nl
 
@@ -124,9 +167,11 @@ def spatially_sorted(packing, strip=1.5):
     Neighbours then sit close in memory, which keeps the force loops in cache and the threads
     of a parallel loop on separate parts of the box.
     """
-    order = np.lexsort((packing.positions[:, 1], np.floor(packing.positions[:, 0] / strip)))
-    return Packing(packing.positions[order], packing.radii[order], packing.width,
-                   packing.length, packing.alpha, packing.prefactor_form, dict(packing.history))
+    strips = np.floor(packing.positions[:, 0] / strip)
+    keys = (packing.positions[:, 1], strips) if packing.depth is None else (
+        packing.positions[:, 2], np.floor(packing.positions[:, 1] / strip), strips)
+    order = np.lexsort(keys)
+    return packing.replaced(packing.positions[order], radii=packing.radii[order])
 
 
 def fire_parameters(packing, delta0):
@@ -136,7 +181,8 @@ def fire_parameters(packing, delta0):
 
 
 def rattlers(first, second, wall_contacts, n, min_contacts=3):
-    """Boolean mask of rattlers: grains with fewer than min_contacts contacts, removed iteratively."""
+    """Boolean mask of rattlers: grains with fewer than min_contacts contacts (d + 1 holds a
+    frictionless grain in d dimensions), removed iteratively."""
     rattler = np.zeros(n, dtype=bool)
     while True:
         keep = ~rattler[first] & ~rattler[second]
@@ -152,19 +198,21 @@ class PackingState:
     """Mechanical state of a packing (freud-style: named, documented quantities).
 
     mean_overlap   delta0, mean grain-grain contact overlap (diameters)
-    stress         (xx, yy, xy) of the total stress: pair virial plus wall contacts, over W L
-                   (units E*, positive in compression)
-    pressure       (sigma_xx + sigma_yy) / 2
+    stress         (xx, yy, xy) of the total stress (and zz in 3D): pair virial plus wall
+                   contacts, over the box's volume (units E*, positive in compression)
+    pressure       the trace of the stress over d
     packing_fraction, contact_number (Z over non-rattlers, wall contacts included),
-    isostatic_contact_number  Z_iso = 4 - N_w / N', the Z of this box at jamming (N' non-rattlers,
-                   N_w of their wall contacts): Maxwell's count with 2 N' degrees of freedom, one
-                   zero mode (translation along the periodic y) and the one state of self-stress
-                   that carries the pressure gives N_c + N_w = 2 N' contacts, and Z = (2 N_c +
-                   N_w) / N'.  tests/test_packing.py finds N_c + N_w - 2 N' = 0 at delta0 = 1e-6.
+    isostatic_contact_number  Z_iso = 2 d - N_w / N', the Z of this box at jamming (N'
+                   non-rattlers, N_w of their wall contacts): Maxwell's count with d N' degrees
+                   of freedom, d - 1 zero modes (translations along the periodic directions)
+                   and the one state of self-stress that carries the pressure gives N_c + N_w =
+                   d N' - (d - 2) contacts, about d N', and Z = (2 N_c + N_w) / N'.
+                   tests/test_packing.py finds N_c + N_w - 2 N' = 0 at delta0 = 1e-6 in 2D.
     rattler_fraction, residual (max |F_i| over non-rattlers / mean contact force),
     mean_contact_force, left_wall_force, right_wall_force (per box, units E* x length),
-    load_bearing_density   mass of the non-rattlers over W L: what a weak wave sets moving
+    load_bearing_density   mass of the non-rattlers over the volume: what a weak wave sets moving
     load_bearing_overlap   mean overlap of the contacts between non-rattlers (diameters)
+    dimension      2 (disks) or 3 (spheres)
     """
 
     mean_overlap: float
@@ -180,27 +228,29 @@ class PackingState:
     right_wall_force: float
     load_bearing_density: float
     load_bearing_overlap: float
+    dimension: int
 
 
 def mechanical_state(packing, nl=None):
     """Measure a packing's PackingState."""
     nl = nl or packing.neighbor_list()
     args = (packing.positions, packing.radii, nl.pairs, nl.n_pairs, packing.width,
-            packing.alpha, packing.form)
+            packing.depth, packing.alpha, packing.form)
     forces = np.zeros_like(packing.positions)
     left, right, _ = compute_forces(
         packing.positions, None, *args[1:],
         0.0, 0.0, 0.0, packing.length, 0.0, forces,
-        force_buffers(packing.n, nl.pairs.shape[1], numba.get_num_threads()),
+        force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], numba.get_num_threads()),
     )
     _, virial, _, wall_contacts, _ = contact_observables(
         *args, 0.0, 0.0, 0.0, packing.length
     )
     first, second, overlap, pair_force = contact_pairs(*args)
-    rattler = rattlers(first, second, wall_contacts, packing.n)
+    d = packing.dimension
+    rattler = rattlers(first, second, wall_contacts, packing.n, min_contacts=d + 1)
     stable = ~rattler
     keep = stable[first] & stable[second]
-    stress = virial.sum(axis=0) / (packing.width * packing.length)
+    stress = virial.sum(axis=0) / packing.volume
     mean_force = float(pair_force.mean()) if pair_force.size else 0.0
     n_stable = int(stable.sum())
     n_wall = wall_contacts[stable].sum()
@@ -209,17 +259,18 @@ def mechanical_state(packing, nl=None):
     return PackingState(
         mean_overlap=float(overlap.mean()) if overlap.size else 0.0,
         stress=stress,
-        pressure=float(0.5 * (stress[0] + stress[1])),
+        pressure=float(virial_trace(stress) / d),
         packing_fraction=packing.packing_fraction,
         contact_number=float(z),
-        isostatic_contact_number=float(4.0 - n_wall / n_stable) if n_stable else 4.0,
+        isostatic_contact_number=float(2 * d - n_wall / n_stable) if n_stable else 2.0 * d,
         rattler_fraction=float(rattler.mean()),
         residual=float(fmax / mean_force) if mean_force > 0 else np.inf,
         mean_contact_force=mean_force,
         left_wall_force=float(left),
         right_wall_force=float(right),
-        load_bearing_density=float(packing.masses[stable].sum() / (packing.width * packing.length)),
+        load_bearing_density=float(packing.masses[stable].sum() / packing.volume),
         load_bearing_overlap=float(overlap[keep].mean()) if keep.any() else 0.0,
+        dimension=d,
     )
 
 
@@ -236,7 +287,7 @@ def largest_overlap(packing):
     """The largest grain-grain overlap of the packing (diameters)."""
     nl = packing.neighbor_list()
     _, _, overlap, _ = contact_pairs(packing.positions, packing.radii, nl.pairs, nl.n_pairs,
-                                     packing.width, packing.alpha, packing.form)
+                                     packing.width, packing.depth, packing.alpha, packing.form)
     return float(overlap.max()) if overlap.size else 0.0
 
 
@@ -278,7 +329,7 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, 
     for _ in range(max_rounds):
         result = minimise(packing.positions, packing.radii, packing.width, packing.length,
                           packing.contact_law(), tolerance * reference_force, params,
-                          neighbor_list=nl, **limit)
+                          neighbor_list=nl, depth=packing.depth, **limit)
         iterations += result.iterations
         state = mechanical_state(packing, nl)
         if max_iterations is not None and not result.converged:
@@ -292,9 +343,10 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, 
 
 
 def is_jammed(state, overlap_scale):
-    """Whether a relaxed state carries load: an isostatic-or-better network (Z >= 3 counts the
-    walls' contacts) with overlaps above 1 % of the scale it was expected to have."""
-    return state.contact_number >= 3.0 and state.mean_overlap > 1e-2 * overlap_scale
+    """Whether a relaxed state carries load: a network of non-rattlers (Z >= d + 1, which in 2D
+    is 3, counting the walls' contacts) with overlaps above 1 % of the scale it was expected to
+    have."""
+    return state.contact_number >= state.dimension + 1.0 and state.mean_overlap > 1e-2 * overlap_scale
 
 
 def _target_value(state, target_kind):
@@ -318,8 +370,9 @@ class PackingReport:
 
 def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
                  prefactor_form="paper", tolerance=1e-6, target_accuracy=5e-3,
-                 max_rescalings=60, log=None):
-    """A mechanically stable packing of n disks at a target mean overlap delta0 or pressure.
+                 max_rescalings=60, log=None, dimension=2):
+    """A mechanically stable packing of n disks (dimension 2) or spheres (3) at a target mean
+    overlap delta0 or pressure.
 
     aspect is L/W (L along the piston's motion).  Returns (Packing, PackingReport).  The
     packing is the last of a one-target `decompression_series`.
@@ -327,17 +380,17 @@ def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
     targets = None if delta0 is None else [delta0]
     pressures = None if pressure is None else [pressure]
     return decompression_series(n, targets, pressures, aspect, seed, alpha, prefactor_form,
-                                tolerance, target_accuracy, max_rescalings, log)[-1]
+                                tolerance, target_accuracy, max_rescalings, log, dimension)[-1]
 
 
 def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
                          prefactor_form="paper", tolerance=1e-6, target_accuracy=5e-3,
-                         max_rescalings=60, log=None):
+                         max_rescalings=60, log=None, dimension=2):
     """Packings of one seed at several targets (a list of delta0 or of pressures), made by one
     decompression from a dense random state.  Returns [(Packing, PackingReport)] in the order
     of the targets given.
 
-    Protocol: random positions at phi = PHI_START, relaxed, then affine rescalings of box and
+    Protocol: random positions at phi = PHI_START[dimension], relaxed, then affine rescalings of box and
     positions, each followed by a relaxation.  Each rescaling aims at most a factor
     DECOMPRESSION_STEP below the current value, by a secant over phi through the last two
     jammed states, so that the series approaches jamming from above and never has to relax a
@@ -351,23 +404,26 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
         raise ValueError("give exactly one of delta0 (target mean overlaps) or pressure")
     target_kind, values = kinds[0]
     for value in values:
-        check_packing_parameters(n, **{target_kind: value}, aspect=aspect, alpha=alpha)
+        check_packing_parameters(n, **{target_kind: value}, aspect=aspect, alpha=alpha,
+                                 dimension=dimension)
     prefactor_form_code(prefactor_form)
     # P ~ delta**(3/2) near jamming: the secant works on P**(2/3), an overlap scale
     targets = [v if target_kind == "delta0" else v ** (2.0 / 3.0) for v in values]
     rng = np.random.default_rng(seed)
     radii = random_radii(n, rng)
-    grain_area = float(np.sum(np.pi * radii**2))
-    width, length = box_size(n, PHI_START, aspect, grain_area)
-    positions = np.column_stack([
-        rng.uniform(radii, length - radii), rng.uniform(0.0, width, size=n)
-    ])
-    packing = Packing(positions, radii, width, length, float(alpha), prefactor_form)
+    phi = PHI_START[dimension]
+    width, length = box_size(n, phi, aspect, float(np.sum(grain_masses(radii, dimension))),
+                             dimension)
+    columns = [rng.uniform(radii, length - radii), rng.uniform(0.0, width, size=n)]
+    if dimension == 3:
+        columns.append(rng.uniform(0.0, width, size=n))
+    packing = Packing(np.column_stack(columns), radii, width, length, float(alpha), prefactor_form,
+                      depth=None if dimension == 2 else width)
     start = time.perf_counter()
     iterations = 0
-    phi = PHI_START
-    # Before the first jammed state, the overlap at phi ~ 0.9 is a few percent.
-    aim = 0.55 * (phi - 0.842)
+    slope_guess = OVERLAP_SLOPE_GUESS[dimension]
+    # Before the first jammed state, the overlap at phi_start is a few percent.
+    aim = slope_guess * (phi - PHI_JAMMING_GUESS[dimension])
     history = []  # (phi, value) of jammed states, newest last
     unjammed_phi = None
     results = {}
@@ -398,15 +454,14 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
             # descending targets; above the current value only when the last one was overshot
             aim = max(target, value / DECOMPRESSION_STEP) if target < value else target
             if len(history) == 1:
-                # delta0 ~ 0.55 (phi - phi_J) for these polydisperse disks: a first guess only.
-                phi_next = phi + (aim - value) / 0.55
+                phi_next = phi + (aim - value) / slope_guess
             else:
                 (p0, v0), (p1, v1) = history[-2], history[-1]
-                slope = (v1 - v0) / (p1 - p0) if p1 != p0 and v1 != v0 else 0.55
+                slope = (v1 - v0) / (p1 - p0) if p1 != p0 and v1 != v0 else slope_guess
                 phi_next = p1 + (aim - v1) / slope
             if unjammed_phi is not None and phi_next <= unjammed_phi:
                 phi_next = 0.5 * (unjammed_phi + phi)
-        scale = np.sqrt(phi / phi_next)
+        scale = np.sqrt(phi / phi_next) if dimension == 2 else np.cbrt(phi / phi_next)
         packing = packing.rescaled(scale, scale)
         phi = phi_next
     raise RuntimeError(
@@ -455,35 +510,42 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linear
 
 
 def packing_dataset(packing, state=None, extra=None):
-    """A Packing (and optionally its measured PackingState and extra scalars) as a Dataset."""
+    """A Packing (and optionally its measured PackingState and extra scalars) as a Dataset.
+    A 3D packing has a z component and the attribute box_depth; a 2D one has neither."""
+    components = COMPONENTS[packing.dimension]
     ds = xr.Dataset(
         {
             "position": (("grain", "component"), packing.positions,
-                         {"long_name": "grain centre (x, y)", "units": "diameter"}),
+                         {"long_name": f"grain centre ({', '.join(components)})",
+                          "units": "diameter"}),
             "radius": ("grain", packing.radii, {"long_name": "grain radius", "units": "diameter"}),
         },
-        coords={"component": ("component", np.array(["x", "y"]),
+        coords={"component": ("component", np.array(components),
                               {"long_name": "Cartesian component", "units": "1"})},
     )
     ds.attrs.update({"box_width": packing.width, "box_length": packing.length,
                      "alpha": packing.alpha, "prefactor_form": packing.prefactor_form})
+    if packing.depth is not None:
+        ds.attrs["box_depth"] = packing.depth
     if state is not None:
         ds["stress"] = ("stress_component", np.asarray(state.stress),
                         {"long_name": "total stress (virial plus walls), positive in compression",
                          "units": "E*"})
-        ds = ds.assign_coords(stress_component=("stress_component", np.array(["xx", "yy", "xy"]),
+        ds = ds.assign_coords(stress_component=("stress_component",
+                                                np.array(VIRIAL_COMPONENTS[packing.dimension]),
                                                 {"long_name": "stress tensor component", "units": "1"}))
         for name, long_name, units in (
             ("mean_overlap", "mean grain-grain contact overlap delta0", "diameter"),
-            ("pressure", "pressure (sigma_xx + sigma_yy) / 2", "E*"),
+            ("pressure", "pressure, the stress's trace over d", "E*"),
             ("packing_fraction", "packing fraction phi", "1"),
             ("contact_number", "contact number Z of non-rattlers", "1"),
-            ("isostatic_contact_number", "isostatic Z_iso = 4 - N_w / N' of the box (N_w wall contacts "
-             "of the N' non-rattlers)", "1"),
+            ("isostatic_contact_number", "isostatic Z_iso = 2 d - N_w / N' of the box (N_w wall "
+             "contacts of the N' non-rattlers)", "1"),
             ("rattler_fraction", "fraction of rattlers", "1"),
             ("residual", "max |F_i| of non-rattlers over the mean contact force", "1"),
             ("mean_contact_force", "mean grain-grain contact force", "E* diameter"),
-            ("load_bearing_density", "mass of the non-rattlers per area", "mass / diameter^2"),
+            ("load_bearing_density", "mass of the non-rattlers per area (volume in 3D)",
+             f"mass / diameter^{packing.dimension}"),
             ("load_bearing_overlap", "mean overlap of the contacts between non-rattlers",
              "diameter"),
         ):
@@ -502,4 +564,5 @@ def packing_from_dataset(ds):
         length=float(ds.attrs["box_length"]),
         alpha=float(ds.attrs["alpha"]),
         prefactor_form=str(ds.attrs["prefactor_form"]),
+        depth=float(ds.attrs["box_depth"]) if "box_depth" in ds.attrs else None,
     )

@@ -24,7 +24,7 @@ from ..md.fire import minimise
 from ..md.forces import compute_forces, force_buffers
 from ..md.observables import contact_pairs
 from .compression import energy_per_grain
-from .packing import Packing, fire_parameters
+from .packing import fire_parameters
 
 
 @dataclass
@@ -84,15 +84,16 @@ def front_position(x, v_x, u_p, bin_width=1.0):
 def _piston_force(packing, nl):
     forces = np.zeros_like(packing.positions)
     left, _, _ = compute_forces(packing.positions, None, packing.radii, nl.pairs, nl.n_pairs, packing.width,
-                                packing.alpha, packing.form, 0.0, 0.0, 0.0, packing.length, 0.0, forces,
-                                force_buffers(packing.n, nl.pairs.shape[1], numba.get_num_threads()))
+                                packing.depth, packing.alpha, packing.form, 0.0, 0.0, 0.0, packing.length,
+                                0.0, forces, force_buffers(packing.n, packing.dimension, nl.pairs.shape[1],
+                                                           numba.get_num_threads()))
     return float(left), forces
 
 
 def _contacts(packing, nl, mobile):
     """The contacts between `mobile` grains (keys i N + j, i < j), their mean force and overlap."""
     first, second, overlap, force = contact_pairs(packing.positions, packing.radii, nl.pairs, nl.n_pairs,
-                                            packing.width, packing.alpha, packing.form)
+                                            packing.width, packing.depth, packing.alpha, packing.form)
     inside = mobile[first] & mobile[second]
     low, high = np.minimum(first, second)[inside], np.maximum(first, second)[inside]
     return (set((low.astype(np.int64) * packing.n + high).tolist()), float(force[inside].mean()),
@@ -117,13 +118,14 @@ def _relax_mobile(sample, frozen, mobile, tolerance, max_rounds):
     iterations = 0
     for _ in range(max_rounds):
         result = minimise(sample.positions, sample.radii, sample.width, sample.length, sample.contact_law(),
-                          0.5 * tolerance * mean_force, params, neighbor_list=nl, frozen=frozen)
+                          0.5 * tolerance * mean_force, params, neighbor_list=nl, frozen=frozen,
+                          depth=sample.depth)
         iterations += result.iterations
         contacts, mean_force, _ = _contacts(sample, nl, mobile)
         residual = result.max_force / mean_force
         if residual <= tolerance:
             break
-    return _piston_force(sample, nl)[0] / sample.width, residual, iterations, contacts
+    return _piston_force(sample, nl)[0] / sample.cross_section, residual, iterations, contacts
 
 
 def quench_behind_front(packing, positions, velocities, initial, piston, u_p, margin, tolerance, masses,
@@ -139,25 +141,25 @@ def quench_behind_front(packing, positions, velocities, initial, piston, u_p, ma
     only: the same grains, walls, frozen grains and volume, but reached from rest in one
     affine step, so the sample's own fluctuations and the rough wall of frozen grains cancel
     in their ratio.  Returns a QuenchedState."""
-    shifted = positions - np.array([piston, 0.0])
+    shifted = positions.copy()
+    shifted[:, 0] -= piston
     front = front_position(shifted[:, 0], velocities[:, 0], u_p)
     cut = front - margin
     mobile = shifted[:, 0] < cut
-    if mobile.sum() < 10 * packing.width:
+    if mobile.sum() < 10 * packing.cross_section:
         raise ValueError(f"only {int(mobile.sum())} grains lie between the piston and {margin} diameters behind the "
                          f"front at {front:.1f}: take the snapshot later or the margin smaller")
     frozen = np.flatnonzero(~mobile)
     strain = material_strain(positions[:, 0], initial[:, 0], piston, piston + cut)
-    sample = Packing(shifted, packing.radii.copy(), packing.width, packing.length - piston, packing.alpha,
-                     packing.prefactor_form)
+    sample = packing.replaced(shifted, length=packing.length - piston)
     snapshot = sample.neighbor_list()
-    snapshot_stress = _piston_force(sample, snapshot)[0] / sample.width
+    snapshot_stress = _piston_force(sample, snapshot)[0] / sample.cross_section
     hot = energy_per_grain(sample, snapshot) * sample.n
     stress, residual, iterations, quenched = _relax_mobile(sample, frozen, mobile, tolerance, max_rounds)
     released = (hot - energy_per_grain(sample, sample.neighbor_list()) * sample.n) / mobile.sum()
-    control = Packing(shifted.copy(), packing.radii.copy(), packing.width, packing.length - piston, packing.alpha,
-                      packing.prefactor_form)
-    control.positions[mobile] = initial[mobile] * np.array([1.0 - strain, 1.0])
+    control = packing.replaced(shifted.copy(), length=packing.length - piston)
+    control.positions[mobile] = initial[mobile]
+    control.positions[mobile, 0] *= 1.0 - strain
     control_stress, control_residual, _, jumped = _relax_mobile(control, frozen, mobile, tolerance, max_rounds)
     moving = velocities[mobile] - velocities[mobile].mean(axis=0)
     return QuenchedState(
@@ -165,5 +167,5 @@ def quench_behind_front(packing, positions, velocities, initial, piston, u_p, ma
         snapshot_stress=snapshot_stress, residual=float(max(residual, control_residual)), iterations=int(iterations),
         contacts_differing=len(quenched ^ jumped), contacts=len(quenched),
         fluctuation_energy=float(0.5 * (masses[mobile] * (moving**2).sum(axis=1)).sum() / mobile.sum()),
-        released_energy=float(released), area=float(packing.width * cut / mobile.sum()),
+        released_energy=float(released), area=float(packing.cross_section * cut / mobile.sum()),
     )

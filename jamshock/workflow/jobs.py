@@ -52,7 +52,7 @@ def jammed_packing(params):
     packing, report = make_packing(
         params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
         alpha=params["alpha"], prefactor_form=params["prefactor_form"],
-        tolerance=params["tolerance"], log=log.info,
+        tolerance=params["tolerance"], log=log.info, dimension=params["dimension"],
     )
     state = report.state
     modulus, c_modulus = uniaxial_modulus(packing, state.mean_overlap, tolerance=params["tolerance"])
@@ -74,10 +74,21 @@ def jammed_packing_dataset(params):
     extra = {
         "modulus": (modulus, "uniaxial (P-wave) modulus M along x", "E*"),
         "c_modulus": (c_modulus, "linear sound speed c_M = sqrt(M / rho0)", "v_g"),
-        "density": (packing.packing_fraction, "mass per area rho0 (grain density 1)", "mass / diameter^2"),
+        "density": (packing.packing_fraction, "mass per area (volume in 3D) rho0 (grain density 1)",
+                    f"mass / diameter^{packing.dimension}"),
         "iterations": (report.iterations, "FIRE iterations", "1"),
         "wall_time": (report.wall_time, "wall time of the minimisation", "s"),
     }
+    if packing.dimension == 3:
+        from ..analysis.order import bond_order, contact_bonds, random_bond_order
+
+        bonds = contact_bonds(packing)
+        extra["bond_order_q6"] = (bond_order(bonds), "Steinhardt's global Q6 over the contact bonds "
+                                  "(FCC: 0.5745)", "1")
+        extra["bond_order_q6_random"] = (random_bond_order(bonds), "Q6 of as many bonds of random "
+                                         "orientation, 1 / sqrt(bonds)", "1")
+        log.info("packing: Q6 = %.4f (random bonds: %.4f)", extra["bond_order_q6"][0],
+                 extra["bond_order_q6_random"][0])
     return packing_dataset(packing, report.state, extra)
 
 
@@ -148,7 +159,7 @@ PACKING_VARIABLES = {
     "phi": (lambda ds: ds.packing_fraction, "packing fraction phi", "1"),
     "z": (lambda ds: ds.contact_number, "contact number Z of non-rattlers", "1"),
     "z_isostatic": (lambda ds: ds.isostatic_contact_number,
-                    "isostatic contact number Z_iso = 4 - N_w / N' of the packing's box", "1"),
+                    "isostatic contact number Z_iso = 2 d - N_w / N' of the packing's box", "1"),
     "stress0": (lambda ds: ds.pressure, "initial pressure of the packing", "E*"),
     "stress0_xx": (lambda ds: ds.stress.sel(stress_component="xx"),
                    "initial stress sigma_xx of the packing (along the piston's motion)", "E*"),
@@ -182,6 +193,7 @@ def shocks_dataset(fronts, packings):
         for name, (source, _, _) in PACKING_VARIABLES.items():
             pdata[name][delta0s.index(d), seeds.index(s)] = float(source(ds))
     dims = ("delta0", "seed", "up_ratio")
+    dimension = next(iter(packings.values())).sizes["component"]
     return xr.Dataset(
         {name: (dims, value, attrs.get(name, {})) for name, value in data.items()}
         | {name: (dims[:2], pdata[name], {"long_name": ln, "units": units})
@@ -193,6 +205,7 @@ def shocks_dataset(fronts, packings):
                          {"long_name": "u_P over u_P*_est = 2.25 c_M delta0 / (2R - delta0) "
                                        "((alpha-1)^(1/(alpha-2)) in place of 2.25 at alpha other than 5/2)", "units": "1"}),
         },
+        attrs={"dimension": dimension},
     )
 
 
@@ -429,6 +442,50 @@ def trajectories_job(params, inputs, outputs):
     log.info("trajectories written: %s, %s, %s", outputs["fig1"], outputs["fig2b"], outputs["fig2c"])
 
 
+def dimension_figures_job(params, inputs, outputs):
+    """The 3D run's figures: the collapse in 2D and 3D (inputs scaling, and the 2D run's scaling
+    "scaling_2d" where it exists) and the slab of the Fig. 1 run (inputs snapshot, params
+    "snapshot_up_ratio"); outputs: figures (the folder)."""
+    from ..output import figures
+
+    scalings = {3: read_dataset(inputs["scaling"])}
+    if inputs.get("scaling_2d"):
+        scalings[2] = read_dataset(inputs["scaling_2d"])
+    out = Path(outputs["figures"])
+    figures.dimension_collapse(scalings, out / "dimension_collapse")
+    figures.snapshot(read_dataset(inputs["snapshot"], run_group(params["snapshot_up_ratio"])), out / "fig1")
+    log.info("3D figures written to %s (2D run beside it: %s)", out, 2 in scalings)
+
+
+def dimension_report_job(params, inputs, outputs):
+    """The 3D run's report: inputs shocks, scaling, hugoniot, finite_size, figures (the folder),
+    and the 2D run's shocks_2d, scaling_2d, hugoniot_2d where they exist; params "packings"
+    (delta0, seed, path) of the 3D packings, "figures", "config", "templates"; outputs: html."""
+    from ..output.dimension_report import render_dimension
+
+    figure_dir = Path(inputs["figures"])
+    names = ("shocks", "scaling", "hugoniot", "finite_size")
+    data = {name: read_dataset(inputs[name]) for name in names}
+    other = None
+    if inputs.get("scaling_2d"):
+        other = tuple(read_dataset(inputs[f"{name}_2d"]) for name in ("scaling", "shocks", "hugoniot"))
+    packings = [read_dataset(path) for _, _, path in params["packings"]]
+    render_dimension(data["scaling"], data["shocks"], data["hugoniot"], data["finite_size"], packings,
+                     {stem: figure_dir / f"{stem}.png" for stem in params["figures"]}, params["config"],
+                     outputs["html"], params["templates"], other, [inputs[name] for name in names])
+    log.info("3D report written to %s", outputs["html"])
+
+
+def dimension_trajectory_job(params, inputs, outputs):
+    """The Fig. 1 run's full snapshots in 3D as GSD (inputs snapshot, params "snapshot_up_ratio");
+    outputs fig1."""
+    from ..output.trajectory import piston_frames, write_gsd
+
+    write_gsd(piston_frames(read_dataset(inputs["snapshot"], run_group(params["snapshot_up_ratio"]))),
+              outputs["fig1"])
+    log.info("trajectory written: %s", outputs["fig1"])
+
+
 def chain_job(params, inputs, outputs):
     from ..studies.chain_shocks import chain_study
 
@@ -457,7 +514,7 @@ def curved_job(params, inputs, outputs):
 
     packings = []
     for delta0 in params["delta0"]:
-        packing, report, _, c_modulus = jammed_packing(dict(params, delta0=delta0))
+        packing, report, _, c_modulus = jammed_packing(dict(params, delta0=delta0, dimension=2))  # a 2D study
         measured = report.state.mean_overlap
         packings.append((delta0, packing, crossover_estimate(c_modulus, measured, packing.alpha)))
     ds = curved_study(packings, params["up_ratio"], params["control_up_ratio"],
@@ -521,6 +578,8 @@ JOBS_BY_RULE = {
     "finite_size_case": finite_size_case_job, "finite_size": finite_size_job,
     "hugoniot_case": hugoniot_case_job, "hugoniot": hugoniot_job, "quench": quench_job, "structure": structure_job,
     "alpha": alpha_job, "alpha_figures": alpha_figures_job, "alpha_report": alpha_report_job,
+    "dimension_figures": dimension_figures_job, "dimension_report": dimension_report_job,
+    "dimension_trajectory": dimension_trajectory_job,
 }
 
 

@@ -19,10 +19,10 @@ import numpy as np
 from ..md.contact import mean_pair_prefactor, prefactor_form_code
 from ..model.theory import chain_sound_speed, crossover_estimate, crossover_speed
 from ..piston.parameters import PistonParameters, expected_front, expected_max_overlap, time_step
-from ..units import MEAN_GRAIN_MASS, MEAN_RADIUS, RADIUS_SPREAD, box_size
+from ..units import MEAN_RADIUS, RADIUS_SPREAD, box_size, mean_grain_mass
 
-#: jammed packing fraction of the bidisperse-like 2D packings, for the box length
-PHI_JAMMED = 0.84
+#: jammed packing fraction of the polydisperse disks (2) and spheres (3), for the box length
+PHI_JAMMED = {2: 0.84, 3: 0.64}
 #: c_M / c_chain: the packings' linear sound speed over a chain's at the same delta0 (0.61-0.67
 #: measured for delta0 = 1e-3 .. 4e-3), to turn u_P ratios into speeds before c_M is known
 SOUND_SPEED_RATIO = 0.65
@@ -47,39 +47,40 @@ BASE_MB = 600
 EXTREME_RADII = MEAN_RADIUS * np.asarray(RADIUS_SPREAD)
 
 
-def box_length(n, aspect):
+def box_length(n, aspect, dimension=2):
     """L along the piston's motion (diameters) of a box of n grains near jamming."""
-    return float(box_size(n, PHI_JAMMED, aspect)[1])
+    return float(box_size(n, PHI_JAMMED[dimension], aspect, dimension=dimension)[1])
 
 
 def piston_steps(length, delta0, u_p, radii, dt_factor=PistonParameters.dt_factor,
                  stop_fraction=PistonParameters.stop_fraction, alpha=2.5, prefactor_form="paper",
-                 speed_ratio=1.0):
+                 speed_ratio=1.0, dimension=2):
     """Expected MD steps of a piston run: the front's travel stop_fraction * length at
     speed_ratio times the chain's v_S (Eqs. 2, 5) over the time step the run will choose.
     prefactor_form: the config's name ('paper' or 'textbook'), as everywhere in this module."""
     form = prefactor_form_code(prefactor_form)
-    v_front = speed_ratio * expected_front(delta0, u_p, alpha, form)[0]
-    overlap = expected_max_overlap(delta0, u_p, 0.0, alpha, form)
-    dt = time_step(radii, overlap, dt_factor, alpha, form)
+    v_front = speed_ratio * expected_front(delta0, u_p, alpha, form, dimension)[0]
+    overlap = expected_max_overlap(delta0, u_p, 0.0, alpha, form, dimension)
+    dt = time_step(radii, overlap, dt_factor, alpha, form, dimension)
     return int(math.ceil(stop_fraction * length / v_front / dt))
 
 
 def shock_steps(n, aspect, delta0, up_ratio, dt_factor=PistonParameters.dt_factor,
-                stop_fraction=PistonParameters.stop_fraction, alpha=2.5, prefactor_form="paper"):
+                stop_fraction=PistonParameters.stop_fraction, alpha=2.5, prefactor_form="paper",
+                dimension=2):
     """Expected MD steps of a run of the `shock` rule; u_P is up_ratio times u_P*_est, with
     c_M estimated as SOUND_SPEED_RATIO times the chain's sound speed."""
     eps = mean_pair_prefactor(prefactor_form_code(prefactor_form))
-    c_m = SOUND_SPEED_RATIO * chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS, alpha)
+    c_m = SOUND_SPEED_RATIO * chain_sound_speed(delta0, eps, mean_grain_mass(dimension), alpha)
     u_p = up_ratio * crossover_estimate(c_m, delta0, alpha)
-    return piston_steps(box_length(n, aspect), delta0, u_p, EXTREME_RADII, dt_factor,
-                        stop_fraction, alpha, prefactor_form, SOUND_SPEED_RATIO)
+    return piston_steps(box_length(n, aspect, dimension), delta0, u_p, EXTREME_RADII, dt_factor,
+                        stop_fraction, alpha, prefactor_form, SOUND_SPEED_RATIO, dimension)
 
 
 def chain_steps(n, delta0, up_ratio, alpha=2.5, prefactor_form="paper"):
     """Expected MD steps of a chain run (`studies.chain_shocks.chain_run`: u_P = up_ratio u*)."""
     eps = mean_pair_prefactor(prefactor_form_code(prefactor_form))
-    c = chain_sound_speed(delta0, eps, MEAN_GRAIN_MASS, alpha)
+    c = chain_sound_speed(delta0, eps, mean_grain_mass(), alpha)
     return piston_steps(n * (1.0 - delta0), delta0, up_ratio * crossover_speed(c, delta0),
                         [MEAN_RADIUS], alpha=alpha, prefactor_form=prefactor_form)
 

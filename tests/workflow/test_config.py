@@ -39,6 +39,9 @@ def _with(config, path, value):
         (("structure", "paths"), {"jump": [0]}, ["paths", "minimum"]),
         # a quarter of the smoke box (3.9 wide) leaves under 3 grains across
         (("finite_size", "width_factors"), [0.25, 1.0], ["finite_size.width_factors: 0.25", "grains across"]),
+        (("packing", "dimension"), 4, ["dimension", "4 is not one of [2, 3]"]),
+        # the smoke's 150 grains at L/W = 12 as spheres: a cross-section 2.1 diameters wide
+        (("packing", "dimension"), 3, ["config packing", "2.1", "grains across"]),
     ],
 )
 def test_bad_config_fails_before_any_job(tmp_path, path, value, expected):
