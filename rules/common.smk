@@ -458,6 +458,8 @@ CONVERGENCE_SEED = str(CONVERGENCE["seed"])
 CONVERGENCE_RATIOS = [label(ratio) for ratio in CONVERGENCE["up_ratios"]]
 if not ALPHA_STUDY:
     FIGURE_RUNS = study_path(RUNS, ALPHA, delta0=FIG_DELTA0, seed=FIG_SEED)
+if not ALPHA_STUDY and not THREE_D:
+    # the convergence study is the 2D default's (its config section comes with any config)
     if CONVERGENCE_SEED not in SEEDS:
         raise ValueError(
             f"config convergence.seed={CONVERGENCE['seed']!r} is not allowed; use one of {sorted(SEEDS)}"
@@ -621,7 +623,11 @@ if not ALPHA_STUDY:
         n, aspect = scaled_box(factor)
         try:
             check_packing_parameters(
-                n, FINITE_SIZE["delta0"][0], aspect=aspect, alpha=MODEL["alpha"]
+                n,
+                FINITE_SIZE["delta0"][0],
+                aspect=aspect,
+                alpha=MODEL["alpha"],
+                dimension=DIMENSION,
             )
         except ValueError as error:
             raise ValueError(
