@@ -97,7 +97,7 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
 
 
 LAMMPS_INPUT = """\
-dimension 2
+dimension {dimension}
 units lj
 atom_style sphere
 boundary p p p
@@ -108,7 +108,7 @@ pair_coeff * *
 neighbor {skin} bin
 neigh_modify delay 0 every 1 check yes
 fix 1 all nve/sphere
-fix 2 all enforce2d
+{enforce2d}
 timestep {dt}
 velocity all create 1e-6 1 loop geom
 run 10
@@ -116,31 +116,39 @@ run {steps}
 """
 
 
-def bench_lammps(n, delta0=1e-2, steps=2000, seed=0, executable="lmp"):
+def bench_lammps(n, delta0=1e-2, steps=2000, seed=0, executable="lmp", dimension=2):
     """The same packing in LAMMPS (pair gran/hertz/history, no damping or friction, nve/sphere,
-    enforce2d, one process), periodic in x and y; ns per atom-step from its loop time."""
+    one process; enforce2d for disks), periodic in every direction; ns per atom-step from its
+    loop time."""
     import re
     import subprocess
     import tempfile
 
-    packing = _packing_for_md(n, delta0, seed)
+    import numpy as np
+
+    packing = _packing_for_md(n, delta0, seed, dimension)
+    z_range = "-0.5 0.5" if dimension == 2 else f"0 {packing.depth}"
+    # density 1 (mass 4/3 pi R^3) for spheres; for disks the density that gives a sphere of
+    # diameter 2R the disk's mass pi R^2: rho = 3 / (4 R)
+    densities = 0.75 / packing.radii if dimension == 2 else np.ones(packing.n)
+    positions = packing.positions if dimension == 3 else np.column_stack([packing.positions, np.zeros(packing.n)])
     with tempfile.TemporaryDirectory() as tmp:
         data = os.path.join(tmp, "packing.data")
         with open(data, "w") as f:
             f.write(f"jamshock packing\n\n{packing.n} atoms\n1 atom types\n\n"
-                    f"0 {packing.length} xlo xhi\n0 {packing.width} ylo yhi\n-0.5 0.5 zlo zhi\n\n"
+                    f"0 {packing.length} xlo xhi\n0 {packing.width} ylo yhi\n{z_range} zlo zhi\n\n"
                     "Atoms # sphere\n\n")
-            for i, ((x, y), r) in enumerate(zip(packing.positions, packing.radii)):
-                # density so that mass = pi R^2 for a sphere of diameter 2R: rho = 3 / (4 R)
-                f.write(f"{i + 1} 1 {2 * r:.10f} {0.75 / r:.10f} {x:.10f} {y:.10f} 0.0\n")
+            for i, ((x, y, z), r, rho) in enumerate(zip(positions, packing.radii, densities)):
+                f.write(f"{i + 1} 1 {2 * r:.10f} {rho:.10f} {x:.10f} {y:.10f} {z:.10f}\n")
         inp = os.path.join(tmp, "in.bench")
         with open(inp, "w") as f:
-            f.write(LAMMPS_INPUT.format(data=data, kn=1.0, skin=0.2, dt=0.05, steps=steps))
+            f.write(LAMMPS_INPUT.format(data=data, kn=1.0, skin=0.2, dt=0.05, steps=steps, dimension=dimension,
+                                        enforce2d="fix 2 all enforce2d" if dimension == 2 else ""))
         out = subprocess.run([executable, "-in", inp, "-log", "none"], capture_output=True,
                              text=True, check=True, env={**os.environ, "OMP_NUM_THREADS": "1"}).stdout
     loop = re.findall(r"Loop time of ([0-9.eE+-]+) on 1 procs for (\d+) steps with (\d+) atoms", out)
     seconds, done, atoms = float(loop[-1][0]), int(loop[-1][1]), int(loop[-1][2])
-    return {"benchmark": "lammps", "n": atoms, "steps": done, "delta0": delta0,
+    return {"benchmark": "lammps", "dimension": dimension, "n": atoms, "steps": done, "delta0": delta0,
             "ns_per_atom_step": 1e9 * seconds / (done * atoms)}
 
 
@@ -211,6 +219,7 @@ def main(argv=None):
     lm.add_argument("--n", type=int, default=10_000)
     lm.add_argument("--delta0", type=float, default=1e-2)
     lm.add_argument("--steps", type=int, default=2000)
+    lm.add_argument("--dimension", type=int, choices=(2, 3), default=2)
     pk = sub.add_parser("packing", help="FIRE packing: wall time and iterations")
     pk.add_argument("--n", type=int, default=4000)
     pk.add_argument("--delta0", type=float, default=1e-3)
@@ -228,7 +237,7 @@ def main(argv=None):
         result = bench_md(args.n, threads, args.delta0, steps=args.steps, repeats=args.repeats,
                           dimension=args.dimension)
     elif args.which == "lammps":
-        result = bench_lammps(args.n, args.delta0, steps=args.steps)
+        result = bench_lammps(args.n, args.delta0, steps=args.steps, dimension=args.dimension)
     elif args.which == "series":
         result = bench_series(args.n, [float(d) for d in args.delta0.split(",")],
                               [int(s) for s in args.seeds.split(",")], tolerance=args.tolerance)

@@ -1,6 +1,9 @@
 # The alpha study (model.alpha a list): every alpha's scaling side by side, its figures and report.
 
 
+include: "alpha_helpers.smk"
+
+
 rule alpha:
     input:
         scalings=alpha_files("scaling.nc"),

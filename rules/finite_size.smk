@@ -1,3 +1,6 @@
+include: "finite_size_helpers.smk"
+
+
 rule finite_size_packing:
     output:
         packing=study_path(

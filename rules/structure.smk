@@ -3,6 +3,9 @@
 # default's own, and the shocked material of every strong run quenched behind its front.
 
 
+include: "structure_helpers.smk"
+
+
 rule structure_path:
     input:
         packing=study_path(PACKING),

@@ -25,3 +25,11 @@ def test_md_benchmark_single_thread_count(capsys):
     assert result["threads"] == 1 and result["ns_per_particle_step"] > 0
     assert "speedup" not in result
     assert numba.get_num_threads() == threads  # left as it found it
+
+
+def test_md_benchmark_on_spheres(capsys):
+    main(["md", "--n", "400", "--dimension", "3", "--threads", "1", "--steps", "20", "--repeats", "1"])
+    result = json.loads(capsys.readouterr().out)
+    assert result["dimension"] == 3 and result["n"] == 400 and result["ns_per_particle_step"] > 0
+    # a sphere has about 6 contacts' worth of Verlet neighbours j > i, a disk about 3
+    assert 4.0 < result["pairs_per_grain"] < 9.0
