@@ -23,7 +23,7 @@ from .forces import compute_forces, force_buffers
 from .neighbors import (
     VerletList,
     rebuild_verlet_lists,
-    separation_from,
+    squared_displacement,
     squared_distance,
     wrap_transverse,
 )
@@ -180,8 +180,7 @@ def _step(positions, velocities, forces, reference, width, depth, dt, keep, scal
             if depth is not None:
                 positions[i, 2] += dz
             wrap_transverse(positions, i, width, depth)
-            sx, sy, sz = separation_from(positions, reference, i, width, depth)
-            largest = max(largest, squared_distance(sx, sy, sz, depth))
+            largest = max(largest, squared_displacement(positions, reference, i, width, depth))
         partial[t] = largest
     return math.sqrt(_largest(partial))
 

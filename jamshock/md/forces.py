@@ -70,7 +70,7 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha
     for p in nb.prange(count):
         i = pairs[0, p]
         j = pairs[1, p]
-        dx, dy, dz = separation(positions, i, j, width, depth)
+        dx, dy, dz = separation(positions, i, positions, j, width, depth)
         r2 = squared_distance(dx, dy, dz, depth)
         # one division per pair: 1/r, from which r and the unit vector follow
         inv_dist = 1.0 / math.sqrt(r2)

@@ -97,13 +97,15 @@ def sort_into_cells(positions, x_lo, x_hi, width, depth, n_x, n_y, n_z):
 
 
 @nb.njit(cache=True, inline="always")
-def separation(positions, i, j, width, depth):
-    """(dx, dy, dz) = r_i - r_j with the periodic images in y (and z); dz = 0 in 2D."""
-    dx = positions[i, 0] - positions[j, 0]
-    dy = minimum_image(positions[i, 1] - positions[j, 1], width)
+def separation(first, i, second, j, width, depth):
+    """(dx, dy, dz) = first[i] - second[j] with the periodic images in y (and z); dz = 0 in 2D.
+    Two grains: separation(positions, i, positions, j, ...); a grain's displacement since the
+    list was built: separation(positions, i, reference, i, ...)."""
+    dx = first[i, 0] - second[j, 0]
+    dy = minimum_image(first[i, 1] - second[j, 1], width)
     dz = 0.0
     if depth is not None:
-        dz = minimum_image(positions[i, 2] - positions[j, 2], depth)
+        dz = minimum_image(first[i, 2] - second[j, 2], depth)
     return dx, dy, dz
 
 
@@ -125,7 +127,7 @@ def _cell_pairs(i, c, positions, radii, width, depth, skin, cell_start, members,
         j = members[m]
         if j <= i:
             continue
-        dx, dy, dz = separation(positions, i, j, width, depth)
+        dx, dy, dz = separation(positions, i, positions, j, width, depth)
         cut = radii[i] + radii[j] + skin
         if squared_distance(dx, dy, dz, depth) < cut * cut:
             if write:
@@ -192,19 +194,8 @@ def fill_pairs(positions, radii, width, depth, skin, x_lo, x_hi, cell_size, pair
 @nb.njit(cache=True, inline="always")
 def squared_displacement(positions, reference, i, width, depth):
     """|x_i - x_i(reference)|^2 with the periodic images in y (and z)."""
-    dx, dy, dz = separation_from(positions, reference, i, width, depth)
+    dx, dy, dz = separation(positions, i, reference, i, width, depth)
     return squared_distance(dx, dy, dz, depth)
-
-
-@nb.njit(cache=True, inline="always")
-def separation_from(positions, reference, i, width, depth):
-    """x_i - x_i(reference) as (dx, dy, dz), periodic images in y (and z); dz = 0 in 2D."""
-    dx = positions[i, 0] - reference[i, 0]
-    dy = minimum_image(positions[i, 1] - reference[i, 1], width)
-    dz = 0.0
-    if depth is not None:
-        dz = minimum_image(positions[i, 2] - reference[i, 2], depth)
-    return dx, dy, dz
 
 
 @nb.njit(cache=True)

@@ -56,7 +56,7 @@ def contact_observables(
     for p in range(count):
         i = pairs[0, p]
         j = pairs[1, p]
-        dx, dy, dz = separation(positions, i, j, width, depth)
+        dx, dy, dz = separation(positions, i, positions, j, width, depth)
         dist = math.sqrt(squared_distance(dx, dy, dz, depth))
         delta = radii[i] + radii[j] - dist
         if delta > 0.0:
@@ -115,7 +115,7 @@ def pair_overlap(positions, radii, pairs, p, width, depth):
     R_i + R_j - |r_ij| (minimum image in y and z), positive when the two grains touch."""
     i = pairs[0, p]
     j = pairs[1, p]
-    dx, dy, dz = separation(positions, i, j, width, depth)
+    dx, dy, dz = separation(positions, i, positions, j, width, depth)
     return i, j, radii[i] + radii[j] - math.sqrt(squared_distance(dx, dy, dz, depth))
 
 
