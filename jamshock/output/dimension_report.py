@@ -61,6 +61,7 @@ def dimension_quantities(scaling, shocks, hugoniot):
         delta0=[float(d) for d in scaling.delta0.values],
         packings=int(scaling.sizes["delta0"] * scaling.sizes["seed"]),
         runs=int(scaling.in_hertz_range.sum()),
+        runs_used=int(scaling.runs_used),
     )
 
 

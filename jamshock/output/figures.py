@@ -94,7 +94,7 @@ def dimension_collapse(scalings, stem):
                     markers[dimension], ms=4, color=colour, mfc="none" if dimension == 3 else colour, alpha=0.8)
         keys.append(_key(marker=markers[dimension], label=f"{'disks, 2D' if dimension == 2 else 'spheres, 3D'}: "
                          f"$\\delta_0$ from {float(scaling.delta0[0]):.0e} to {float(scaling.delta0[-1]):.0e} "
-                         "(colour: $\\delta_0$, light to dark)", filled=dimension == 2))
+                         "(colour: smallest $\\delta_0$ dark, largest light)", filled=dimension == 2))
     first = scalings[min(scalings)]
     ax.plot(first.theory_u_p_ratio, first.theory_v_s_ratio, "k-", lw=1.5)
     keys.append(_key(marker="", line="-", colour="k", label="model, Eqs. 2 + 5 (no dimension)"))
