@@ -60,14 +60,6 @@ def box_size(n, phi, aspect, grain_area=None, dimension=2):
     return width, aspect * width
 
 
-def grains_in_box(width, length, phi, depth=None):
-    """Number of grains that fill a width x length (x depth in 3D) box at packing fraction phi
-    (on average)."""
-    if depth is None:
-        return int(round(width * length * phi / MEAN_GRAIN_AREA))
-    return int(round(width * depth * length * phi / mean_grain_volume(3)))
-
-
 def box_cross_section(attrs):
     """The cross-section across the piston's motion of a run or packing file from its
     attributes: box_width in 2D, box_width x box_depth in 3D (forces over it are stresses)."""
