@@ -6,7 +6,9 @@ runs the same packing in LAMMPS (Debian's `lammps`) for comparison.  Each prints
 md: ns per particle-step of the piston integrator (median of repeats, compilation excluded),
 on a packing of disks (or, with --dimension 3, spheres) at delta0 (a 10 000-grain packing tiled
 along the periodic y for larger N);
-`--threads 1,2` times both counts in turns in one process and prints the speed-up.
+`--threads 1,2` times both counts in turns in one process and prints the speed-up;
+`--friction [mu]` times frictional grains (`md.friction`) in turns with frictionless ones and
+prints the cost ratio.
 packing: wall time, FIRE iterations, final delta0 and residual of `make_packing` (`--seed`).
 series: one decompression series per seed against independent packings (Z, phi, c_M).
 """
@@ -34,15 +36,20 @@ def _packing_for_md(n, delta0, seed, dimension=2):
 
 
 def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, seed=0,
-             dimension=2):
+             dimension=2, friction=None):
     """ns per particle-step on each thread count in `threads`.  With several counts the repeats
     take turns (1, 2, 1, 2, ...), so that every count sees the machine in the same state, and
-    `speedup` is the median over rounds of the first count's time over each count's."""
+    `speedup` is the median over rounds of the first count's time over each count's.
+
+    friction: Coulomb's mu (`md.friction`, Mindlin's ratio at nu = 0.25): each repeat then runs
+    the frictionless and the frictional engine in turns, on the first thread count, and
+    `friction_cost` is the median over rounds of the frictional time over the frictionless."""
     import numba
     import numpy as np
 
     from .md.contact import mean_pair_prefactor
     from .md.forces import compute_forces, force_buffers
+    from .md.friction import frictional_state, mindlin_ratio, spin_components
     from .md.integrator import Grains, Walls, verlet_steps
     from .model.theory import chain_sound_speed, crossover_speed
     from .piston.parameters import expected_max_overlap, time_step
@@ -56,31 +63,43 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
     dt = time_step(packing.radii, expected_max_overlap(delta0, u_p, 0.0, *grains), 0.05, *grains)
     threads = [int(t) for t in np.atleast_1d(threads)]
 
-    def run(count, n_steps):
+    def run(count, n_steps, mu=0.0):
         numba.set_num_threads(count)
         positions = packing.positions.copy()
         velocities = np.zeros_like(positions)
         forces = np.zeros_like(positions)
-        nl = packing.neighbor_list(-1.0, packing.length + 1.0)
+        nl = packing.neighbor_list(-1.0, packing.length + 1.0,
+                                   history_rows=dimension + 1 if mu > 0.0 else 0)
+        state = None
+        if mu > 0.0:
+            state = frictional_state(mu, mindlin_ratio(0.25), packing.masses, packing.radii,
+                                     dimension, nl.pairs.shape[1])._replace(history=nl.history)
         compute_forces(positions, velocities, packing.radii, nl.pairs, nl.n_pairs,
                        packing.width, packing.depth, packing.alpha, packing.form, 0.0, 0.0, 1.0,
                        packing.length, 0.0, forces,
-                       force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], count))
+                       force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], count,
+                                     0 if state is None else spin_components(dimension)),
+                       state, dt)
         start = time.perf_counter()
         rebuilds = verlet_steps(
             Grains(positions, velocities, forces, nl.radii, 1.0 / packing.masses), packing.width,
             packing.depth, packing.contact_law(), Walls(float(u_p), 0.0, 1.0, packing.length), nl.table(),
-            nl.n_pairs, count, 0.0, dt, n_steps, 0.0, 0.0,
+            nl.n_pairs, count, 0.0, dt, n_steps, 0.0, 0.0, state,
         )[-1]
         return time.perf_counter() - start, rebuilds, nl.n_pairs / packing.n
 
     previous = numba.get_num_threads()
     run(max(threads), 10)  # compiles
+    if friction is not None:
+        run(threads[0], 10, friction)
     timings = {count: [] for count in threads}
+    frictional = []
     for _ in range(repeats):
         for count in threads:
             seconds, rebuilds, pairs_per_grain = run(count, steps)
             timings[count].append(seconds)
+        if friction is not None:
+            frictional.append(run(threads[0], steps, friction)[0])
     numba.set_num_threads(previous)
     ns = [1e9 * float(np.median(timings[count])) / (steps * packing.n) for count in threads]
     result = {"benchmark": "md", "dimension": dimension, "n": packing.n, "threads": threads,
@@ -88,6 +107,10 @@ def bench_md(n, threads=(1,), delta0=1e-2, up_ratio=1.0, steps=2000, repeats=3, 
               "delta0": delta0, "u_p": u_p, "dt": dt, "ns_per_particle_step": ns,
               "repeats_s": [timings[count] for count in threads],
               "verlet_rebuilds": rebuilds, "pairs_per_grain": pairs_per_grain}
+    if friction is not None:
+        result.update(friction=friction, frictional_ns_per_particle_step=1e9 * float(
+            np.median(frictional)) / (steps * packing.n), frictional_repeats_s=frictional,
+            friction_cost=float(np.median(np.array(frictional) / np.array(timings[threads[0]]))))
     if len(threads) == 1:
         result.update(threads=threads[0], ns_per_particle_step=ns[0], repeats_s=timings[threads[0]])
         return result
@@ -215,6 +238,8 @@ def main(argv=None):
     md.add_argument("--repeats", type=int, default=3)
     md.add_argument("--dimension", type=int, choices=(2, 3), default=2,
                     help="2: disks (the default), 3: spheres")
+    md.add_argument("--friction", type=float, nargs="?", const=0.3, default=None,
+                    help="also time frictional grains of this mu (0.3 if none given) in turns")
     lm = sub.add_parser("lammps", help="the same packing in LAMMPS, for comparison")
     lm.add_argument("--n", type=int, default=10_000)
     lm.add_argument("--delta0", type=float, default=1e-2)
@@ -235,7 +260,7 @@ def main(argv=None):
         threads = [int(t) for t in args.threads.split(",")]
         os.environ.setdefault("NUMBA_NUM_THREADS", str(max(threads)))
         result = bench_md(args.n, threads, args.delta0, steps=args.steps, repeats=args.repeats,
-                          dimension=args.dimension)
+                          dimension=args.dimension, friction=args.friction)
     elif args.which == "lammps":
         result = bench_lammps(args.n, args.delta0, steps=args.steps, dimension=args.dimension)
     elif args.which == "series":

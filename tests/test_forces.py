@@ -29,7 +29,7 @@ def _system(seed, n=70, depth=None):
 
 def _energy(positions, radii, nl, alpha, form, piston):
     return contact_observables(positions, radii, nl.pairs, nl.n_pairs, WIDTH, nl.depth, alpha,
-                               form, *piston, LENGTH)[0].sum()
+                               form, *piston, LENGTH, None)[0].sum()
 
 
 def _forces(positions, radii, nl, alpha, form, piston, shares=None):
@@ -37,7 +37,7 @@ def _forces(positions, radii, nl, alpha, form, piston, shares=None):
     totals = compute_forces(positions, np.zeros_like(positions), radii, nl.pairs, nl.n_pairs,
                             WIDTH, nl.depth, alpha, form, *piston, LENGTH, 0.0, forces,
                             force_buffers(len(radii), positions.shape[1], nl.pairs.shape[1],
-                                          shares or numba.get_num_threads()))
+                                          shares or numba.get_num_threads()), None, 0.0)
     return forces, totals
 
 
@@ -97,7 +97,7 @@ def test_damping_dissipates_relative_normal_motion(depth):
     _, _, power = compute_forces(positions, velocities, radii, nl.pairs, nl.n_pairs, WIDTH, depth,
                                  2.5, PAPER, -5.0, 0.0, 1.0, LENGTH, 0.7, forces,
                                  force_buffers(2, positions.shape[1], nl.pairs.shape[1],
-                                               numba.get_num_threads()))
+                                               numba.get_num_threads()), None, 0.0)
     elastic = 4 / 3 * 0.25 * 0.1**1.5
     assert forces[0, 0] == pytest.approx(-(elastic + 0.7 * 0.2))
     assert np.all(forces[:, 1:] == 0.0)

@@ -19,7 +19,7 @@ from jamshock.systems.chain import precompressed_chain
 def _energy(packing, positions, velocities, nl):
     potential = contact_observables(positions, packing.radii, nl.pairs, nl.n_pairs,
                                     packing.width, packing.depth, packing.alpha, packing.form,
-                                    0.0, 0.0, 1.0, packing.length)[0].sum()
+                                    0.0, 0.0, 1.0, packing.length, None)[0].sum()
     return potential + 0.5 * np.sum(packing.masses * (velocities**2).sum(axis=1))
 
 
@@ -34,7 +34,8 @@ def test_nve_energy_and_transverse_momentum_conservation(fixture, request):
     forces = np.zeros_like(positions)
     args = (positions, velocities, packing.radii, nl.pairs, nl.n_pairs, packing.width,
             packing.depth, packing.alpha, packing.form, 0.0, 0.0, 1.0, packing.length, 0.0, forces,
-            force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], numba.get_num_threads()))
+            force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], numba.get_num_threads()),
+            None, 0.0)
     compute_forces(*args)
     e0 = _energy(packing, positions, velocities, nl)
     momentum0 = packing.masses @ velocities
@@ -45,7 +46,7 @@ def test_nve_energy_and_transverse_momentum_conservation(fixture, request):
         nl.n_pairs, *_ = verlet_steps(
             Grains(positions, velocities, forces, nl.radii, 1.0 / packing.masses), packing.width,
             packing.depth, packing.contact_law(), Walls(0.0, 0.0, 1.0, packing.length), nl.table(),
-            nl.n_pairs, numba.get_num_threads(), 0.0, dt, 250, 0.0, 0.0,
+            nl.n_pairs, numba.get_num_threads(), 0.0, dt, 250, 0.0, 0.0, None,
         )
         assert nl.n_pairs > 0
         energies.append(_energy(packing, positions, velocities, nl))

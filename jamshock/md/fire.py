@@ -221,7 +221,7 @@ def fire_loop(positions, radii, width, depth, length, law, table, count, threads
     downhill = 0
     compute_forces(
         positions, None, radii, pairs, count, width, depth, alpha, form,
-        0.0, 0.0, 0.0, length, 0.0, forces, buffers,
+        0.0, 0.0, 0.0, length, 0.0, forces, buffers, None, 0.0,
     )
     _hold(forces, frozen)
     fmax2 = 0.0
@@ -246,12 +246,12 @@ def fire_loop(positions, radii, width, depth, length, law, table, count, threads
         moved = _step(positions, velocities, forces, table.reference, width, depth, dt, 1.0 - mix,
                       scale, settings.max_step, retreat, threads)
         if moved > 0.5 * table.skin:
-            count = rebuild_verlet_lists(positions, radii, width, depth, table)
+            count = rebuild_verlet_lists(positions, radii, width, depth, table, count)
             if count < 0:
                 return LIST_OVERFLOW, it + 1, math.sqrt(fmax2), count
         compute_forces(
             positions, None, radii, pairs, count, width, depth, alpha, form,
-            0.0, 0.0, 0.0, length, 0.0, forces, buffers,
+            0.0, 0.0, 0.0, length, 0.0, forces, buffers, None, 0.0,
         )
         _hold(forces, frozen)
     fmax = math.sqrt(_reductions(forces, velocities, threads, depth)[0])

@@ -21,6 +21,7 @@ import numba as nb
 import numpy as np
 
 from .contact import _power, contact_force, pair_prefactor, wall_prefactor
+from .friction import SLIDING, STIFFNESS_WORK, kick_spins, open_contact, tangential_force
 from .neighbors import separation, squared_distance
 
 
@@ -61,12 +62,19 @@ def piston_contact(x, y, piston_x, amplitude, wavenumber):
 
 @nb.njit(inline="always")
 def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
-                 pair_force, hertz):
+                 pair_force, hertz, history, spins, coefficient, ratio, dt):
     """Force on i of every listed pair (i, j) into pair_force (d, count); returns the dashpot
-    power.  One iteration per pair with no writes shared between pairs, so that the parallel
+    power, and the sliding loss and stiffness work of the step.  One iteration per pair with no writes shared between pairs, so that the parallel
     loop is also a SIMD loop; `hertz` (a constant where this is inlined) makes the exponent a
-    constant 3/2, so that no pow is left in the loop for alpha = 5/2."""
+    constant 3/2, so that no pow is left in the loop for alpha = 5/2.
+
+    With a tangential `history` (`friction.Friction`'s history, spins, mu and r, passed as
+    arguments: see `friction.tangential_force`; None: frictionless, and its code is pruned)
+    the tangential force of each contact is added, its history advanced by dt, and the torque
+    on i and on j written to pair_force's rows d..d+s-1 and d+s..d+2s-1."""
     dissipation = 0.0
+    sliding = 0.0
+    stiffness_work = 0.0
     for p in nb.prange(count):
         i = pairs[0, p]
         j = pairs[1, p]
@@ -77,7 +85,9 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha
         # Branch-free for grains out of contact (delta <= 0 gives f = 0): the contact test is a
         # coin toss for Verlet neighbours, and a branch would stop the loop being vectorised.
         delta = max(radii[i] + radii[j] - r2 * inv_dist, 0.0)
-        f = pair_prefactor(radii[i], radii[j], form) * _power(delta, 1.5 if hertz else alpha - 1.0)
+        eps = pair_prefactor(radii[i], radii[j], form)
+        f = eps * _power(delta, 1.5 if hertz else alpha - 1.0)
+        elastic = f
         if velocities is not None:
             if delta > 0.0:
                 vn = (
@@ -94,7 +104,33 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha
         pair_force[1, p] = f * dy
         if depth is not None:
             pair_force[2, p] = f * dz
-    return dissipation
+        if history is not None:
+            d = positions.shape[1]
+            if delta > 0.0:
+                fx, fy, fz, tx, ty, tz, li, lj, slid, work = tangential_force(
+                    history, spins, coefficient, ratio, p, i, j, dx * inv_dist, dy * inv_dist,
+                    dz * inv_dist, delta, eps, alpha, elastic, velocities, radii, dt, depth,
+                )
+                sliding += slid
+                stiffness_work += work
+                pair_force[0, p] += fx
+                pair_force[1, p] += fy
+                if depth is None:
+                    pair_force[2, p] = -li * tz
+                    pair_force[3, p] = -lj * tz
+                else:
+                    pair_force[2, p] += fz
+                    pair_force[3, p] = -li * tx
+                    pair_force[4, p] = -li * ty
+                    pair_force[5, p] = -li * tz
+                    pair_force[6, p] = -lj * tx
+                    pair_force[7, p] = -lj * ty
+                    pair_force[8, p] = -lj * tz
+            else:
+                stiffness_work += open_contact(history, p)
+                for r in range(d, pair_force.shape[0]):
+                    pair_force[r, p] = 0.0
+    return dissipation, sliding, stiffness_work
 
 
 @nb.njit(cache=True)
@@ -119,10 +155,12 @@ def _bands(pairs, count, n, parts):
 
 
 @nb.njit(cache=True, inline="always")
-def _scatter(pairs, lo, hi, pair_force, first, end, total, spill, depth):
+def _scatter(pairs, lo, hi, pair_force, first, end, total, spill, depth, spinning):
     """Add the pairs lo..hi, whose first grains lie in [first, end), to the grains: +f on i and
-    -f on j (Newton's third law).  Grains of the band [first, end) are zeroed and summed in
-    `total`, grains j >= end in `spill`; returns one past the last grain written in `spill`."""
+    -f on j (Newton's third law), and, if `spinning` (None: frictionless), each grain's own
+    torque (pair_force's rows after the forces).  Grains of the band [first, end) are zeroed
+    and summed in `total`, grains j >= end in `spill`; returns one past the last grain written
+    in `spill`."""
     last = end
     for p in range(lo, hi):
         last = max(last, pairs[1, p] + 1)
@@ -145,28 +183,42 @@ def _scatter(pairs, lo, hi, pair_force, first, end, total, spill, depth):
             spill[j, 1] -= pair_force[1, p]
             if depth is not None:
                 spill[j, 2] -= pair_force[2, p]
+        if spinning is not None:
+            d = 2 if depth is None else 3
+            s = total.shape[1] - d
+            for k in range(s):
+                total[i, d + k] += pair_force[d + k, p]
+                if j < end:
+                    total[j, d + k] += pair_force[d + s + k, p]
+                else:
+                    spill[j, d + k] += pair_force[d + s + k, p]
     return last
 
 
 @nb.njit(cache=True)
-def force_buffers(n, dimension, capacity, threads):
+def force_buffers(n, dimension, capacity, threads, spins=0):
     """Work arrays of `pair_forces` for n grains in `dimension` (2 or 3), a pair table of
     `capacity` columns and `threads` shares (numba.get_num_threads() of the caller: asking for
-    it inside a jitted kernel would keep Numba from caching it): (pair_force (d, capacity),
-    pair_total (n, d), spill (threads, n, d)).  Loops allocate them once, not at every step: arrays this large
+    it inside a jitted kernel would keep Numba from caching it): (pair_force (d + 2s, capacity),
+    pair_total (n, d + s), spill (threads, n, d + s)), s = `spins`, the spin components of a
+    frictional system (0 without friction).  Loops allocate them once, not at every step: arrays this large
     come fresh from the kernel each time, and at N = 100 000 their page faults took all of the
     second thread's gain (47 ns per particle-step on 2 threads as on 1; 27 ns with the buffers
     kept)."""
-    return (np.empty((dimension, capacity)), np.empty((n, dimension)),
-            np.empty((threads, n, dimension)))
+    return (np.empty((dimension + 2 * spins, capacity)), np.empty((n, dimension + spins)),
+            np.empty((threads, n, dimension + spins)))
 
 
 @nb.njit(cache=True, parallel=True, fastmath=True)
 def pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
-                buffers):
+                buffers, friction, dt):
     """Grain-grain force on every grain: returns (pair_total (N, d), dissipation), the sum of
     the listed pairs' forces on each grain and the power dissipated by the dashpots;
     pair_total is a view of `buffers` (`force_buffers`), valid until the next call.
+
+    friction: None, or a `friction.Friction` whose tangential forces are added (its history
+    advanced by one step dt, velocities needed); pair_total's columns d.. are then each grain's
+    torque, and the ledger gains the step's sliding loss and stiffness work.
 
     Two parallel passes: the force of each of the `count` listed pairs (vectorised); then each
     of the buffers' shares of the pairs adds its forces to both grains of each pair.  A share
@@ -179,23 +231,37 @@ def pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha,
     n = positions.shape[0]
     pair_force, pair_total, spill = buffers
     threads = spill.shape[0]  # share t spills into spill[t, j], band[t + 1] <= j < spilled[t]
-    if alpha == 2.5:
-        dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, depth,
-                                   alpha, form, damping, pair_force, True)
+    if friction is None:
+        if alpha == 2.5:
+            dissipation, _, _ = _pair_forces(positions, velocities, radii, pairs, count, width,
+                                             depth, alpha, form, damping, pair_force, True, None,
+                                             None, 0.0, 0.0, dt)
+        else:
+            dissipation, _, _ = _pair_forces(positions, velocities, radii, pairs, count, width,
+                                             depth, alpha, form, damping, pair_force, False, None,
+                                             None, 0.0, 0.0, dt)
     else:
-        dissipation = _pair_forces(positions, velocities, radii, pairs, count, width, depth,
-                                   alpha, form, damping, pair_force, False)
+        dissipation, sliding, stiffness_work = _pair_forces(
+            positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
+            pair_force, alpha == 2.5, friction.history, friction.spins, friction.coefficient,
+            friction.stiffness_ratio, dt,
+        )
+        friction.ledger[SLIDING] += sliding
+        friction.ledger[STIFFNESS_WORK] += stiffness_work
     pair_start, band = _bands(pairs, count, n, threads)
     spilled = np.empty(threads, dtype=np.int64)
     for t in nb.prange(threads):
         spilled[t] = _scatter(pairs, pair_start[t], pair_start[t + 1], pair_force, band[t],
-                              band[t + 1], pair_total, spill[t], depth)
+                              band[t + 1], pair_total, spill[t], depth, friction)
     for t in range(threads - 1):
         for j in range(band[t + 1], spilled[t]):
             pair_total[j, 0] += spill[t, j, 0]
             pair_total[j, 1] += spill[t, j, 1]
             if depth is not None:
                 pair_total[j, 2] += spill[t, j, 2]
+            if friction is not None:
+                for k in range(positions.shape[1], pair_total.shape[1]):
+                    pair_total[j, k] += spill[t, j, k]
     return pair_total, dissipation
 
 
@@ -248,17 +314,19 @@ def grain_force(i, pair_total, positions, radii, alpha, form, piston_x, amplitud
 @nb.njit(cache=True, parallel=True, fastmath=True)
 def compute_forces(
     positions, velocities, radii, pairs, count, width, depth, alpha, form,
-    piston_x, amplitude, wavenumber, wall_x, damping, forces, buffers,
+    piston_x, amplitude, wavenumber, wall_x, damping, forces, buffers, friction, dt,
 ):
     """Total force on every grain, written into `forces` (N, d): `pair_forces` (see there for
-    velocities, depth and buffers), then the walls' by `grain_force`.
+    velocities, depth, buffers, friction and dt), then the walls' by `grain_force`; with
+    friction the torques go to friction.torques (the walls are frictionless).
 
     Returns (piston_force, wall_force, dissipation): the x force the piston exerts on the grains
     (>= 0), the x force the grains exert on the right wall (>= 0), and the power dissipated by
     the dashpots (>= 0).
     """
     pair_total, dissipation = pair_forces(
-        positions, velocities, radii, pairs, count, width, depth, alpha, form, damping, buffers
+        positions, velocities, radii, pairs, count, width, depth, alpha, form, damping, buffers,
+        friction, dt,
     )
     pushed = 0.0
     resisted = 0.0
@@ -269,4 +337,7 @@ def compute_forces(
         )
         pushed += on_piston
         resisted += on_wall
+    if friction is not None:  # the torques, and no kick
+        kick_spins(friction.spins, friction.torques, friction.inv_inertia, pair_total,
+                   positions.shape[1], 0.0, 0)
     return pushed, resisted, dissipation

@@ -15,6 +15,7 @@ import numba as nb
 import numpy as np
 
 from .forces import force_buffers, grain_force, pair_forces
+from .friction import kick_spins
 from .neighbors import rebuild_verlet_lists, squared_displacement, wrap_transverse
 
 
@@ -73,8 +74,7 @@ def _close_step(
     """End a step and, if go_on, open the next one, in one pass over the grains: forces =
     F(t + dt) from the pairs' forces (`forces.pair_forces`) and the walls, the closing half
     kick, and then the next step's half kick and drift (velocity Verlet as leapfrog: one pass
-    instead of three).  Returns (piston_force, wall_force, largest displacement from
-    `reference`)."""
+    instead of three).  Returns (piston_force, wall_force, largest displacement from `reference`)."""
     pushed = 0.0
     resisted = 0.0
     largest = 0.0
@@ -98,7 +98,7 @@ def _close_step(
 
 @nb.njit(cache=True)
 def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt, steps,
-                 piston_force, dissipation):
+                 piston_force, dissipation, friction):
     """Advance `steps` velocity-Verlet steps from time t0; grains.forces must hold F(t0) on
     entry, and hold F(t0 + steps dt) on return, with the velocities at that time.
 
@@ -106,7 +106,10 @@ def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt
     depth D in 3D (None: 2D); law: `ContactLaw`;
     walls: `Walls`, the piston face at u_P t; table, count: the Verlet list
     (`neighbors.VerletTable` and its number of pairs), rebuilt here as grains move; threads:
-    see `forces.force_buffers`.  Returns (count, piston_force, dissipation, wall_force, work,
+    see `forces.force_buffers`; friction: None (frictionless grains: its code is pruned), or a
+    `friction.Friction` whose history is the table's, whose spins and torques are advanced with
+    the velocities and forces, and whose ledger gains the steps' sliding loss and stiffness
+    work.  Returns (count, piston_force, dissipation, wall_force, work,
     dissipated, rebuilds): the number of listed pairs after the last rebuild, or -1 if they
     overflowed the table (the state is then mid-step and the run cannot go on); piston_force,
     dissipation and wall_force at the last step (the first two carry the trapezoid rule into
@@ -119,34 +122,47 @@ def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt
     alpha, form, damping = law.alpha, law.form, law.damping
     u_p, amplitude, wavenumber, wall_x = walls.u_p, walls.amplitude, walls.wavenumber, walls.wall_x
     reference, skin = table.reference, table.skin
-    buffers = force_buffers(positions.shape[0], positions.shape[1], table.pairs.shape[1], threads)
+    spins = 0 if friction is None else friction.spins.shape[1]
+    buffers = force_buffers(positions.shape[0], positions.shape[1], table.pairs.shape[1], threads,
+                            spins)
     h = 0.5 * dt
     wall_force = 0.0
     work = 0.0
     dissipated = 0.0
     rebuilds = 0
     moved = _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, depth, reference)
+    if friction is not None:
+        kick_spins(friction.spins, friction.torques, friction.inv_inertia, None, 0, h, 1)
     for s in range(steps):
         if moved > 0.5 * skin:
-            count = rebuild_verlet_lists(positions, radii, width, depth, table)
+            count = rebuild_verlet_lists(positions, radii, width, depth, table, count)
             if count < 0:
                 return -1, piston_force, dissipation, wall_force, work, dissipated, rebuilds
             rebuilds += 1
-        if damping > 0.0:
+        if friction is not None:
             pair_total, new_dissipation = pair_forces(
                 positions, velocities, radii, table.pairs, count, width, depth, alpha, form,
-                damping, buffers,
+                damping, buffers, friction, dt,
+            )
+        elif damping > 0.0:
+            pair_total, new_dissipation = pair_forces(
+                positions, velocities, radii, table.pairs, count, width, depth, alpha, form,
+                damping, buffers, None, dt,
             )
         else:
             pair_total, new_dissipation = pair_forces(
                 positions, None, radii, table.pairs, count, width, depth, alpha, form, 0.0,
-                buffers,
+                buffers, None, dt,
             )
         new_force, wall_force, moved = _close_step(
             positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
             u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, depth,
             reference, s + 1 < steps,
         )
+        if friction is not None:
+            # the closing half kick of this step and, going on, the opening one of the next
+            kick_spins(friction.spins, friction.torques, friction.inv_inertia, pair_total,
+                       positions.shape[1], h, 2 if s + 1 < steps else 1)
         work += 0.5 * (piston_force + new_force) * u_p * dt
         dissipated += 0.5 * (dissipation + new_dissipation) * dt
         piston_force = new_force

@@ -22,6 +22,8 @@ from typing import NamedTuple
 import numba as nb
 import numpy as np
 
+from .friction import carry_history
+
 
 @nb.njit(cache=True, inline="always")
 def minimum_image(dy, width):
@@ -225,20 +227,32 @@ class VerletTable(NamedTuple):
     cell_size: float
     reference: np.ndarray    # (N, d) positions at the last build
     pairs: np.ndarray        # (2, capacity) uint32; the first `count` columns are the pairs
+    history: np.ndarray      # (rows, capacity) per-pair contact history (`friction`), carried
+                             # across rebuilds by pair identity; rows = 0: none kept
+    old_pairs: np.ndarray    # (2, capacity) and (rows, capacity): room for the table as it
+    old_history: np.ndarray  # was before a rebuild, while its history is carried over
 
 
 @nb.njit(cache=True)
-def rebuild_verlet_lists(positions, radii, width, depth, table):
-    """Rebuild the list at `positions` inside a compiled loop and make them the reference.
+def rebuild_verlet_lists(positions, radii, width, depth, table, count):
+    """Rebuild the list of `count` pairs at `positions` inside a compiled loop and make them
+    the reference; a contact history in the table goes with its pairs (`friction.carry_history`).
 
     Returns the number of pairs, or -1 if they overflow the table: the caller must then leave
     the loop and enlarge it (`VerletList.build`)."""
-    count = fill_pairs(positions, radii, width, depth, table.skin, table.x_lo, table.x_hi,
-                       table.cell_size, table.pairs)
-    if count > table.pairs.shape[1]:
+    keep = table.history.shape[0] > 0
+    if keep:
+        table.old_pairs[:, :count] = table.pairs[:, :count]
+        table.old_history[:, :count] = table.history[:, :count]
+    new_count = fill_pairs(positions, radii, width, depth, table.skin, table.x_lo, table.x_hi,
+                           table.cell_size, table.pairs)
+    if new_count > table.pairs.shape[1]:
         return -1
+    if keep:
+        carry_history(table.old_pairs, table.old_history, count, table.pairs, table.history,
+                      new_count, positions.shape[0])
     table.reference[:] = positions
-    return count
+    return new_count
 
 
 class VerletList:
@@ -252,7 +266,8 @@ class VerletList:
     loops, which otherwise costs about half of their scattered writes.
     """
 
-    def __init__(self, radii, width, x_lo, x_hi, skin=0.2, capacity=None, depth=None):
+    def __init__(self, radii, width, x_lo, x_hi, skin=0.2, capacity=None, depth=None,
+                 history_rows=0):
         self.radii = np.ascontiguousarray(radii, dtype=np.float64)
         self.width = float(width)
         self.depth = None if depth is None else float(depth)
@@ -265,15 +280,33 @@ class VerletList:
         self.pairs = np.zeros((2, capacity or (4 if depth is None else 8) * n), dtype=np.uint32)
         self.n_pairs = 0
         self.reference = np.zeros((n, 2 if depth is None else 3))
+        self.history = np.zeros((history_rows, self.pairs.shape[1]))
         self.builds = 0
+        self._room()
+
+    def _room(self):
+        # the spare tables of a rebuild, sized with the table (empty without a history)
+        rows = self.history.shape[0]
+        self.old_pairs = np.zeros((2, self.pairs.shape[1] if rows else 0), dtype=np.uint32)
+        self.old_history = np.zeros((rows, self.pairs.shape[1] if rows else 0))
 
     def build(self, positions):
+        """(Re)build the list at `positions`, enlarging the table if the pairs overflow it;
+        a history (history_rows > 0) follows its pairs."""
+        old_pairs = self.pairs[:, :self.n_pairs].copy()
+        old_history = self.history[:, :self.n_pairs].copy()
         while True:
             count = fill_pairs(positions, self.radii, self.width, self.depth, self.skin,
                                self.x_lo, self.x_hi, self.cell_size, self.pairs)
             if count <= self.pairs.shape[1]:
                 break
             self.pairs = np.zeros((2, count + count // 2), dtype=np.uint32)
+        if self.history.shape[1] != self.pairs.shape[1]:
+            self.history = np.zeros((self.history.shape[0], self.pairs.shape[1]))
+            self._room()
+        if self.history.shape[0]:
+            carry_history(old_pairs, old_history, old_pairs.shape[1], self.pairs, self.history,
+                          count, self.radii.size)
         self.n_pairs = int(count)
         self.reference[:] = positions
         self.builds += 1
@@ -281,7 +314,7 @@ class VerletList:
     def table(self):
         """The list as a `VerletTable`, valid until the next `build` (which may enlarge it)."""
         return VerletTable(self.skin, self.x_lo, self.x_hi, self.cell_size, self.reference,
-                           self.pairs)
+                           self.pairs, self.history, self.old_pairs, self.old_history)
 
     def update(self, positions):
         if max_displacement(positions, self.reference, self.width, self.depth) > 0.5 * self.skin:
@@ -293,7 +326,13 @@ class VerletList:
         """Enlarge the table (and rebuild) when the pairs fill more than `fraction` of it, so
         that compiled loops which rebuild on their own do not overflow it."""
         if self.n_pairs > fraction * self.pairs.shape[1]:
+            old_pairs, old_history = self.pairs, self.history
             self.pairs = np.zeros((2, 2 * self.pairs.shape[1]), dtype=np.uint32)
+            self.history = np.zeros((old_history.shape[0], self.pairs.shape[1]))
+            self._room()
+            # the history still sits with the old table: carry it from there
+            self.pairs[:, :self.n_pairs] = old_pairs[:, :self.n_pairs]
+            self.history[:, :self.n_pairs] = old_history[:, :self.n_pairs]
             self.build(positions)
 
 

@@ -33,9 +33,12 @@ def virial_trace(virial):
 @nb.njit(cache=True)
 def contact_observables(
     positions, radii, pairs, count, width, depth, alpha, form,
-    piston_x, amplitude, wavenumber, wall_x,
+    piston_x, amplitude, wavenumber, wall_x, tangential,
 ):
-    """Per-grain contact quantities.
+    """Per-grain contact quantities.  tangential: None (frictionless grains), or the pairs'
+    tangential history (`friction.Friction.history`, (d + 1, capacity)), whose springs' force
+    F_t = -k_t xi on i adds to the virial (symmetrised: (r_a F_b + r_b F_a) / 2 in xy) and
+    whose energy k_t |xi|^2 / 2 adds to the energy, half to each grain.
 
     Returns
       energy (N,)      potential energy: half of each pair's V plus the whole wall V
@@ -73,6 +76,21 @@ def contact_observables(
                     virial[a, 3] += 0.5 * dz * dz * f
                 contacts[a] += 1
                 overlap_sum[a] += delta
+            if tangential is not None:
+                k_t = tangential[-1, p]
+                fx = -k_t * tangential[0, p]
+                fy = -k_t * tangential[1, p]
+                fz = -k_t * tangential[2, p] if depth is not None else 0.0
+                spring = 0.25 * k_t * (tangential[0, p] ** 2 + tangential[1, p] ** 2
+                                       + (tangential[2, p] ** 2 if depth is not None else 0.0))
+                for side in range(2):
+                    a = i if side == 0 else j
+                    energy[a] += spring
+                    virial[a, 0] += 0.5 * dx * fx
+                    virial[a, 1] += 0.5 * dy * fy
+                    virial[a, 2] += 0.25 * (dx * fy + dy * fx)
+                    if depth is not None:
+                        virial[a, 3] += 0.5 * dz * fz
     for i in range(n):
         xi = positions[i, 0]
         ri = radii[i]

@@ -34,6 +34,9 @@ class PistonParameters:
                       `online_front.past_startup`)
     snapshot_fronts   take full snapshots when the front passes these fractions of the length
     skin              Verlet skin (diameters)
+    friction          Coulomb's mu between grains (0: frictionless grains, today's engine;
+                      `md.friction`); the walls are frictionless either way
+    poisson_ratio     the grains' nu, which sets Mindlin's k_t / k_n (`friction.mindlin_ratio`)
     """
 
     u_p: float
@@ -51,6 +54,8 @@ class PistonParameters:
     snapshot_fronts: tuple = (0.5,)
     skin: float = 0.2
     progress_seconds: float = 10.0
+    friction: float = 0.0
+    poisson_ratio: float = 0.25
 
     def __post_init__(self):
         checks = [
@@ -64,6 +69,8 @@ class PistonParameters:
             ("energy_tolerance", self.energy_tolerance > 0.0, "> 0"),
             ("frames", self.frames >= 2, ">= 2"),
             ("skin", self.skin > 0.0, "> 0"),
+            ("friction", self.friction >= 0.0, ">= 0"),
+            ("poisson_ratio", -1.0 < self.poisson_ratio < 0.5, "in (-1, 0.5)"),
         ]
         if self.dt is not None:
             checks.append(("dt", self.dt > 0.0, "> 0 (or None for the automatic rule)"))

@@ -42,18 +42,28 @@ SERIES_ATTRS = {
     "front_position_online": ("u_P/2 crossing of u(x) found during the run", "diameter"),
     "max_overlap": ("largest grain-grain or wall overlap", "diameter"),
 }
+#: the series a frictional run adds (`md.friction`): its K holds the spins' energy and its U the
+#: tangential springs'
+FRICTION_SERIES_ATTRS = {
+    "rotational_total": ("total rotational kinetic energy K_rot (part of K)", "E* diameter^2"),
+    "spring_total": ("energy of the tangential springs U_t (part of U)", "E* diameter^2"),
+    "sliding_dissipated": ("energy dissipated by Coulomb sliding D_slide", "E* diameter^2"),
+    "stiffness_work": ("energy the tangential springs gained as their stiffness followed the "
+                       "normal overlap at fixed displacement, S", "E* diameter^2"),
+}
 
 
 class Recorder:
     """Accumulates frames of binned fields and global series."""
 
-    def __init__(self, packing, bin_width):
+    def __init__(self, packing, bin_width, frictional=False):
         self.edges = np.arange(0.0, packing.length + bin_width, bin_width)
         self.centres = 0.5 * (self.edges[1:] + self.edges[:-1])
         self.area = bin_width * packing.cross_section  # the bin's volume (its area in 2D)
         self.components = COMPONENTS[packing.dimension]
         self.fields = {name: [] for name in FIELD_ATTRS}
-        self.series = {name: [] for name in SERIES_ATTRS}
+        self.series_attrs = {**SERIES_ATTRS, **(FRICTION_SERIES_ATTRS if frictional else {})}
+        self.series = {name: [] for name in self.series_attrs}
         self.times = []
         self.initial_positions = packing.positions.copy()
         self.arrival = np.full(packing.n, np.nan)
@@ -90,7 +100,7 @@ class Recorder:
         self._arrivals(t, velocities[:, 0], 0.5 * u_p)
         front = front_position(self.centres, velocity, u_p)
         totals = dict(totals, front_position_online=front)
-        for name in SERIES_ATTRS:
+        for name in self.series_attrs:
             self.series[name].append(totals[name])
         self.times.append(t)
         return front
@@ -112,7 +122,7 @@ class Recorder:
         data = {}
         for name, (long_name, units) in FIELD_ATTRS.items():
             data[name] = (("time", "x"), np.array(self.fields[name]), {"long_name": long_name, "units": units})
-        for name, (long_name, units) in SERIES_ATTRS.items():
+        for name, (long_name, units) in self.series_attrs.items():
             data[name] = ("time", np.array(self.series[name], dtype=float), {"long_name": long_name, "units": units})
         data["initial_position"] = (("grain", "component"), self.initial_positions,
                                     {"long_name": f"grain centre ({', '.join(self.components)}) at t = 0",

@@ -5,7 +5,8 @@ The packing starts at rest.  The piston face x_w(y, t) = u_P t + A (sin(2 pi y /
 moves at constant u_P (its motion is prescribed: an infinitely massive piston), the right wall
 is fixed, y (and z) periodic; in 3D the face is flat (A = 0).  Every frame the run records profiles along x (`recorder`), the
 piston and wall forces, and the energy budget  W_piston = (K - K0) + (U - U0) + D  (D: dashpot
-dissipation).
+dissipation).  Frictional grains (`params.friction` > 0, `md.friction`) add their spins'
+energy to K, their tangential springs' to U, and the sliding loss less the stiffness work to D.
 
 It stops by itself when the front (the u_P / 2 crossing of u(x)) passes `stop_fraction` of the
 box length, or at `t_max`.  NaNs, an overlap beyond the radius of the smaller grain of its
@@ -21,6 +22,15 @@ import numpy as np
 
 from ..md.contact import check_alpha
 from ..md.forces import compute_forces, force_buffers
+from ..md.friction import (
+    SLIDING,
+    STIFFNESS_WORK,
+    frictional_state,
+    mindlin_ratio,
+    rotational_energies,
+    spin_components,
+    spring_energy,
+)
 from ..md.integrator import Grains, Walls, verlet_steps
 from ..md.observables import contact_observables, kinetic_energies
 from .checks import (
@@ -60,7 +70,13 @@ def run_piston(packing, params, delta0=None, log=None):
     amplitude = params.amplitude
     wavenumber = 2.0 * np.pi / params.wavelength
     wall_x = packing.length
-    nl = packing.neighbor_list(-amplitude - 1.0, wall_x + 1.0, skin=params.skin)
+    frictional = params.friction > 0.0
+    nl = packing.neighbor_list(-amplitude - 1.0, wall_x + 1.0, skin=params.skin,
+                               history_rows=packing.dimension + 1 if frictional else 0)
+    friction = None
+    if frictional:
+        friction = frictional_state(params.friction, mindlin_ratio(params.poisson_ratio), masses,
+                                    packing.radii, packing.dimension, nl.pairs.shape[1])
     depth = packing.depth
     forces = np.zeros_like(positions)
     grains = Grains(positions, velocities, forces, nl.radii, inv_masses)
@@ -71,7 +87,12 @@ def run_piston(packing, params, delta0=None, log=None):
         return contact_observables(
             positions, packing.radii, nl.pairs, nl.n_pairs, packing.width, depth, packing.alpha,
             packing.form, params.u_p * t, amplitude, wavenumber, wall_x,
+            None if friction is None else nl.history,
         )
+
+    def with_history():
+        # the list's history array is replaced when the table grows
+        return None if friction is None else friction._replace(history=nl.history)
 
     obs0 = observables(0.0)
     if delta0 is None:
@@ -91,14 +112,17 @@ def run_piston(packing, params, delta0=None, log=None):
     piston_force, _, dissipation = compute_forces(
         positions, velocities, packing.radii, nl.pairs, nl.n_pairs, packing.width, depth,
         packing.alpha, packing.form, 0.0, amplitude, wavenumber, wall_x, params.damping, forces,
-        force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], nb.get_num_threads()),
+        force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], nb.get_num_threads(),
+                      0 if friction is None else spin_components(packing.dimension)),
+        with_history(), dt,
     )
     K0 = 0.0
     U0 = float(obs0[0].sum())
-    recorder = Recorder(packing, params.bin_width)
+    recorder = Recorder(packing, params.bin_width, frictional)
     totals = dict(piston_position=0.0, piston_force=piston_force, wall_force=0.0,
                   kinetic_total=K0, potential_total=U0, work=0.0, dissipated=0.0,
-                  energy_error=0.0, max_overlap=initial_max)
+                  energy_error=0.0, max_overlap=initial_max, rotational_total=0.0,
+                  spring_total=0.0, sliding_dissipated=0.0, stiffness_work=0.0)
     recorder.record(0.0, positions, velocities, masses, obs0, totals, params.u_p)
     snapshots = []
     pending = sorted(params.snapshot_fronts)
@@ -113,7 +137,7 @@ def run_piston(packing, params, delta0=None, log=None):
     while t < t_max:
         count, piston_force, dissipation, wall_force, dw, dd, nb_ = verlet_steps(
             grains, packing.width, depth, law, walls, nl.table(), nl.n_pairs, nb.get_num_threads(),
-            t, dt, steps_per_frame, piston_force, dissipation,
+            t, dt, steps_per_frame, piston_force, dissipation, with_history(),
         )
         if count < 0:
             raise SimulationError(
@@ -135,12 +159,22 @@ def run_piston(packing, params, delta0=None, log=None):
         check_overlaps(max_overlap, relative, step, t, dt)
         K = float(np.sum(kinetic_energies(masses, velocities)))
         U = float(obs[0].sum())
-        error = budget_error(K - K0, U - U0, dissipated, work)
+        lost = dissipated
+        if friction is not None:
+            rotational = float(rotational_energies(friction).sum())
+            springs = spring_energy(with_history(), nl.n_pairs)
+            K += rotational
+            lost += friction.ledger[SLIDING] - friction.ledger[STIFFNESS_WORK]
+        error = budget_error(K - K0, U - U0, lost, work)
         scale = max(work, abs(K - K0) + abs(U - U0))
         totals = dict(piston_position=params.u_p * t, piston_force=piston_force,
                       wall_force=wall_force, kinetic_total=K,
                       potential_total=U, work=work, dissipated=dissipated,
                       energy_error=error, max_overlap=max_overlap)
+        if friction is not None:
+            totals.update(rotational_total=rotational, spring_total=springs,
+                          sliding_dissipated=float(friction.ledger[SLIDING]),
+                          stiffness_work=float(friction.ledger[STIFFNESS_WORK]))
         front = recorder.record(t, positions, velocities, masses, obs, totals, params.u_p)
         check_energy(error, scale, U0, work, front, packing.length, params.energy_tolerance,
                      step, t, dt, params.dt_factor)

@@ -69,7 +69,7 @@ def energy_per_grain(packing, nl):
     """Contact energy (grain-grain and walls) per grain of a packing, E* diameter^d."""
     energy = contact_observables(packing.positions, packing.radii, nl.pairs, nl.n_pairs,
                                  packing.width, packing.depth, packing.alpha, packing.form,
-                                 0.0, 0.0, 0.0, packing.length)[0]
+                                 0.0, 0.0, 0.0, packing.length, None)[0]
     return float(energy.sum() / packing.n)
 
 

@@ -88,11 +88,12 @@ def heat(packing, heat_per_grain, dt, duration, tolerance, samples=200, settle=0
     threads = numba.get_num_threads()
     piston_force, _, _ = compute_forces(positions, velocities, packing.radii, nl.pairs, nl.n_pairs, width,
                                         depth, packing.alpha, packing.form, 0.0, 0.0, 0.0, length, 0.0,
-                                        forces, force_buffers(n, packing.dimension, nl.pairs.shape[1], threads))
+                                        forces, force_buffers(n, packing.dimension, nl.pairs.shape[1], threads),
+                                        None, 0.0)
 
     def energies_and_virial():
         obs = contact_observables(positions, packing.radii, nl.pairs, nl.n_pairs, width, depth,
-                                  packing.alpha, packing.form, 0.0, 0.0, 0.0, length)
+                                  packing.alpha, packing.form, 0.0, 0.0, 0.0, length, None)
         return float(kinetic_energies(masses, velocities).sum()), float(obs[0].sum()), float(obs[1][:, 0].sum())
 
     kinetic0, cold, _ = energies_and_virial()
@@ -102,7 +103,7 @@ def heat(packing, heat_per_grain, dt, duration, tolerance, samples=200, settle=0
     t = 0.0
     for _ in range(samples):
         count, piston_force, _, wall_force, _, _, _ = verlet_steps(
-            grains, width, depth, law, walls, nl.table(), nl.n_pairs, threads, t, dt, steps, piston_force, 0.0)
+            grains, width, depth, law, walls, nl.table(), nl.n_pairs, threads, t, dt, steps, piston_force, 0.0, None)
         if count < 0:
             raise RuntimeError(f"the Verlet list overflowed while heating: lower the heat or the time step (dt={dt:.3g})")
         nl.n_pairs = count

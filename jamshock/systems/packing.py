@@ -153,10 +153,11 @@ class Packing:
         fields.update(changes)
         return Packing(positions, history=dict(self.history), **fields)
 
-    def neighbor_list(self, x_lo=0.0, x_hi=None, skin=0.2):
-        """A built `VerletList` of the grains, its cells over [x_lo, x_hi] (default the box)."""
+    def neighbor_list(self, x_lo=0.0, x_hi=None, skin=0.2, history_rows=0):
+        """A built `VerletList` of the grains, its cells over [x_lo, x_hi] (default the box),
+        with `history_rows` rows of per-pair history (`md.friction`; 0: none)."""
         nl = VerletList(self.radii, self.width, x_lo, self.length if x_hi is None else x_hi,
-                        skin=skin, depth=self.depth)
+                        skin=skin, depth=self.depth, history_rows=history_rows)
         nl.build(self.positions)
         return nl
 
@@ -241,9 +242,10 @@ def mechanical_state(packing, nl=None):
         packing.positions, None, *args[1:],
         0.0, 0.0, 0.0, packing.length, 0.0, forces,
         force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], numba.get_num_threads()),
+        None, 0.0,
     )
     _, virial, _, wall_contacts, _ = contact_observables(
-        *args, 0.0, 0.0, 0.0, packing.length
+        *args, 0.0, 0.0, 0.0, packing.length, None
     )
     first, second, overlap, pair_force = contact_pairs(*args)
     d = packing.dimension

@@ -86,7 +86,8 @@ def _piston_force(packing, nl):
     left, _, _ = compute_forces(packing.positions, None, packing.radii, nl.pairs, nl.n_pairs, packing.width,
                                 packing.depth, packing.alpha, packing.form, 0.0, 0.0, 0.0, packing.length,
                                 0.0, forces, force_buffers(packing.n, packing.dimension, nl.pairs.shape[1],
-                                                           numba.get_num_threads()))
+                                                           numba.get_num_threads()),
+                                None, 0.0)
     return float(left), forces
 
 
