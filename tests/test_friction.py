@@ -2,6 +2,7 @@
 oblique loading and Coulomb's cap, rolling of a sliding grain, energy conservation, the
 history across Verlet-list rebuilds."""
 
+import json
 import math
 
 import numba
@@ -25,6 +26,8 @@ from jamshock.md.integrator import Grains, Walls, verlet_steps
 from jamshock.md.neighbors import VerletList
 from jamshock.md.observables import contact_observables, kinetic_energies
 from jamshock.piston.parameters import time_step
+
+from .lammps_collision import CASES, REFERENCE, engine_case, lammps_available, lammps_case
 
 NU = 0.25
 
@@ -327,3 +330,28 @@ def test_carry_history_follows_pair_identity():
     before = {tuple(p): old_history[:, k] for k, p in enumerate(old.tolist())}
     for k, pair in enumerate(map(tuple, new.tolist())):
         np.testing.assert_array_equal(history[:, k], before.get(pair, np.zeros(3)))
+
+
+def _lammps_cases():
+    if lammps_available():
+        return [{"speed": s, "impact": b, "spin": w, **lammps_case(s, b, w)} for s, b, w in CASES]
+    return json.loads(REFERENCE.read_text())["cases"]
+
+
+def test_oblique_collision_matches_lammps_granular():
+    # Two spheres collide off-centre (one spinning) under LAMMPS's pair granular (hertz,
+    # tangential mindlin, no damping) and the engine, same parameters (tests/lammps_collision.py;
+    # LAMMPS is run if installed, else its stored result).  With LAMMPS's lever for the surfaces'
+    # velocity (lever_shift 0) the two agree to round-off (measured 1e-13 after 4000 steps, in
+    # which the contact sticks and slides): tolerance 1e-10 of the largest velocity and spin.
+    # The engine's own lever, R - delta/2, differs by O(delta / R): its spins then differ by a
+    # few % at delta/R = 0.09, ten times less at delta/R = 0.014.
+    for case in _lammps_cases():
+        ours = engine_case(case["speed"], case["impact"], case["spin"])
+        for name in ("velocities", "spins"):
+            reference = np.array(case[name])
+            np.testing.assert_allclose(ours[name], reference, rtol=0,
+                                       atol=1e-10 * np.abs(reference).max())
+        own = engine_case(case["speed"], case["impact"], case["spin"], lever_shift=0.5)
+        difference = np.abs(np.array(own["spins"]) - case["spins"]).max()
+        assert 1e-6 < difference / np.abs(case["spins"]).max() < 0.2

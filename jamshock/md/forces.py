@@ -62,13 +62,15 @@ def piston_contact(x, y, piston_x, amplitude, wavenumber):
 
 @nb.njit(inline="always")
 def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
-                 pair_force, hertz, history, spins, coefficient, ratio, dt):
+                 pair_force, hertz, history, spins, coefficient, ratio, shift, dt):
     """Force on i of every listed pair (i, j) into pair_force (d, count); returns the dashpot
-    power, and the sliding loss and stiffness work of the step.  One iteration per pair with no writes shared between pairs, so that the parallel
+    power, and the sliding loss and stiffness work of the step.  One iteration per pair with no
+    writes shared between pairs, so that the parallel
     loop is also a SIMD loop; `hertz` (a constant where this is inlined) makes the exponent a
     constant 3/2, so that no pow is left in the loop for alpha = 5/2.
 
-    With a tangential `history` (`friction.Friction`'s history, spins, mu and r, passed as
+    With a tangential `history` (`friction.Friction`'s history, spins, mu, r and lever shift,
+    passed as
     arguments: see `friction.tangential_force`; None: frictionless, and its code is pruned)
     the tangential force of each contact is added, its history advanced by dt, and the torque
     on i and on j written to pair_force's rows d..d+s-1 and d+s..d+2s-1."""
@@ -108,8 +110,9 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha
             d = positions.shape[1]
             if delta > 0.0:
                 fx, fy, fz, tx, ty, tz, li, lj, slid, work = tangential_force(
-                    history, spins, coefficient, ratio, p, i, j, dx * inv_dist, dy * inv_dist,
-                    dz * inv_dist, delta, eps, alpha, elastic, velocities, radii, dt, depth,
+                    history, spins, coefficient, ratio, shift, p, i, j, dx * inv_dist,
+                    dy * inv_dist, dz * inv_dist, delta, eps, alpha, elastic, velocities, radii,
+                    dt, depth,
                 )
                 sliding += slid
                 stiffness_work += work
@@ -201,7 +204,8 @@ def force_buffers(n, dimension, capacity, threads, spins=0):
     `capacity` columns and `threads` shares (numba.get_num_threads() of the caller: asking for
     it inside a jitted kernel would keep Numba from caching it): (pair_force (d + 2s, capacity),
     pair_total (n, d + s), spill (threads, n, d + s)), s = `spins`, the spin components of a
-    frictional system (0 without friction).  Loops allocate them once, not at every step: arrays this large
+    frictional system (0 without friction).  Loops allocate them once, not at every step:
+    arrays this large
     come fresh from the kernel each time, and at N = 100 000 their page faults took all of the
     second thread's gain (47 ns per particle-step on 2 threads as on 1; 27 ns with the buffers
     kept)."""
@@ -235,16 +239,16 @@ def pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha,
         if alpha == 2.5:
             dissipation, _, _ = _pair_forces(positions, velocities, radii, pairs, count, width,
                                              depth, alpha, form, damping, pair_force, True, None,
-                                             None, 0.0, 0.0, dt)
+                                             None, 0.0, 0.0, 0.0, dt)
         else:
             dissipation, _, _ = _pair_forces(positions, velocities, radii, pairs, count, width,
                                              depth, alpha, form, damping, pair_force, False, None,
-                                             None, 0.0, 0.0, dt)
+                                             None, 0.0, 0.0, 0.0, dt)
     else:
         dissipation, sliding, stiffness_work = _pair_forces(
             positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
             pair_force, alpha == 2.5, friction.history, friction.spins, friction.coefficient,
-            friction.stiffness_ratio, dt,
+            friction.stiffness_ratio, friction.lever_shift, dt,
         )
         friction.ledger[SLIDING] += sliding
         friction.ledger[STIFFNESS_WORK] += stiffness_work

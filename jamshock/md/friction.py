@@ -19,15 +19,18 @@ module), which LIGGGHTS, MercuryDPM and yade share:
           when the contact opens (its spring's last energy counts as stiffness work: k_t -> 0)
 
 The surfaces' relative velocity uses the same lever arms l as the torques, so the tangential
-forces' power on the grains, F_t . v_t, is exactly the rate of work on the springs: LAMMPS takes
-the full radii there, a difference of order delta / R.  The walls (the piston and the far wall)
+forces' power on the grains, F_t . v_t, is exactly the rate of work on the springs.  LAMMPS
+takes the full radii there (and l in the torques), a difference of order delta / R:
+`Friction.lever_shift` = 0 reproduces it (tests: to 1e-13 over a collision), 1/2 is ours.
+The walls (the piston and the far wall)
 are frictionless.  No tangential dashpot.
 
 Energy.  A contact's spring holds U_t = k_t |xi|^2 / 2, and a cut dissipates D_slide.  Because
 k_t follows the normal overlap, the model is not conservative even when nothing slides: a change
 of k_t at fixed xi changes U_t by S = (k_t,new - k_t,old) |xi|^2 / 2 with no work done (LAMMPS's
 `mindlin` has the same term).  Per step both are defined so that the springs' work is the
-trapezoid rule's, as velocity Verlet's kinetic energy change is (`tangential_force`).  The kernels add D_slide and S up in `Friction.ledger`, so the
+trapezoid rule's, as velocity Verlet's kinetic energy change is (`tangential_force`).  The
+kernels add D_slide and S up in `Friction.ledger`, so the
 energy budget closes: W = dK + dK_rot + dU + D_slide + D_dashpot - S.
 
 Rotation: disks spin about z (one component, I = m R^2 / 2); spheres have three
@@ -60,6 +63,8 @@ class Friction(NamedTuple):
     history: np.ndarray       # (d + 1, capacity): xi of each listed pair (rows 0..d-1) and the
                               # k_t it last had (row d), aligned with the Verlet table's pairs
     ledger: np.ndarray        # (2,) D_slide and S accumulated (SLIDING, STIFFNESS_WORK)
+    lever_shift: float = 0.5  # the relative velocity's lever R - lever_shift delta (1/2: the
+                              # contact point, as in the torques; 0: LAMMPS's R)
 
 
 def mindlin_ratio(poisson_ratio):
@@ -85,13 +90,14 @@ def history_table(dimension, capacity):
     return np.zeros((dimension + 1, capacity))
 
 
-def frictional_state(coefficient, stiffness_ratio, masses, radii, dimension, capacity):
+def frictional_state(coefficient, stiffness_ratio, masses, radii, dimension, capacity,
+                     lever_shift=0.5):
     """A `Friction` for grains at rest with no tangential history."""
     n = len(radii)
     s = spin_components(dimension)
     return Friction(float(coefficient), float(stiffness_ratio), np.zeros((n, s)),
                     np.zeros((n, s)), 1.0 / moments_of_inertia(masses, radii, dimension),
-                    history_table(dimension, capacity), np.zeros(2))
+                    history_table(dimension, capacity), np.zeros(2), float(lever_shift))
 
 
 def rotational_energies(friction):
@@ -106,32 +112,35 @@ def spring_energy(friction, count):
 
 
 @nb.njit(cache=True, inline="always")
-def tangential_force(history, spins, coefficient, stiffness_ratio, p, i, j, nx, ny, nz, delta,
-                     eps, alpha, normal_force, velocities, radii, dt, depth):
+def tangential_force(history, spins, coefficient, stiffness_ratio, lever_shift, p, i, j, nx, ny,
+                     nz, delta, eps, alpha, normal_force, velocities, radii, dt, depth):
     """Advance contact p's history xi (`Friction.history`) by one step and return (F_t (3
     components, z = 0 in 2D), the torque's n x F_t (3 components; only z in 2D), l_i, l_j,
     sliding loss, stiffness work S).
 
-    spins: `Friction.spins`; coefficient, stiffness_ratio: mu and r; (nx, ny, nz): unit vector
+    spins: `Friction.spins`; coefficient, stiffness_ratio, lever_shift: the `Friction`'s;
+    (nx, ny, nz): unit vector
     from j to i; delta > 0 the overlap; eps the pair's prefactor; normal_force its elastic
     normal force; velocities (N, d) at the half step.  The arrays come as arguments, not in the
     `Friction`: a parallel loop's writes to arrays held in a tuple are lost (Numba 0.6x)."""
     li = radii[i] - 0.5 * delta
     lj = radii[j] - 0.5 * delta
+    ai = radii[i] - lever_shift * delta
+    aj = radii[j] - lever_shift * delta
     vx = velocities[i, 0] - velocities[j, 0]
     vy = velocities[i, 1] - velocities[j, 1]
     vz = 0.0
-    # contact-point velocity: v_i - v_j - (l_i omega_i + l_j omega_j) x n
+    # contact-point velocity: v_i - v_j - (a_i omega_i + a_j omega_j) x n, a = l by default
     if depth is None:
-        w = li * spins[i, 0] + lj * spins[j, 0]
+        w = ai * spins[i, 0] + aj * spins[j, 0]
         vx += w * ny
         vy -= w * nx
         xz = 0.0
     else:
         vz = velocities[i, 2] - velocities[j, 2]
-        wx = li * spins[i, 0] + lj * spins[j, 0]
-        wy = li * spins[i, 1] + lj * spins[j, 1]
-        wz = li * spins[i, 2] + lj * spins[j, 2]
+        wx = ai * spins[i, 0] + aj * spins[j, 0]
+        wy = ai * spins[i, 1] + aj * spins[j, 1]
+        wz = ai * spins[i, 2] + aj * spins[j, 2]
         vx -= wy * nz - wz * ny
         vy -= wz * nx - wx * nz
         vz -= wx * ny - wy * nx
