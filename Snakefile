@@ -32,6 +32,15 @@ if ALPHA_STUDY:
         input:
             report="results/alpha/index.html",
 
+elif FRICTION_STUDY:
+
+    include: "rules/friction.smk"
+
+    rule all:
+        default_target: True
+        input:
+            report=study_path("friction/index.html"),
+
 elif THREE_D:
 
     include: "rules/finite_size.smk"

@@ -284,6 +284,51 @@ properties:
         minItems: 2
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
+  friction:
+    description: >-
+      Coulomb friction between grains (results/friction/): the default's packings driven with friction switched on, each
+      run set against the same packing's run at mu = 0. With this section the workflow runs the friction study alone.
+    type: object
+    additionalProperties: false
+    required: [coefficients, protocols, poisson_ratio, delta0, seeds, up_ratios]
+    properties:
+      coefficients:
+        description: Coulomb's mu between grains, each >= 0; mu = 0 (the default's engine, the reference) is always run.
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, minimum: 0}
+      protocols:
+        description: >-
+          How a frictional packing is made. switched_on: the default's frictionless packing, friction switched on for the
+          runs (the only protocol built so far).
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [switched_on]}
+      poisson_ratio:
+        description: The grains' Poisson ratio nu; Mindlin's k_t / k_n = 2 (1 - nu) / (2 - nu).
+        type: number
+        exclusiveMinimum: -1
+        exclusiveMaximum: 0.5
+      delta0:
+        description: Target mean overlaps of the study's packings, each one of packing.delta0.
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+      seeds:
+        description: Packing seeds, each one of packing.seeds; at least two, for standard errors.
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: integer, minimum: 0}
+      up_ratios:
+        description: u_P over u_P*_est of each case's runs, ascending; those at most scaling.weak_max are the weak regime.
+        type: array
+        minItems: 2
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
   scaling:
     description: Scaling analysis of the collected front speeds.
     type: object

@@ -67,6 +67,8 @@ ALPHAS = {
 # packing.dimension 3: spheres, under results/3d/ (logs/3d/), with the studies that 3D has
 # (rules/dimension.smk); a 2D project's results/ beside it are read for the 2D/3D comparison.
 THREE_D = DIMENSION == 3
+# a `friction` section: the friction study alone (rules/friction.smk), on the default's packings
+FRICTION_STUDY = "friction" in config
 RESULTS = (
     "results/alpha_{alpha}" if ALPHA_STUDY else ("results/3d" if THREE_D else "results")
 )

@@ -21,7 +21,7 @@ import numba as nb
 import numpy as np
 
 from .contact import _power, contact_force, pair_prefactor, wall_prefactor
-from .friction import SLIDING, STIFFNESS_WORK, kick_spins, open_contact, tangential_force
+from .friction import SLIDING, STIFFNESS_WORK, kick_spins, tangential_force
 from .neighbors import separation, squared_distance
 
 
@@ -62,18 +62,19 @@ def piston_contact(x, y, piston_x, amplitude, wavenumber):
 
 @nb.njit(inline="always")
 def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
-                 pair_force, hertz, history, spins, coefficient, ratio, shift, dt):
+                 pair_force, hertz, history, spins, moving, mu, ratio, shift, dt):
     """Force on i of every listed pair (i, j) into pair_force (d, count); returns the dashpot
-    power, and the sliding loss and stiffness work of the step.  One iteration per pair with no
-    writes shared between pairs, so that the parallel
-    loop is also a SIMD loop; `hertz` (a constant where this is inlined) makes the exponent a
-    constant 3/2, so that no pow is left in the loop for alpha = 5/2.
+    power, and the step's sliding loss and stiffness work.  One iteration per pair with no
+    writes shared between pairs, so that the parallel loop is also a SIMD loop; `hertz` (a
+    constant where this is inlined) makes the exponent a constant 3/2, so that no pow is left
+    in the loop for alpha = 5/2.  velocities: the dashpot's (None: undamped, and its code is
+    pruned).
 
-    With a tangential `history` (`friction.Friction`'s history, spins, mu, r and lever shift,
-    passed as
-    arguments: see `friction.tangential_force`; None: frictionless, and its code is pruned)
-    the tangential force of each contact is added, its history advanced by dt, and the torque
-    on i and on j written to pair_force's rows d..d+s-1 and d+s..d+2s-1."""
+    history, spins, moving, mu, ratio, shift: a `friction.Friction`'s history, spins,
+    velocities (N, d), coefficient, stiffness ratio and lever shift, as arguments (see
+    `friction.tangential_force`); history None: frictionless grains, and this code is pruned.
+    Each pair's tangential force is then added, its history advanced by dt, and the torques on
+    i and on j written to pair_force's rows d..d+s-1 and d+s..d+2s-1."""
     dissipation = 0.0
     sliding = 0.0
     stiffness_work = 0.0
@@ -87,9 +88,15 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha
         # Branch-free for grains out of contact (delta <= 0 gives f = 0): the contact test is a
         # coin toss for Verlet neighbours, and a branch would stop the loop being vectorised.
         delta = max(radii[i] + radii[j] - r2 * inv_dist, 0.0)
-        eps = pair_prefactor(radii[i], radii[j], form)
-        f = eps * _power(delta, 1.5 if hertz else alpha - 1.0)
-        elastic = f
+        f = pair_prefactor(radii[i], radii[j], form) * _power(delta, 1.5 if hertz else alpha - 1.0)
+        if history is not None:
+            fx, fy, fz, tx, ty, tz, li, lj, slid, work = tangential_force(
+                history, spins, mu, ratio, shift, p, i, j, dx * inv_dist, dy * inv_dist,
+                dz * inv_dist, delta, pair_prefactor(radii[i], radii[j], form), alpha, hertz, f,
+                moving, radii, dt, depth,
+            )
+            sliding += slid
+            stiffness_work += work
         if velocities is not None:
             if delta > 0.0:
                 vn = (
@@ -107,33 +114,32 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha
         if depth is not None:
             pair_force[2, p] = f * dz
         if history is not None:
-            d = positions.shape[1]
-            if delta > 0.0:
-                fx, fy, fz, tx, ty, tz, li, lj, slid, work = tangential_force(
-                    history, spins, coefficient, ratio, shift, p, i, j, dx * inv_dist,
-                    dy * inv_dist, dz * inv_dist, delta, eps, alpha, elastic, velocities, radii,
-                    dt, depth,
-                )
-                sliding += slid
-                stiffness_work += work
-                pair_force[0, p] += fx
-                pair_force[1, p] += fy
-                if depth is None:
-                    pair_force[2, p] = -li * tz
-                    pair_force[3, p] = -lj * tz
-                else:
-                    pair_force[2, p] += fz
-                    pair_force[3, p] = -li * tx
-                    pair_force[4, p] = -li * ty
-                    pair_force[5, p] = -li * tz
-                    pair_force[6, p] = -lj * tx
-                    pair_force[7, p] = -lj * ty
-                    pair_force[8, p] = -lj * tz
+            pair_force[0, p] += fx
+            pair_force[1, p] += fy
+            if depth is None:
+                pair_force[2, p] = -li * tz
+                pair_force[3, p] = -lj * tz
             else:
-                stiffness_work += open_contact(history, p)
-                for r in range(d, pair_force.shape[0]):
-                    pair_force[r, p] = 0.0
+                pair_force[2, p] += fz
+                pair_force[3, p] = -li * tx
+                pair_force[4, p] = -li * ty
+                pair_force[5, p] = -li * tz
+                pair_force[6, p] = -lj * tx
+                pair_force[7, p] = -lj * ty
+                pair_force[8, p] = -lj * tz
     return dissipation, sliding, stiffness_work
+
+
+@nb.njit(inline="always")
+def _forces_of_pairs(positions, velocities, radii, pairs, count, width, depth, alpha, form,
+                     damping, pair_force, history, spins, moving, mu, ratio, shift, dt):
+    """`_pair_forces` with `hertz` set from alpha, as a constant in each inlined copy."""
+    if alpha == 2.5:
+        return _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha,
+                            form, damping, pair_force, True, history, spins, moving, mu, ratio,
+                            shift, dt)
+    return _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha, form,
+                        damping, pair_force, False, history, spins, moving, mu, ratio, shift, dt)
 
 
 @nb.njit(cache=True)
@@ -188,7 +194,7 @@ def _scatter(pairs, lo, hi, pair_force, first, end, total, spill, depth, spinnin
                 spill[j, 2] -= pair_force[2, p]
         if spinning is not None:
             d = 2 if depth is None else 3
-            s = total.shape[1] - d
+            s = 1 if depth is None else 3  # constants, so that the loop is unrolled
             for k in range(s):
                 total[i, d + k] += pair_force[d + k, p]
                 if j < end:
@@ -205,8 +211,7 @@ def force_buffers(n, dimension, capacity, threads, spins=0):
     it inside a jitted kernel would keep Numba from caching it): (pair_force (d + 2s, capacity),
     pair_total (n, d + s), spill (threads, n, d + s)), s = `spins`, the spin components of a
     frictional system (0 without friction).  Loops allocate them once, not at every step:
-    arrays this large
-    come fresh from the kernel each time, and at N = 100 000 their page faults took all of the
+    arrays this large come fresh from the kernel each time, and at N = 100 000 their page faults took all of the
     second thread's gain (47 ns per particle-step on 2 threads as on 1; 27 ns with the buffers
     kept)."""
     return (np.empty((dimension + 2 * spins, capacity)), np.empty((n, dimension + spins)),
@@ -236,20 +241,23 @@ def pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha,
     pair_force, pair_total, spill = buffers
     threads = spill.shape[0]  # share t spills into spill[t, j], band[t + 1] <= j < spilled[t]
     if friction is None:
-        if alpha == 2.5:
-            dissipation, _, _ = _pair_forces(positions, velocities, radii, pairs, count, width,
-                                             depth, alpha, form, damping, pair_force, True, None,
-                                             None, 0.0, 0.0, 0.0, dt)
-        else:
-            dissipation, _, _ = _pair_forces(positions, velocities, radii, pairs, count, width,
-                                             depth, alpha, form, damping, pair_force, False, None,
-                                             None, 0.0, 0.0, 0.0, dt)
-    else:
-        dissipation, sliding, stiffness_work = _pair_forces(
+        dissipation, _, _ = _forces_of_pairs(
             positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
-            pair_force, alpha == 2.5, friction.history, friction.spins, friction.coefficient,
-            friction.stiffness_ratio, friction.lever_shift, dt,
+            pair_force, None, None, None, 0.0, 0.0, 0.0, dt,
         )
+    else:
+        history, spins = friction.history, friction.spins
+        mu, ratio, shift = friction.coefficient, friction.stiffness_ratio, friction.lever_shift
+        if damping > 0.0:
+            dissipation, sliding, stiffness_work = _forces_of_pairs(
+                positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
+                pair_force, history, spins, velocities, mu, ratio, shift, dt,
+            )
+        else:  # the undamped pass, without the dashpot's code
+            dissipation, sliding, stiffness_work = _forces_of_pairs(
+                positions, None, radii, pairs, count, width, depth, alpha, form, 0.0,
+                pair_force, history, spins, velocities, mu, ratio, shift, dt,
+            )
         friction.ledger[SLIDING] += sliding
         friction.ledger[STIFFNESS_WORK] += stiffness_work
     pair_start, band = _bands(pairs, count, n, threads)

@@ -43,7 +43,7 @@ from typing import NamedTuple
 import numba as nb
 import numpy as np
 
-from .contact import contact_stiffness
+from .contact import _power
 
 #: I / (m R^2): a uniform disk about its axis, a uniform sphere
 INERTIA_FACTOR = {2: 0.5, 3: 0.4}
@@ -113,20 +113,25 @@ def spring_energy(friction, count):
 
 @nb.njit(cache=True, inline="always")
 def tangential_force(history, spins, coefficient, stiffness_ratio, lever_shift, p, i, j, nx, ny,
-                     nz, delta, eps, alpha, normal_force, velocities, radii, dt, depth):
-    """Advance contact p's history xi (`Friction.history`) by one step and return (F_t (3
+                     nz, delta, eps, alpha, hertz, normal_force, velocities, radii, dt, depth):
+    """Advance listed pair p's history xi (`Friction.history`) by one step and return (F_t (3
     components, z = 0 in 2D), the torque's n x F_t (3 components; only z in 2D), l_i, l_j,
-    sliding loss, stiffness work S).
+    sliding loss, stiffness work S).  A pair out of contact (delta <= 0) gets F_t = 0 and its
+    history zeroed, its spring's last energy counted in S (k_t -> 0).
 
     spins: `Friction.spins`; coefficient, stiffness_ratio, lever_shift: the `Friction`'s;
-    (nx, ny, nz): unit vector
-    from j to i; delta > 0 the overlap; eps the pair's prefactor; normal_force its elastic
-    normal force; velocities (N, d) at the half step.  The arrays come as arguments, not in the
-    `Friction`: a parallel loop's writes to arrays held in a tuple are lost (Numba 0.6x)."""
-    li = radii[i] - 0.5 * delta
-    lj = radii[j] - 0.5 * delta
-    ai = radii[i] - lever_shift * delta
-    aj = radii[j] - lever_shift * delta
+    (nx, ny, nz): unit vector from j to i; delta the overlap; eps the pair's prefactor;
+    hertz: alpha = 5/2 (a constant where this is inlined: then no pow is left); normal_force
+    the pair's elastic normal force; velocities (N, d) at the half step.  The arrays come
+    as arguments, not in the `Friction`: a parallel loop's writes to arrays held in a tuple are
+    lost (Numba 0.6x).  Branch-free (selects and min instead of ifs), so that the loop over
+    pairs that calls it stays a SIMD loop."""
+    touching = 1.0 if delta > 0.0 else 0.0
+    overlap = max(delta, 0.0)
+    li = radii[i] - 0.5 * overlap
+    lj = radii[j] - 0.5 * overlap
+    ai = radii[i] - lever_shift * overlap
+    aj = radii[j] - lever_shift * overlap
     vx = velocities[i, 0] - velocities[j, 0]
     vy = velocities[i, 1] - velocities[j, 1]
     vz = 0.0
@@ -146,50 +151,46 @@ def tangential_force(history, spins, coefficient, stiffness_ratio, lever_shift, 
         vz -= wx * ny - wy * nx
         xz = history[2, p]
     vn = vx * nx + vy * ny + vz * nz
-    vx -= vn * nx
-    vy -= vn * ny
-    vz -= vn * nz
+    step = touching * dt
+    vx = (vx - vn * nx) * step  # the increment v_t dt (0 out of contact)
+    vy = (vy - vn * ny) * step
+    vz = (vz - vn * nz) * step
     xx = history[0, p]
     xy = history[1, p]
-    # turn xi into the tangent plane, keeping its length (LAMMPS's rotate_rescale_vec)
+    # turn xi into the tangent plane, keeping its length (LAMMPS's rotate_rescale_vec); the
+    # rescale is capped, for a xi that the normal turned onto itself (a quarter turn in a step)
     along = xx * nx + xy * ny + xz * nz
     length2 = xx * xx + xy * xy + xz * xz
-    if along != 0.0:
-        xx -= along * nx
-        xy -= along * ny
-        xz -= along * nz
-        projected2 = xx * xx + xy * xy + xz * xz
-        rescale = math.sqrt(length2 / projected2) if projected2 > 0.0 else 0.0
-        xx *= rescale
-        xy *= rescale
-        xz *= rescale
+    xx -= along * nx
+    xy -= along * ny
+    xz -= along * nz
+    projected2 = xx * xx + xy * xy + xz * xz
+    rescale = min(math.sqrt(length2 / max(projected2, 1e-300)), 2.0)
+    xx *= rescale
+    xy *= rescale
+    xz *= rescale
     k_old = history[-1, p]
-    k_t = stiffness_ratio * contact_stiffness(eps, delta, alpha)
+    k_t = touching * stiffness_ratio * (alpha - 1.0) * eps * _power(overlap, 0.5 if hertz else alpha - 2.0)
     ox, oy, oz = xx, xy, xz
-    xx += vx * dt
-    xy += vy * dt
-    xz += vz * dt
+    xx += vx
+    xy += vy
+    xz += vz
     # The step's energy, split so that the springs' work is the trapezoid rule's,
     # (F_old + F_new) . v_t dt / 2, as velocity Verlet's kinetic energy change is:
     # S = (k_new - k_old) (|xi_old|^2 + xi_old . v_t dt) / 2, and on a cut
     # D_slide = k_new (xi_trial - xi_cut) . (xi_old + xi_cut) / 2 (0 when nothing slides).
-    stiffness_work = 0.5 * (k_t - k_old) * (length2 + dt * (ox * vx + oy * vy + oz * vz))
+    stiffness_work = 0.5 * (k_t - k_old) * (length2 + ox * vx + oy * vy + oz * vz)
+    trial2 = xx * xx + xy * xy + xz * xz
+    cap = coefficient * normal_force
+    # the share of the trial force that Coulomb's cap leaves (1: stuck; 0 out of contact)
+    cut = touching * min(1.0, cap / max(k_t * math.sqrt(trial2), 1e-300))
+    sliding = 0.5 * k_t * (1.0 - cut) * (xx * ox + xy * oy + xz * oz + cut * trial2)
+    xx *= cut
+    xy *= cut
+    xz *= cut
     fx = -k_t * xx
     fy = -k_t * xy
     fz = -k_t * xz
-    sliding = 0.0
-    cap = coefficient * normal_force
-    f2 = fx * fx + fy * fy + fz * fz
-    if f2 > cap * cap:
-        cut = cap / math.sqrt(f2)
-        sliding = 0.5 * k_t * (1.0 - cut) * (xx * (ox + cut * xx) + xy * (oy + cut * xy)
-                                              + xz * (oz + cut * xz))
-        fx *= cut
-        fy *= cut
-        fz *= cut
-        xx *= cut
-        xy *= cut
-        xz *= cut
     history[0, p] = xx
     history[1, p] = xy
     if depth is not None:
@@ -200,19 +201,6 @@ def tangential_force(history, spins, coefficient, stiffness_ratio, lever_shift, 
     ty = nz * fx - nx * fz
     tz = nx * fy - ny * fx
     return fx, fy, fz, tx, ty, tz, li, lj, sliding, stiffness_work
-
-
-@nb.njit(cache=True, inline="always")
-def open_contact(history, p):
-    """Zero the history of listed pair p, whose grains do not touch, and return the stiffness
-    work of its opening, -k_t |xi|^2 / 2 (k_t falls to 0: the spring's energy leaves U)."""
-    held = 0.0
-    for r in range(history.shape[0] - 1):
-        held += history[r, p] * history[r, p]
-        history[r, p] = 0.0
-    k_t = history[-1, p]
-    history[-1, p] = 0.0
-    return -0.5 * k_t * held
 
 
 @nb.njit(cache=True, parallel=True, fastmath=True)

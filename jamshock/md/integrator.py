@@ -70,11 +70,15 @@ def _kick_drift(positions, velocities, forces, inv_masses, h, dt, width, depth, 
 def _close_step(
     positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
     piston_x, amplitude, wavenumber, wall_x, h, dt, width, depth, reference, go_on,
+    spins, torques, inv_inertia,
 ):
     """End a step and, if go_on, open the next one, in one pass over the grains: forces =
     F(t + dt) from the pairs' forces (`forces.pair_forces`) and the walls, the closing half
     kick, and then the next step's half kick and drift (velocity Verlet as leapfrog: one pass
-    instead of three).  Returns (piston_force, wall_force, largest displacement from `reference`)."""
+    instead of three).  spins, torques, inv_inertia: a `friction.Friction`'s (None:
+    frictionless, and the code is pruned), whose torques are taken from the pairs' totals and
+    whose spins take the same kicks as the velocities (as arguments: see
+    `friction.tangential_force`).  Returns (piston_force, wall_force, largest displacement from `reference`)."""
     pushed = 0.0
     resisted = 0.0
     largest = 0.0
@@ -89,6 +93,11 @@ def _close_step(
         velocities[i, 1] += h * fy * inv_masses[i]
         if depth is not None:
             velocities[i, 2] += h * forces[i, 2] * inv_masses[i]
+        if spins is not None:
+            d = 2 if depth is None else 3
+            for k in range(1 if depth is None else 3):
+                torques[i, k] = pair_total[i, d + k]
+                spins[i, k] += (2.0 if go_on else 1.0) * h * torques[i, k] * inv_inertia[i]
         if go_on:
             moved = _kick_drift_grain(i, positions, velocities, forces, fx, fy, inv_masses, h,
                                       dt, width, depth, reference)
@@ -122,9 +131,9 @@ def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt
     alpha, form, damping = law.alpha, law.form, law.damping
     u_p, amplitude, wavenumber, wall_x = walls.u_p, walls.amplitude, walls.wavenumber, walls.wall_x
     reference, skin = table.reference, table.skin
-    spins = 0 if friction is None else friction.spins.shape[1]
+    spin_components = 0 if friction is None else friction.spins.shape[1]
     buffers = force_buffers(positions.shape[0], positions.shape[1], table.pairs.shape[1], threads,
-                            spins)
+                            spin_components)
     h = 0.5 * dt
     wall_force = 0.0
     work = 0.0
@@ -154,15 +163,20 @@ def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt
                 positions, None, radii, table.pairs, count, width, depth, alpha, form, 0.0,
                 buffers, None, dt,
             )
-        new_force, wall_force, moved = _close_step(
-            positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
-            u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, depth,
-            reference, s + 1 < steps,
-        )
-        if friction is not None:
-            # the closing half kick of this step and, going on, the opening one of the next
-            kick_spins(friction.spins, friction.torques, friction.inv_inertia, pair_total,
-                       positions.shape[1], h, 2 if s + 1 < steps else 1)
+        # (the spins' arrays are passed in each branch: a variable that is None in one and an
+        # array in the other would not compile to the pruned frictionless loop)
+        if friction is None:
+            new_force, wall_force, moved = _close_step(
+                positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
+                u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, depth,
+                reference, s + 1 < steps, None, None, None,
+            )
+        else:
+            new_force, wall_force, moved = _close_step(
+                positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
+                u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, depth,
+                reference, s + 1 < steps, friction.spins, friction.torques, friction.inv_inertia,
+            )
         work += 0.5 * (piston_force + new_force) * u_p * dt
         dissipated += 0.5 * (dissipation + new_dissipation) * dt
         piston_force = new_force

@@ -101,6 +101,7 @@ def piston_parameters(params, u_p):
         bin_width=params["bin_width"], stop_fraction=params["stop_fraction"],
         energy_tolerance=params["energy_tolerance"],
         snapshot_fronts=tuple(params.get("snapshot_fronts", (0.5,))),
+        friction=params.get("friction", 0.0), poisson_ratio=params.get("poisson_ratio", 0.25),
     )
 
 
@@ -309,6 +310,70 @@ def finite_size_case_job(params, inputs, outputs):
                        {"long_name": "box width W", "units": "diameter"})
     ds.attrs.update(width=params["width"], box_length=pk.attrs["box_length"], n=pk.sizes["grain"])
     write_dataset(ds, outputs["case"], params)
+
+
+def friction_case_job(params, inputs, outputs):
+    """One case of the friction study: the piston runs at Coulomb's mu = params["mu"] on one of
+    the default's packings (inputs: packing).  params hold "mu", "poisson_ratio", "delta0",
+    "seed", "up_ratios", and the config's "shock" and "fronts" sections.  outputs: case, a
+    Dataset laid out as results/shocks.nc (one delta0, one seed) with each run's shares of the
+    piston's work dissipated by sliding and held by the spins."""
+    from ..analysis.fronts import measure_front
+    from ..studies.friction import run_shares
+
+    pk = read_dataset(inputs["packing"])
+    key = (params["delta0"], params["seed"])
+    fronts, shares = {}, []
+    shock = dict(params["shock"], friction=params["mu"], poisson_ratio=params["poisson_ratio"])
+    for k, ratio in enumerate(params["up_ratios"]):
+        run = shock_run(pk, dict(shock, up_ratio=ratio))
+        front = measure_front(run, tuple(params["fronts"]["window"]), params["fronts"]["margin"])
+        fronts[key + (ratio,)] = front
+        shares.append(run_shares(run))
+        log.info("friction: mu=%g run %d of %d (u_P ratio %g): v_S=%.5f +- %.5f, sliding %.3g and "
+                 "spins %.3g of the work", params["mu"], k + 1, len(params["up_ratios"]), ratio,
+                 float(front.v_s), float(front.v_s_err), *shares[-1])
+    ds = shocks_dataset(fronts, {key: pk})
+    shares = np.array(shares)
+    for column, name, long_name in ((0, "sliding_share", "D_slide / W at the run's end"),
+                                    (1, "rotational_share", "K_rot / W at the run's end")):
+        ds[name] = (("delta0", "seed", "up_ratio"), shares[None, None, :, column],
+                    {"long_name": long_name, "units": "1"})
+    ds.attrs.update(mu=params["mu"], protocol="switched_on")
+    write_dataset(ds, outputs["case"], params)
+
+
+def friction_job(params, inputs, outputs):
+    """params: "cases" lists (mu, case path); "weak_max", "strain_max", "alpha".
+    outputs: friction."""
+    from ..studies.friction import friction_dataset
+
+    by_mu = {}
+    for mu, path in params["cases"]:
+        by_mu.setdefault(float(mu), []).append(read_dataset(path))
+    cases = {mu: xr.combine_by_coords(parts, combine_attrs="drop_conflicts")
+             for mu, parts in by_mu.items()}
+    ds = friction_dataset(cases, params["weak_max"], params["strain_max"], params["alpha"])
+    for mu in ds.mu.values[1:]:
+        sel = ds.sel(mu=mu)
+        log.info("friction: mu=%g v_S differs from mu = 0 in %d of %d cells, by up to %.2f %%; "
+                 "sliding dissipates a median %.3g of the work", mu, int(sel.speed_differs.sum()),
+                 int(sel.speed_compared.sum()),
+                 100 * float(np.nanmax(np.abs(sel.speed_ratio_mean - 1.0))),
+                 float(np.nanmedian(sel.sliding_share_mean)))
+    write_dataset(ds, outputs["friction"], params)
+
+
+def friction_report_job(params, inputs, outputs):
+    """The friction study's page: inputs friction; params "config", "templates", "figures"
+    (folder); outputs html."""
+    from ..output.friction_report import friction_figures, render_friction
+
+    study = read_dataset(inputs["friction"])
+    figures = friction_figures(study, params["figures"])
+    render_friction(study, figures, params["config"], outputs["html"], params["templates"],
+                    inputs["friction"])
+    log.info("friction report written to %s", outputs["html"])
 
 
 def finite_size_job(params, inputs, outputs):
@@ -576,6 +641,8 @@ JOBS_BY_RULE = {
     "report": report_job, "chain": chain_job, "ordered": ordered_job,
     "curved": curved_job, "convergence": convergence_job, "trajectories": trajectories_job,
     "finite_size_case": finite_size_case_job, "finite_size": finite_size_job,
+    "friction_case": friction_case_job, "friction": friction_job,
+    "friction_report": friction_report_job,
     "hugoniot_case": hugoniot_case_job, "hugoniot": hugoniot_job, "quench": quench_job, "structure": structure_job,
     "alpha": alpha_job, "alpha_figures": alpha_figures_job, "alpha_report": alpha_report_job,
     "dimension_figures": dimension_figures_job, "dimension_report": dimension_report_job,

@@ -1,0 +1,13 @@
+# The friction study (issue 36): Coulomb friction mu = 0.1, 0.3 and 1 between grains, switched
+# on for the default's own frictionless packings (the default's box, 4400 disks), against mu = 0
+# on the same packings at the same u_P.  Three delta0 over two decades, the default's 8 seeds,
+# u_P ratios from two weak ones (at most scaling.weak_max) to the strong regime.  Read after
+# config/config.yaml: snakemake --cores 2 --configfile config/friction.yaml
+friction:
+  coefficients: [0.1, 0.3, 1.0]
+  protocols: [switched_on]
+  # glass: nu = 0.2 to 0.25; Mindlin's k_t / k_n = 2 (1 - nu) / (2 - nu) = 6/7 at 0.25
+  poisson_ratio: 0.25
+  delta0: [0.00001, 0.0001, 0.001]
+  seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+  up_ratios: [0.01, 0.03, 0.3, 3.0, 30.0]

@@ -1,0 +1,109 @@
+"""Friction study: the paper's claim that its shocks do "not [rely] on the presence of friction"
+(the `friction_case` and `friction` rules; config section `friction`).
+
+Protocol "switched_on": the default's frictionless packings, with Coulomb friction mu between
+grains switched on for the piston runs (`md.friction`: Mindlin's tangential spring, Coulomb's
+cap), so that the structure is the same and only the dynamics differ.  mu = 0 is the default's
+engine and the reference: each run at mu > 0 is set against the run on the same packing at the
+same u_P at mu = 0 (the ratio of front speeds is paired, so packing-to-packing scatter cancels).
+
+Measured per mu: v_S / v_S(mu = 0) at each u_P ratio (seed means and standard errors), v_S(0) /
+c_M and u_P*/u* by level crossing (`analysis.scaling.per_packing`, as the default measures
+them), the front width, the share of the piston's work that sliding dissipates and the share
+held by the grains' spins, and whether the weak regime's speed falls with amplitude: the
+ratio v_S(largest weak u_P) / v_S(smallest weak u_P), against the same ratio at mu = 0.
+"""
+
+import numpy as np
+import xarray as xr
+
+from ..analysis.scaling import mean_and_error, per_packing
+
+#: |seed mean - 1| above this many standard errors counts as a difference from mu = 0
+SIGMAS = 2.0
+
+RUN_VARIABLES = {
+    "v_s": ("front speed v_S", "v_g"),
+    "u_p": ("piston speed u_P", "v_g"),
+    "front_width_mean": ("front width, mean over the steady window", "diameter"),
+    "sliding_share": ("energy dissipated by sliding over the piston's work, D_slide / W", "1"),
+    "rotational_share": ("rotational kinetic energy over the piston's work, K_rot / W", "1"),
+    "plateau": ("1 where the front speed has a plateau over the steady window (a steady front)", "1"),
+}
+
+
+def run_shares(run):
+    """(D_slide / W, K_rot / W) at the end of a piston run (0, 0 for frictionless grains)."""
+    work = float(run.work.values[-1])
+    if "sliding_dissipated" not in run or work <= 0.0:
+        return 0.0, 0.0
+    return (float(run.sliding_dissipated.values[-1]) / work,
+            float(run.rotational_total.values[-1]) / work)
+
+
+def weak_trend(v_s, ratios, weak_max):
+    """v_S at the largest weak u_P ratio over v_S at the smallest (..., up_ratio) -> (...):
+    below 1 where the weak regime's speed falls with amplitude."""
+    weak = np.flatnonzero(ratios <= weak_max)
+    if weak.size < 2:
+        return np.full(v_s.shape[:-1], np.nan)
+    return v_s[..., weak[-1]] / v_s[..., weak[0]]
+
+
+def friction_dataset(cases, weak_max, strain_max, alpha=2.5):
+    """cases: {mu: Dataset over (delta0, seed, up_ratio) laid out as results/shocks.nc, with
+    sliding_share and rotational_share}; mu = 0 must be among them.  Returns the study's
+    Dataset over (mu, delta0, seed[, up_ratio]) with seed means, errors and the verdicts."""
+    coefficients = sorted(cases)
+    if coefficients[0] != 0.0:
+        raise ValueError(f"the friction study needs mu = 0 as its reference; got {coefficients}")
+    first = cases[0.0]
+    delta0, seeds, ratios = first.delta0.values, first.seed.values, first.up_ratio.values
+    runs = {name: np.stack([cases[mu][name].values for mu in coefficients]) for name in RUN_VARIABLES}
+    measures = [per_packing(cases[mu], weak_max, np.inf, strain_max, alpha) for mu in coefficients]
+    c_modulus = first.c_modulus.values
+    v_s0_over_c = np.stack([m["v_s0"] for m in measures]) / c_modulus
+    crossover = np.stack([m["crossover_level"] for m in measures])
+    speed_ratio = runs["v_s"] / runs["v_s"][0]
+    trend = weak_trend(runs["v_s"], ratios, weak_max)
+    dims = ("mu", "delta0", "seed")
+    data = {name: (dims + ("up_ratio",), runs[name], {"long_name": long, "units": units})
+            for name, (long, units) in RUN_VARIABLES.items()}
+    data["speed_ratio"] = (dims + ("up_ratio",), speed_ratio,
+                           {"long_name": "v_S over v_S at mu = 0, same packing and u_P", "units": "1"})
+    data["v_s0_over_c"] = (dims, v_s0_over_c,
+                           {"long_name": "v_S(0) / c_M, v_S(0) from the weak runs", "units": "1"})
+    data["crossover_level"] = (dims, crossover, {
+        "long_name": "u_P*/u* where v_S/v_S(0) reaches F(1) (analysis.scaling.level_crossover)",
+        "units": "1"})
+    data["weak_trend"] = (dims, trend, {
+        "long_name": "v_S at the largest weak u_P over v_S at the smallest (below 1: the weak "
+                     "speed falls with amplitude)", "units": "1"})
+    data["c_modulus"] = (("delta0", "seed"), c_modulus,
+                         {"long_name": "linear sound speed c_M of the packing", "units": "v_g"})
+    for name in ("speed_ratio", "sliding_share", "rotational_share", "front_width_mean",
+                 "v_s0_over_c", "crossover_level", "weak_trend"):
+        values = data[name][1]
+        mean, err = mean_and_error(values, axis=2)
+        kept = ("mu", "delta0") + (("up_ratio",) if values.ndim == 4 else ())
+        units = data[name][2]["units"]
+        data[name + "_mean"] = (kept, mean, {"long_name": f"seed mean of {name}", "units": units})
+        data[name + "_err"] = (kept, err, {"long_name": f"standard error of {name}", "units": units})
+    mean, err = data["speed_ratio_mean"][1], data["speed_ratio_err"][1]
+    differs = np.abs(mean - 1.0) > SIGMAS * err
+    measured = np.isfinite(mean) & np.isfinite(err)
+    data["speed_differs"] = (("mu", "delta0", "up_ratio"), (differs & measured).astype(np.int8), {
+        "long_name": f"1 where v_S / v_S(mu = 0) differs from 1 by more than {SIGMAS:g} "
+                     "standard errors of its seed mean", "units": "1"})
+    data["speed_compared"] = (("mu", "delta0", "up_ratio"), measured.astype(np.int8), {
+        "long_name": "1 where the seed mean of v_S / v_S(mu = 0) and its error are finite",
+        "units": "1"})
+    ds = xr.Dataset(data, coords={
+        "mu": ("mu", np.array(coefficients), {"long_name": "Coulomb friction coefficient mu", "units": "1"}),
+        "delta0": ("delta0", delta0, {"long_name": "target mean overlap delta0", "units": "diameter"}),
+        "seed": ("seed", seeds, {"long_name": "packing seed", "units": "1"}),
+        "up_ratio": ("up_ratio", ratios, {"long_name": "u_P over u_P*_est", "units": "1"}),
+    })
+    ds.attrs.update({"protocol": "switched_on", "sigmas": SIGMAS, "weak_max": weak_max,
+                     "strain_max": strain_max})
+    return ds
