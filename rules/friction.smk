@@ -53,7 +53,6 @@ rule friction_report:
         template="report/templates/friction.html.j2",
         tables="report/templates/tables.html.j2",
     output:
-        html=study_path("friction/index.html"),
         **{
             name: report(
                 study_path(f"friction/figures/{name}.png"),
@@ -62,6 +61,7 @@ rule friction_report:
             )
             for name in ("speed_ratio", "shares")
         },
+        html=study_path("friction/index.html"),
     log:
         log_path("friction/report.log"),
     priority: PRIORITY["aggregate"]

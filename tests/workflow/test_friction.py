@@ -1,0 +1,63 @@
+"""The friction study end to end: config/smoke_friction.yaml on the smoke run's packings, and
+its bad input."""
+
+import shutil
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from tests.workflow.conftest import copy_workflow, snakemake
+
+
+@pytest.fixture(scope="module")
+def friction_run(smoke_run, tmp_path_factory):
+    workdir = copy_workflow(tmp_path_factory.mktemp("friction"))
+    shutil.copytree(smoke_run / "results" / "packings", workdir / "results" / "packings")
+    snakemake(workdir, "--configfile", "config/smoke.yaml", "config/smoke_friction.yaml")
+    return workdir
+
+
+def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_run, smoke_run):
+    study = xr.open_dataset(friction_run / "results" / "friction" / "friction.nc")
+    assert list(study.mu.values) == [0.0, 0.3]
+    # mu = 0 is the default's engine: its runs equal the smoke run's at the shared u_P to the bit
+    shocks = xr.open_dataset(smoke_run / "results" / "shocks.nc")
+    for ratio in (0.03, 20.0):
+        np.testing.assert_array_equal(
+            study.v_s.sel(mu=0.0, up_ratio=ratio).values,
+            shocks.v_s.sel(delta0=study.delta0, seed=study.seed, up_ratio=ratio).values)
+    np.testing.assert_array_equal(study.speed_ratio.sel(mu=0.0), 1.0)
+    assert np.all(study.sliding_share.sel(mu=0.0) == 0.0)
+    # with friction the contacts slide, the grains spin, and the fronts still travel
+    frictional = study.sel(mu=0.3)
+    assert np.all(frictional.sliding_share > 0.0) and np.all(frictional.rotational_share > 0.0)
+    assert np.all(frictional.v_s > 5 * frictional.u_p)
+    assert study.speed_differs.dims == ("mu", "delta0", "up_ratio")
+    assert int(study.speed_compared.sel(mu=0.3).sum()) == study.up_ratio.size
+    page = (friction_run / "results" / "friction" / "index.html").read_text()
+    for words in ("not on the presence of friction", "differs from the frictionless one in",
+                  "Steady fronts", "D<sub>slide</sub>/W"):
+        assert words in page
+
+
+@pytest.mark.parametrize(
+    "key, value, expected",
+    [
+        ("coefficients", [0.3, -0.1], ["coefficients", "minimum"]),
+        ("protocols", ["made_with_friction"], ["protocols", "made_with_friction", "switched_on"]),
+        ("delta0", [0.002], ["friction.delta0", "0.002", "not allowed", "packing.delta0"]),
+    ],
+)
+def test_bad_friction_config_fails_before_any_job(tmp_path, key, value, expected):
+    workdir = copy_workflow(tmp_path)
+    study = yaml.safe_load((workdir / "config" / "smoke_friction.yaml").read_text())
+    study["friction"][key] = value
+    (workdir / "bad.yaml").write_text(yaml.safe_dump(study))
+    result = snakemake(workdir, "--configfile", "config/smoke.yaml", "bad.yaml", check=False)
+    message = result.stdout + result.stderr
+    assert result.returncode != 0
+    for word in expected:
+        assert word in message, message
+    assert not (workdir / "results").exists()
