@@ -41,7 +41,8 @@ def friction_figures(study, folder):
         ax.set_xlabel("u_P / u_P*_est")
         ax.set_title(f"δ0 = {delta0:g}", fontsize=10)
     axes[0, 0].set_ylabel("v_S / v_S(μ = 0), same packing and u_P")
-    axes[0, -1].legend(fontsize=8, title="seed means ± standard errors", title_fontsize=8)
+    axes[0, -1].legend(fontsize=8, title="seed means ± standard errors", title_fontsize=8,
+                       loc="center left", bbox_to_anchor=(1.02, 0.5))
     paths["speed_ratio"] = folder / "speed_ratio.png"
     _save(fig, paths["speed_ratio"])
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
@@ -87,6 +88,7 @@ def friction_summary(study):
             width=float(np.nanmedian(sel.front_width_mean_mean)),
             weak_trend=[float(v) for v in sel.weak_trend_mean.values],
             weak_trend_err=[float(v) for v in sel.weak_trend_err.values],
+            weak_falls=bool(np.all(sel.weak_trend_mean + 2 * sel.weak_trend_err < 1.0)),
         ))
     return dict(rows=rows, reference=dict(
         steady=int((reference.plateau == 1).sum()), runs=int(np.isfinite(reference.v_s).sum()),
