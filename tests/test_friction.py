@@ -25,7 +25,7 @@ from jamshock.md.friction import (
 from jamshock.md.integrator import Grains, Walls, verlet_steps
 from jamshock.md.neighbors import VerletList
 from jamshock.md.observables import contact_observables, kinetic_energies
-from jamshock.piston.parameters import time_step
+from jamshock.piston.parameters import PistonParameters, time_step
 
 from .lammps_collision import CASES, REFERENCE, engine_case, lammps_available, lammps_case
 
@@ -140,6 +140,25 @@ def test_oblique_loading_gives_mindlin_ratio_of_forces(depth):
         out, eps = _orbit(depth, 1e-15, mu, math.atan(tan_angle))
         ratios = np.array([t / n for _, _, n, t, _ in out[100:]])
         np.testing.assert_allclose(ratios, min(1.5 * r / tan_angle, mu), rtol=1e-9)
+
+
+def test_friction_refuses_other_laws_than_undamped_hertz():
+    # Mindlin's k_t is a Hertz contact's; the engine compiles one frictional loop, undamped
+    # Hertz, and any other law stops at once: in the kernel and in the run's parameters.
+    radii = np.array([0.5, 0.5])
+    positions = np.array([[5.0, 5.0], [5.999, 5.0]])
+    nl, friction = _pair_setup(radii, 10.0, None, 0.3)
+    nl.build(positions)
+    buffers = force_buffers(2, 2, nl.pairs.shape[1], numba.get_num_threads(), 1)
+    state = friction._replace(history=nl.history)
+    for alpha, damping in ((2.0, 0.0), (2.5, 0.1)):
+        with pytest.raises(ValueError, match="Hertz contacts"):
+            compute_forces(positions, np.zeros_like(positions), radii, nl.pairs, nl.n_pairs,
+                           nl.width, nl.depth, alpha, PAPER, -1e9, 0.0, 1.0, 1e9, damping,
+                           np.zeros_like(positions), buffers, state, 1e-3)
+    with pytest.raises(ValueError, match="damping=0.1 .* frictional"):
+        PistonParameters(u_p=1e-3, friction=0.3, damping=0.1)
+    PistonParameters(u_p=1e-3, friction=0.0, damping=0.1)
 
 
 def _rolling_run(dimension, mu=0.2, v0=2e-2, gravity=1e-4):

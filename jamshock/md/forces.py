@@ -24,6 +24,9 @@ from .contact import _power, contact_force, pair_prefactor, wall_prefactor
 from .friction import SLIDING, STIFFNESS_WORK, kick_spins, tangential_force
 from .neighbors import separation, squared_distance
 
+FRICTIONAL_LAW = ("frictional grains need Hertz contacts (alpha = 5/2) and no dashpot (damping "
+                  "= 0): Mindlin's tangential stiffness is a Hertz contact's")
+
 
 @nb.njit(cache=True, inline="always")
 def piston_contact(x, y, piston_x, amplitude, wavenumber):
@@ -88,12 +91,12 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha
         # Branch-free for grains out of contact (delta <= 0 gives f = 0): the contact test is a
         # coin toss for Verlet neighbours, and a branch would stop the loop being vectorised.
         delta = max(radii[i] + radii[j] - r2 * inv_dist, 0.0)
-        f = pair_prefactor(radii[i], radii[j], form) * _power(delta, 1.5 if hertz else alpha - 1.0)
+        eps = pair_prefactor(radii[i], radii[j], form)
+        f = eps * _power(delta, 1.5 if hertz else alpha - 1.0)
         if history is not None:
             fx, fy, fz, tx, ty, tz, li, lj, slid, work = tangential_force(
                 history, spins, mu, ratio, shift, p, i, j, dx * inv_dist, dy * inv_dist,
-                dz * inv_dist, delta, pair_prefactor(radii[i], radii[j], form), alpha, hertz, f,
-                moving, radii, dt, depth,
+                dz * inv_dist, delta, eps, alpha, hertz, f, moving, radii, dt, depth,
             )
             sliding += slid
             stiffness_work += work
@@ -132,14 +135,18 @@ def _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha
 
 @nb.njit(inline="always")
 def _forces_of_pairs(positions, velocities, radii, pairs, count, width, depth, alpha, form,
-                     damping, pair_force, history, spins, moving, mu, ratio, shift, dt):
-    """`_pair_forces` with `hertz` set from alpha, as a constant in each inlined copy."""
+                     damping, pair_force):
+    """`_pair_forces` of frictionless grains, with `hertz` set from alpha, as a constant in
+    each inlined copy; returns the dashpot power."""
     if alpha == 2.5:
-        return _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha,
-                            form, damping, pair_force, True, history, spins, moving, mu, ratio,
-                            shift, dt)
-    return _pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha, form,
-                        damping, pair_force, False, history, spins, moving, mu, ratio, shift, dt)
+        dissipation, _, _ = _pair_forces(positions, velocities, radii, pairs, count, width, depth,
+                                         alpha, form, damping, pair_force, True, None, None, None,
+                                         0.0, 0.0, 0.0, 0.0)
+    else:
+        dissipation, _, _ = _pair_forces(positions, velocities, radii, pairs, count, width, depth,
+                                         alpha, form, damping, pair_force, False, None, None,
+                                         None, 0.0, 0.0, 0.0, 0.0)
+    return dissipation
 
 
 @nb.njit(cache=True)
@@ -234,6 +241,8 @@ def pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha,
     owns the band of grains that are first grains of its pairs and writes them straight into
     pair_total; the few second grains beyond its band go to a spill buffer, added up after.
 
+    Frictional grains need alpha = 5/2 and damping = 0 (`FRICTIONAL_LAW`).
+
     velocities=None compiles the undamped kernel: the dashpot code is then pruned away, which
     keeps the hot loop lean (passing damping=0 with an array works too, but runs slower).
     """
@@ -241,23 +250,20 @@ def pair_forces(positions, velocities, radii, pairs, count, width, depth, alpha,
     pair_force, pair_total, spill = buffers
     threads = spill.shape[0]  # share t spills into spill[t, j], band[t + 1] <= j < spilled[t]
     if friction is None:
-        dissipation, _, _ = _forces_of_pairs(
-            positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
-            pair_force, None, None, None, 0.0, 0.0, 0.0, dt,
-        )
+        dissipation = _forces_of_pairs(positions, velocities, radii, pairs, count, width, depth,
+                                       alpha, form, damping, pair_force)
     else:
+        # Mindlin's spring is a Hertz contact's (k_t = r dF_n/d delta), and undamped: so one
+        # copy of the frictional loop is compiled, not one per exponent and dashpot (each copy
+        # took a minute or more to compile)
+        if alpha != 2.5 or damping > 0.0:
+            raise ValueError(FRICTIONAL_LAW)
         history, spins = friction.history, friction.spins
         mu, ratio, shift = friction.coefficient, friction.stiffness_ratio, friction.lever_shift
-        if damping > 0.0:
-            dissipation, sliding, stiffness_work = _forces_of_pairs(
-                positions, velocities, radii, pairs, count, width, depth, alpha, form, damping,
-                pair_force, history, spins, velocities, mu, ratio, shift, dt,
-            )
-        else:  # the undamped pass, without the dashpot's code
-            dissipation, sliding, stiffness_work = _forces_of_pairs(
-                positions, None, radii, pairs, count, width, depth, alpha, form, 0.0,
-                pair_force, history, spins, velocities, mu, ratio, shift, dt,
-            )
+        dissipation, sliding, stiffness_work = _pair_forces(
+            positions, None, radii, pairs, count, width, depth, alpha, form, 0.0, pair_force,
+            True, history, spins, velocities, mu, ratio, shift, dt,
+        )
         friction.ledger[SLIDING] += sliding
         friction.ledger[STIFFNESS_WORK] += stiffness_work
     pair_start, band = _bands(pairs, count, n, threads)

@@ -72,6 +72,8 @@ class PistonParameters:
             ("friction", self.friction >= 0.0, ">= 0"),
             ("poisson_ratio", -1.0 < self.poisson_ratio < 0.5, "in (-1, 0.5)"),
         ]
+        if self.friction > 0.0:  # see md.forces.FRICTIONAL_LAW
+            checks.append(("damping", self.damping == 0.0, "0 for frictional grains (friction > 0)"))
         if self.dt is not None:
             checks.append(("dt", self.dt > 0.0, "> 0 (or None for the automatic rule)"))
         for name, ok, allowed in checks:

@@ -21,7 +21,7 @@ import numba as nb
 import numpy as np
 
 from ..md.contact import check_alpha
-from ..md.forces import compute_forces, force_buffers
+from ..md.forces import FRICTIONAL_LAW, compute_forces, force_buffers
 from ..md.friction import (
     SLIDING,
     STIFFNESS_WORK,
@@ -71,6 +71,9 @@ def run_piston(packing, params, delta0=None, log=None):
     wavenumber = 2.0 * np.pi / params.wavelength
     wall_x = packing.length
     frictional = params.friction > 0.0
+    if frictional and packing.alpha != 2.5:
+        raise ValueError(f"friction={params.friction!r} with a packing of alpha={packing.alpha!r}: "
+                         + FRICTIONAL_LAW)
     nl = packing.neighbor_list(-amplitude - 1.0, wall_x + 1.0, skin=params.skin,
                                history_rows=packing.dimension + 1 if frictional else 0)
     friction = None
