@@ -1,8 +1,11 @@
 # The friction study (issue 36): Coulomb friction mu = 0.1, 0.3 and 1 between grains, switched
 # on for the default's own frictionless packings (the default's box, 4400 disks), against mu = 0
 # on the same packings at the same u_P.  Three delta0 over two decades, the default's 8 seeds,
-# u_P ratios from two weak ones (at most scaling.weak_max) to the strong regime.  Read after
-# config/config.yaml: snakemake --cores 2 --configfile config/friction.yaml
+# u_P ratios from two weak ones (at most scaling.weak_max) to four strong ones (at least
+# scaling.strong_min: the strong slope and K ~ U need two or more per packing within
+# scaling.strain_max).  Each mu's runs get the default's scaling analysis
+# (results/friction/mu_*/scaling.nc).  Read after config/config.yaml:
+# snakemake --cores 2 --configfile config/friction.yaml
 friction:
   coefficients: [0.1, 0.3, 1.0]
   protocols: [switched_on]
@@ -10,4 +13,13 @@ friction:
   poisson_ratio: 0.25
   delta0: [0.00001, 0.0001, 0.001]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
-  up_ratios: [0.01, 0.03, 0.3, 3.0, 30.0]
+  up_ratios: [0.01, 0.03, 0.3, 3.0, 30.0, 100.0, 300.0, 1000.0]
+  # fronts after the piston stops: it drives until the front is expected at 0.3 of the box, then
+  # stands still; the front is followed until its height falls below 0.1 u_P or it passes
+  # shock.stop_fraction.  A weak, a crossover and a strong front at the middle delta0.
+  coasting:
+    drive_fraction: 0.3
+    pulse_floor: 0.1
+    delta0: [0.0001]
+    seeds: [1, 2, 3, 4, 5, 6, 7, 8]
+    up_ratios: [0.03, 3.0, 300.0]

@@ -329,6 +329,44 @@ properties:
         minItems: 2
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
+      coasting:
+        description: >-
+          Fronts after the piston stops (results/friction/coasting.nc), at mu = 0 and each coefficient: the piston drives
+          at u_P until the front is expected at drive_fraction of the box, then stands still, and the front is followed as
+          a pulse until its height falls below pulse_floor u_P or it passes shock.stop_fraction. Without this section none
+          is run.
+        type: object
+        additionalProperties: false
+        required: [drive_fraction, pulse_floor, delta0, seeds, up_ratios]
+        properties:
+          drive_fraction:
+            description: Fraction of the box length the front is expected to have reached when the piston stops (below shock.stop_fraction).
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+          pulse_floor:
+            description: The pulse counts as dead once no bin's mean u_x exceeds pulse_floor u_P; the run ends there.
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+          delta0:
+            description: Target mean overlaps of the coasting runs' packings, each one of packing.delta0.
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
+          seeds:
+            description: Packing seeds, each one of packing.seeds; at least two, for standard errors.
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: integer, minimum: 0}
+          up_ratios:
+            description: u_P over u_P*_est of each case's coasting runs, ascending.
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0}
   scaling:
     description: Scaling analysis of the collected front speeds.
     type: object

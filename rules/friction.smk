@@ -24,9 +24,33 @@ rule friction_case:
         job_command("friction_case", ["packing"], ["case"])
 
 
+rule friction_scaling:
+    input:
+        cases=friction_mu_files,
+    output:
+        scaling=study_path("friction/mu_{mu}/scaling.nc"),
+    log:
+        log_path("friction/mu_{mu}/scaling.log"),
+    benchmark:
+        study_path("benchmarks/friction/mu_{mu}/scaling.tsv")
+    priority: PRIORITY["aggregate"]
+    conda:
+        "envs/jamshock.yaml"
+    threads: 1
+    resources:
+        mem_mb=memory_mb,
+        runtime=10,
+    params:
+        args=friction_scaling_params,
+        code=code_version("friction_scaling"),
+    shell:
+        job_command("friction_scaling", outputs=["scaling"])
+
+
 rule friction:
     input:
         cases=friction_files,
+        scalings=friction_scaling_files,
     output:
         friction=study_path("friction/friction.nc"),
     log:
@@ -47,9 +71,61 @@ rule friction:
         job_command("friction", outputs=["friction"])
 
 
+rule friction_coast:
+    input:
+        packing=coasting_packing_file,
+    output:
+        case=study_path(
+            "friction/coasting/mu_{mu}/delta0_{co_delta0}/seed_{co_seed}.nc"
+        ),
+    log:
+        log_path("friction/coasting/mu_{mu}/delta0_{co_delta0}/seed_{co_seed}.log"),
+    benchmark:
+        study_path(
+            "benchmarks/friction/coasting/mu_{mu}/delta0_{co_delta0}/seed_{co_seed}.tsv"
+        )
+    priority: PRIORITY["run"]
+    conda:
+        "envs/jamshock.yaml"
+    threads: THREADS
+    resources:
+        mem_mb=shock_memory_mb,
+        runtime=coasting_runtime,
+    params:
+        args=coasting_case_params,
+        code=code_version("friction_coast"),
+    shell:
+        job_command("friction_coast", ["packing"], ["case"])
+
+
+rule friction_coasting:
+    input:
+        cases=coasting_files,
+    output:
+        coasting=study_path("friction/coasting.nc"),
+    log:
+        log_path("friction/coasting.log"),
+    benchmark:
+        study_path("benchmarks/friction/coasting.tsv")
+    priority: PRIORITY["aggregate"]
+    conda:
+        "envs/jamshock.yaml"
+    threads: 1
+    resources:
+        mem_mb=memory_mb,
+        runtime=10,
+    params:
+        args=coasting_params,
+        code=code_version("friction_coasting"),
+    shell:
+        job_command("friction_coasting", outputs=["coasting"])
+
+
 rule friction_report:
     input:
         friction=study_path("friction/friction.nc"),
+        scalings=friction_scaling_files,
+        coasting=coasting_study_files,
         template="report/templates/friction.html.j2",
         tables="report/templates/tables.html.j2",
     output:
@@ -59,7 +135,7 @@ rule friction_report:
                 caption=f"../report/captions/friction_{name}.rst",
                 category="Friction",
             )
-            for name in ("speed_ratio", "shares")
+            for name in FRICTION_FIGURES
         },
         html=study_path("friction/index.html"),
     log:

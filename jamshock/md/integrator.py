@@ -30,12 +30,14 @@ class Grains(NamedTuple):
 
 
 class Walls(NamedTuple):
-    """The piston face x_w(y, t) = u_p t + A (sin(q y) - 1) and the fixed right wall."""
+    """The piston face x_w(y, t) = u_p min(t, t_drive) + A (sin(q y) - 1) and the fixed right
+    wall: the piston moves at u_p until t_drive, then stands still."""
 
     u_p: float            # piston speed, v_g
     amplitude: float      # A, diameters (0: a flat piston)
     wavenumber: float     # q = 2 pi / lambda, 1 / diameter
     wall_x: float         # position of the right wall, diameters
+    drive_time: float = math.inf  # t_drive, diameter / v_g (inf: the piston never stops)
 
 
 @nb.njit(cache=True, inline="always")
@@ -113,7 +115,7 @@ def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt
 
     grains: `Grains` (changed in place); width: the periodic box width W; depth: its periodic
     depth D in 3D (None: 2D); law: `ContactLaw`;
-    walls: `Walls`, the piston face at u_P t; table, count: the Verlet list
+    walls: `Walls`, the piston face at u_P min(t, t_drive); table, count: the Verlet list
     (`neighbors.VerletTable` and its number of pairs), rebuilt here as grains move; threads:
     see `forces.force_buffers`; friction: None (frictionless grains: its code is pruned), or a
     `friction.Friction` whose history is the table's, whose spins and torques are advanced with
@@ -130,6 +132,7 @@ def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt
     radii, inv_masses = grains.radii, grains.inv_masses
     alpha, form, damping = law.alpha, law.form, law.damping
     u_p, amplitude, wavenumber, wall_x = walls.u_p, walls.amplitude, walls.wavenumber, walls.wall_x
+    drive_time = walls.drive_time
     reference, skin = table.reference, table.skin
     spin_components = 0 if friction is None else friction.spins.shape[1]
     buffers = force_buffers(positions.shape[0], positions.shape[1], table.pairs.shape[1], threads,
@@ -165,19 +168,24 @@ def verlet_steps(grains, width, depth, law, walls, table, count, threads, t0, dt
             )
         # (the spins' arrays are passed in each branch: a variable that is None in one and an
         # array in the other would not compile to the pruned frictionless loop)
+        t = t0 + (s + 1) * dt
+        piston_x = u_p * min(t, drive_time)
         if friction is None:
             new_force, wall_force, moved = _close_step(
                 positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
-                u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, depth,
-                reference, s + 1 < steps, None, None, None,
+                piston_x, amplitude, wavenumber, wall_x, h, dt, width, depth, reference,
+                s + 1 < steps, None, None, None,
             )
         else:
             new_force, wall_force, moved = _close_step(
                 positions, velocities, forces, inv_masses, radii, pair_total, alpha, form,
-                u_p * (t0 + (s + 1) * dt), amplitude, wavenumber, wall_x, h, dt, width, depth,
-                reference, s + 1 < steps, friction.spins, friction.torques, friction.inv_inertia,
+                piston_x, amplitude, wavenumber, wall_x, h, dt, width, depth, reference,
+                s + 1 < steps, friction.spins, friction.torques, friction.inv_inertia,
             )
-        work += 0.5 * (piston_force + new_force) * u_p * dt
+        if t <= drive_time:
+            work += 0.5 * (piston_force + new_force) * u_p * dt
+        else:  # the piston's path over the step it stops in (none after it)
+            work += 0.5 * (piston_force + new_force) * u_p * max(drive_time - (t - dt), 0.0)
         dissipated += 0.5 * (dissipation + new_dissipation) * dt
         piston_force = new_force
         dissipation = new_dissipation

@@ -13,7 +13,7 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 from ..output.io import provenance, write_atomically  # noqa: E402
-from .report import _environment, embedded  # noqa: E402
+from .report import ACROSS, _environment, embedded, judged_cells  # noqa: E402
 
 
 def _save(fig, path):
@@ -21,9 +21,10 @@ def _save(fig, path):
     plt.close(fig)
 
 
-def friction_figures(study, folder):
-    """speed_ratio.png (v_S / v_S(mu = 0) against u_P ratio, a panel per delta0) and
-    shares.png (the piston's work dissipated by sliding and held by spins) into `folder`;
+def friction_figures(study, folder, coasting=None):
+    """speed_ratio.png (v_S / v_S(mu = 0) against u_P ratio, a panel per delta0),
+    shares.png (the piston's work dissipated by sliding and held by spins) and, given the
+    coasting study's Dataset, coasting.png (the pulses after the piston stops) into `folder`;
     returns {stem: path}."""
     folder = Path(folder)
     mus = study.mu.values
@@ -61,7 +62,54 @@ def friction_figures(study, folder):
     axes[1].legend(fontsize=7, ncol=2, title="colour: μ; marker: δ0", title_fontsize=7)
     paths["shares"] = folder / "shares.png"
     _save(fig, paths["shares"])
+    if coasting is not None:
+        paths["coasting"] = folder / "coasting.png"
+        _coasting_figure(coasting, paths["coasting"])
     return paths
+
+
+def _coasting_figure(coasting, path):
+    """The pulses' heights against the distance travelled since the stop: a panel per u_P
+    ratio, a colour per mu, a line style per delta0 (seed means, the band their errors)."""
+    mus = coasting.mu.values
+    colours = plt.cm.viridis(np.linspace(0.0, 0.85, len(mus)))
+    ratios = coasting.up_ratio.values
+    fig, axes = plt.subplots(1, ratios.size, figsize=(4.2 * ratios.size, 3.6), squeeze=False, sharey=True)
+    for ax, ratio in zip(axes[0], ratios):
+        for mu, colour in zip(mus, colours):
+            for delta0, style in zip(coasting.delta0.values, ("-", "--", ":", "-.")):
+                sel = coasting.sel(mu=mu, delta0=delta0, up_ratio=ratio)
+                mean, err = sel.height_mean.values, sel.height_err.values
+                ax.plot(coasting.travelled, mean, style, color=colour, label=f"μ = {mu:g}, δ0 = {delta0:g}")
+                ax.fill_between(coasting.travelled, mean - err, mean + err, color=colour, alpha=0.25, lw=0)
+        ax.set_yscale("log")
+        ax.set_xlabel("distance travelled since the piston stopped (diameters)")
+        ax.text(0.97, 0.95, f"u_P / u_P*_est = {ratio:g}", transform=ax.transAxes, ha="right", va="top", fontsize=9)
+    axes[0, 0].set_ylabel("pulse height u_peak / u_P")
+    axes[0, -1].legend(fontsize=7, title="seed means ± standard errors", title_fontsize=7,
+                       loc="center left", bbox_to_anchor=(1.02, 0.5))
+    _save(fig, path)
+
+
+def coasting_summary(coasting):
+    """Per (mu, u_P ratio, delta0): where the piston stopped the front, how far the pulse went
+    (seed mean and error), how many of its runs reached the end of the box first, the speed
+    it kept and its decay length."""
+    rows = []
+    for mu in coasting.mu.values:
+        for ratio in coasting.up_ratio.values:
+            for delta0 in coasting.delta0.values:
+                sel = coasting.sel(mu=mu, up_ratio=ratio, delta0=delta0)
+                runs = int(np.isfinite(sel.distance.values).sum())
+                rows.append(dict(
+                    mu=float(mu), ratio=float(ratio), delta0=float(delta0), runs=runs,
+                    x_stop=float(np.nanmean(sel.x_stop)), distance=float(sel.distance_mean),
+                    distance_err=float(sel.distance_err), reached=int(np.nansum(sel.reached_end.values)),
+                    speed_kept=float(sel.speed_kept_mean), speed_kept_err=float(sel.speed_kept_err),
+                    decay=float(sel.decay_length_mean), decay_err=float(sel.decay_length_err),
+                    decays=int(np.isfinite(sel.decay_length.values).sum()),
+                    peak_end=float(np.nanmean(sel.peak_end))))
+    return rows
 
 
 def friction_summary(study):
@@ -84,7 +132,7 @@ def friction_summary(study):
             sliding_strong=float(np.nanmean(sel.sliding_share_mean.isel(up_ratio=-1))),
             rotational_median=float(np.nanmedian(sel.rotational_share_mean)),
             v_s0_over_c=[float(v) for v in sel.v_s0_over_c_mean.values],
-            crossover=[float(v) for v in sel.crossover_level_mean.values],
+            crossover=[float(v) for v in sel.level_crossover_mean.values],
             width=float(np.nanmedian(sel.front_width_mean_mean)),
             weak_trend=[float(v) for v in sel.weak_trend_mean.values],
             weak_trend_err=[float(v) for v in sel.weak_trend_err.values],
@@ -93,26 +141,48 @@ def friction_summary(study):
     return dict(rows=rows, reference=dict(
         steady=int((reference.plateau == 1).sum()), runs=int(np.isfinite(reference.v_s).sum()),
         v_s0_over_c=[float(v) for v in reference.v_s0_over_c_mean.values],
-        crossover=[float(v) for v in reference.crossover_level_mean.values],
+        crossover=[float(v) for v in reference.level_crossover_mean.values],
         width=float(np.nanmedian(reference.front_width_mean_mean)),
         weak_trend=[float(v) for v in reference.weak_trend_mean.values],
         weak_trend_err=[float(v) for v in reference.weak_trend_err.values]))
 
 
-def render_friction(study, figures, config, output, template_dir, data_file):
-    """Write the friction study's page to `output`."""
+def verdicts_over_mu(study):
+    """Per claim of `report.ACROSS`: its row across mu, {long name, cells: [per mu: value, low,
+    high, claim, verdict]}; and per mu the verdicts' counts."""
+    cells = judged_cells(study, "mu")
+    rows = [dict(name=name, long_name=study[name].attrs["long_name"], cells=[c[name] for c in cells])
+            for name in ACROSS]
+    counts = []
+    for mu, row in zip(study.mu.values, cells):
+        verdicts = [c["verdict"] for c in row.values()]
+        counts.append(dict(mu=float(mu), counts={v: verdicts.count(v) for v in dict.fromkeys(verdicts)}))
+    return dict(rows=rows, counts=counts)
+
+
+def render_friction(study, figures, config, output, template_dir, data_file, scaling_files,
+                    coasting=None, coasting_file=None):
+    """Write the friction study's page to `output`; scaling_files: each mu's scaling.nc;
+    coasting, coasting_file: the fronts after the piston stops and their file (None: not run)."""
     def rel(p):
         return os.path.relpath(p, Path(output).parent)
 
     summary = friction_summary(study)
     context = dict(
-        summary=summary, study=dict(
+        summary=summary, verdicts=verdicts_over_mu(study), study=dict(
             mu=[float(m) for m in study.mu.values], delta0=[float(d) for d in study.delta0.values],
             seeds=int(study.seed.size), ratios=[float(r) for r in study.up_ratio.values],
             runs=int(np.isfinite(study.v_s.values).sum()), cells=int(study.delta0.size * study.up_ratio.size),
-            sigmas=float(study.attrs["sigmas"]), weak_max=float(study.attrs["weak_max"])),
+            sigmas=float(study.attrs["sigmas"]), weak_max=float(study.attrs["weak_max"]),
+            strong_min=float(study.attrs["strong_min"])),
         figures={k: embedded(v) for k, v in figures.items()},
         data_file=dict(name=str(data_file), path=rel(data_file)),
+        scaling_files=[dict(name=str(p), path=rel(p)) for p in scaling_files],
+        coasting=None if coasting is None else dict(
+            rows=coasting_summary(coasting), file=dict(name=str(coasting_file), path=rel(coasting_file)),
+            drive_fraction=float(config["friction"]["coasting"]["drive_fraction"]),
+            pulse_floor=float(config["friction"]["coasting"]["pulse_floor"]),
+            stop_fraction=float(config["shock"]["stop_fraction"])),
         config_yaml=yaml.safe_dump(config, sort_keys=False), provenance=provenance(),
         n_grains=config["packing"]["n"], poisson=config["friction"]["poisson_ratio"],
     )

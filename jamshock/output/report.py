@@ -432,6 +432,22 @@ def verdict_counts(exponents):
     return {v: n for v, n in counts.items() if n}
 
 
+#: the claims set side by side across a study's parameter (alpha, mu), in the pages' order
+ACROSS = ("exponent_v_s0", "exponent_u_p_star", "exponent_strong", "crossover_ratio_mean",
+          "crossover_level_mean", "slope_energy")
+
+
+def judged_cells(study, coordinate, names=ACROSS):
+    """Per value of `coordinate` of a study Dataset holding `studies.verdicts.judged_estimates`
+    over it: {name: dict(value, low, high, claim, verdict)} for each of `names`."""
+    def cell(name, key):
+        sel = {coordinate: key}
+        return dict(value=float(study[name].sel(sel)), low=float(study[name + "_low"].sel(sel)),
+                    high=float(study[name + "_high"].sel(sel)), claim=float(study[name + "_claim"].sel(sel)),
+                    verdict=str(study[name + "_verdict"].sel(sel).values))
+    return [{name: cell(name, key) for name in names} for key in study[coordinate].values]
+
+
 def render_alpha(study, scalings, hugoniots, figures, config, output, data_files, template_dir):
     """The alpha study's report (`report/templates/alpha.html.j2`): its findings across alpha,
     then per alpha the verdict table against the claims at that alpha and the packings' own
@@ -450,15 +466,10 @@ def render_alpha(study, scalings, hugoniots, figures, config, output, data_files
             runs=int(scaling.in_hertz_range.sum()), runs_outside=int(scaling.runs_outside_hertz),
             delta0=[float(d) for d in scaling.delta0.values], n_seeds=int(scaling.attrs["n_seeds"]),
             claims={key: claims.fraction(value) for key, value in claims.exponents(alpha).items()}))
-    across = [dict(alpha=float(a), **{name: dict(value=float(study[name].sel(alpha=a)), low=float(study[name + "_low"].sel(alpha=a)),
-                                                 high=float(study[name + "_high"].sel(alpha=a)),
-                                                 claim=float(study[name + "_claim"].sel(alpha=a)),
-                                                 verdict=str(study[name + "_verdict"].sel(alpha=a).values))
-                                      for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong",
-                                                   "crossover_ratio_mean", "crossover_level_mean", "slope_energy")},
-                  quasistatic_level=float(study.quasistatic_u_p_star_level_over_u_star.sel(alpha=a)),
-                  model_strong=float(study.model_slope_strong.sel(alpha=a)))
-              for a in study.alpha.values]
+    across = [dict(alpha=float(a), **cells,
+                   quasistatic_level=float(study.quasistatic_u_p_star_level_over_u_star.sel(alpha=a)),
+                   model_strong=float(study.model_slope_strong.sel(alpha=a)))
+              for a, cells in zip(study.alpha.values, judged_cells(study, "alpha"))]
     context = dict(
         per_alpha=per_alpha, across=across, no_crossover=claims.NO_CROSSOVER,
         figures={k: embedded(v) for k, v in figures.items()},

@@ -37,6 +37,10 @@ class PistonParameters:
     friction          Coulomb's mu between grains (0: frictionless grains, today's engine;
                       `md.friction`); the walls are frictionless either way
     poisson_ratio     the grains' nu, which sets Mindlin's k_t / k_n (`friction.mindlin_ratio`)
+    drive_fraction    the piston stops at t_drive = drive_fraction L / v_S,est, when the front
+                      is expected at that fraction of the box length L (None: it never stops)
+    pulse_floor       a run whose piston has stopped ends once no bin's mean u_x exceeds
+                      pulse_floor u_P (the pulse has died)
     """
 
     u_p: float
@@ -56,6 +60,8 @@ class PistonParameters:
     progress_seconds: float = 10.0
     friction: float = 0.0
     poisson_ratio: float = 0.25
+    drive_fraction: float | None = None
+    pulse_floor: float = 0.1
 
     def __post_init__(self):
         checks = [
@@ -72,6 +78,10 @@ class PistonParameters:
             ("friction", self.friction >= 0.0, ">= 0"),
             ("poisson_ratio", -1.0 < self.poisson_ratio < 0.5, "in (-1, 0.5)"),
         ]
+        if self.drive_fraction is not None:
+            checks.append(("drive_fraction", 0.0 < self.drive_fraction < self.stop_fraction,
+                           f"in (0, stop_fraction = {self.stop_fraction:g}), or None"))
+            checks.append(("pulse_floor", 0.0 < self.pulse_floor < 1.0, "in (0, 1)"))
         if self.friction > 0.0:  # see md.forces.FRICTIONAL_LAW
             checks.append(("damping", self.damping == 0.0, "0 for frictional grains (friction > 0)"))
         if self.dt is not None:

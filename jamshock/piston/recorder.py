@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 
 from ..md.observables import COMPONENTS, kinetic_energies, virial_trace
-from .online_front import front_position
+from .online_front import front_position, pulse_edge
 
 
 FIELD_ATTRS = {
@@ -104,6 +104,11 @@ class Recorder:
             self.series[name].append(totals[name])
         self.times.append(t)
         return front
+
+    def pulse(self):
+        """(u_peak, x_peak, x_edge) of the last frame's u_x profile (`online_front.pulse_edge`):
+        the front as a pulse, once the piston has stopped."""
+        return pulse_edge(self.centres, self.fields["velocity_x"][-1])
 
     def _arrivals(self, t, vx, level):
         """Each grain's first crossing of u_x = level, interpolated linearly between frames."""

@@ -8,12 +8,17 @@ piston and wall forces, and the energy budget  W_piston = (K - K0) + (U - U0) + 
 dissipation).  Frictional grains (`params.friction` > 0, `md.friction`) add their spins'
 energy to K, their tangential springs' to U, and the sliding loss less the stiffness work to D.
 
+With `drive_fraction` the piston stops at t_drive (x_w = u_P min(t, t_drive) + ...) and the
+front coasts on: the fronts after the driving stops.
+
 It stops by itself when the front (the u_P / 2 crossing of u(x)) passes `stop_fraction` of the
-box length, or at `t_max`.  NaNs, an overlap beyond the radius of the smaller grain of its
+box length; once the piston has stopped, when no bin moves faster than `pulse_floor` u_P or
+the pulse's edge (`online_front.pulse_edge`) passes `stop_fraction`; or at `t_max`.  NaNs, an overlap beyond the radius of the smaller grain of its
 contact, or an energy budget error above `energy_tolerance` stop it with a `SimulationError`
 saying what to change (`checks`).
 """
 
+import math
 import time
 from dataclasses import asdict
 
@@ -84,18 +89,22 @@ def run_piston(packing, params, delta0=None, log=None):
     forces = np.zeros_like(positions)
     grains = Grains(positions, velocities, forces, nl.radii, inv_masses)
     law = packing.contact_law(params.damping)
-    walls = Walls(float(params.u_p), float(amplitude), float(wavenumber), float(wall_x))
 
     def observables(t):
         return contact_observables(
             positions, packing.radii, nl.pairs, nl.n_pairs, packing.width, depth, packing.alpha,
-            packing.form, params.u_p * t, amplitude, wavenumber, wall_x,
+            packing.form, piston_position(t), amplitude, wavenumber, wall_x,
             None if friction is None else nl.history,
         )
 
     def with_history():
         # the list's history array is replaced when the table grows
         return None if friction is None else friction._replace(history=nl.history)
+
+    drive_time = math.inf  # set below, once the front's expected speed is known
+
+    def piston_position(t):
+        return params.u_p * min(t, drive_time)
 
     obs0 = observables(0.0)
     if delta0 is None:
@@ -109,6 +118,10 @@ def run_piston(packing, params, delta0=None, log=None):
         params.dt_factor, *contact,
     )
     t_expected = params.stop_fraction * packing.length / v_front
+    if params.drive_fraction is not None:  # it stops when the front is expected there
+        drive_time = params.drive_fraction * packing.length / v_front
+    walls = Walls(float(params.u_p), float(amplitude), float(wavenumber), float(wall_x),
+                  drive_time)
     frame_interval = params.frame_interval or t_expected / params.frames
     steps_per_frame = max(1, int(round(frame_interval / dt)))
     t_max = params.t_max or 4.0 * t_expected
@@ -157,7 +170,7 @@ def run_piston(packing, params, delta0=None, log=None):
         obs = observables(t)
         check_finite(positions, velocities, step, t, dt, params.dt_factor)
         max_overlap, relative = largest_overlaps(positions, packing.radii, nl.pairs, nl.n_pairs,
-                                                 packing.width, depth, params.u_p * t, amplitude,
+                                                 packing.width, depth, piston_position(t), amplitude,
                                                  wavenumber, wall_x)
         check_overlaps(max_overlap, relative, step, t, dt)
         K = float(np.sum(kinetic_energies(masses, velocities)))
@@ -170,7 +183,7 @@ def run_piston(packing, params, delta0=None, log=None):
             lost += friction.ledger[SLIDING] - friction.ledger[STIFFNESS_WORK]
         error = budget_error(K - K0, U - U0, lost, work)
         scale = max(work, abs(K - K0) + abs(U - U0))
-        totals = dict(piston_position=params.u_p * t, piston_force=piston_force,
+        totals = dict(piston_position=piston_position(t), piston_force=piston_force,
                       wall_force=wall_force, kinetic_total=K,
                       potential_total=U, work=work, dissipated=dissipated,
                       energy_error=error, max_overlap=max_overlap)
@@ -195,6 +208,14 @@ def run_piston(packing, params, delta0=None, log=None):
         if np.isfinite(front) and front >= params.stop_fraction * packing.length:
             stop_reason = "front reached stop_fraction"
             break
+        if t > drive_time:
+            height, _, edge = recorder.pulse()
+            if height < params.pulse_floor * params.u_p:
+                stop_reason = "pulse died"
+                break
+            if edge >= params.stop_fraction * packing.length:
+                stop_reason = "pulse reached stop_fraction"
+                break
     wall_time = time.perf_counter() - wall_start
     ds = recorder.dataset()
     if snapshots:
@@ -207,6 +228,7 @@ def run_piston(packing, params, delta0=None, log=None):
         **({} if depth is None else {"box_depth": depth}),
         "alpha": packing.alpha, "prefactor_form": packing.prefactor_form,
         "expected_front_speed": v_front, "expected_delta_s": delta_s,
+        **({} if math.isinf(drive_time) else {"drive_time": drive_time}),
         "stop_reason": stop_reason, "verlet_rebuilds": rebuilds, "wall_time_s": wall_time,
         "ns_per_particle_step": 1e9 * wall_time / max(step * n, 1),
     })

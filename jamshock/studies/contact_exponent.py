@@ -10,11 +10,8 @@ quasi-static prediction was run, the same estimators on each packing's own Hugon
 import numpy as np
 import xarray as xr
 
-from ..analysis.scaling import EXPONENTS
 from ..model.theory import crossover_factor
-
-#: judged in every scaling.nc: the exponents and the two estimates of u_P*/u*
-JUDGED = (*EXPONENTS, "crossover_ratio_mean", "crossover_level_mean")
+from .verdicts import BOUNDS, judged_estimates
 
 #: estimates of scaling.nc carried over alpha as they are: name -> (long name, with _low and _high)
 BESIDE = {
@@ -23,34 +20,20 @@ BESIDE = {
     "quasistatic_u_p_star_over_u_star": ("u_P*/u*, master-curve fit, of each packing's relaxed Hugoniot", True),
     "quasistatic_exponent_strong": ("strong slope of each packing's relaxed Hugoniot at the runs' u_P", True),
 }
-BOUNDS = (("", ""), ("_low", ", lower 95 % bound"), ("_high", ", upper 95 % bound"))
 
 
 def alpha_dataset(scalings):
     """One dataset over alpha from {alpha: scaling dataset} (each alpha's `results/alpha_*/
-    scaling.nc`): for every judged estimate its value, _low, _high, _claim (the claim at that
-    alpha) and _verdict; `crossover_factor_model`; `runs` (runs with a front speed) and
-    `packings`; the estimates of BESIDE where present (NaN where an alpha lacks them)."""
+    scaling.nc`): `verdicts.judged_estimates` (the claims at each alpha), `crossover_factor_model`,
+    and the estimates of BESIDE where present (NaN where an alpha lacks them)."""
     alphas = sorted(scalings)
-    data = {}
-    for name in JUDGED:
-        long = scalings[alphas[0]][name].attrs["long_name"]
-        for suffix, what in BOUNDS:
-            data[name + suffix] = ([float(scalings[a][name + suffix]) for a in alphas], long + what, "1")
-        data[name + "_claim"] = ([float(scalings[a][name].attrs["paper"]) for a in alphas],
-                                 f"claim at alpha ({long})", "1")
-        data[name + "_verdict"] = (np.array([scalings[a][name].attrs["verdict"] for a in alphas], dtype=object),
-                                   f"verdict against the claim at alpha ({long})", "1")
+    data = judged_estimates(scalings, alphas)
     for name, (long, bounded) in BESIDE.items():
         for suffix, what in BOUNDS if bounded else BOUNDS[:1]:
             data[name + suffix] = ([float(scalings[a][name + suffix]) if name + suffix in scalings[a] else np.nan
                                     for a in alphas], long + what, "1")
     data["crossover_factor_model"] = ([crossover_factor(a) for a in alphas],
                                       "the model's u_P*/u* = (alpha - 1)^(1/(alpha - 2)) (1 at alpha = 2)", "1")
-    data["packings"] = ([float(scalings[a].sizes["delta0"] * scalings[a].sizes["seed"]) for a in alphas],
-                        "packings (delta0, seed) at alpha", "1")
-    data["runs_in_hertz_range"] = ([float(scalings[a].in_hertz_range.sum()) for a in alphas],
-                                   "runs with a measured strain within scaling.strain_max", "1")
     return xr.Dataset(
         {name: ("alpha", np.asarray(values), {"long_name": long, "units": units})
          for name, (values, long, units) in data.items()},

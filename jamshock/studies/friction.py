@@ -18,6 +18,7 @@ import numpy as np
 import xarray as xr
 
 from ..analysis.scaling import mean_and_error, per_packing
+from .verdicts import judged_estimates
 
 #: |seed mean - 1| above this many standard errors counts as a difference from mu = 0
 SIGMAS = 2.0
@@ -41,6 +42,23 @@ def run_shares(run):
             float(run.rotational_total.values[-1]) / work)
 
 
+def share_summaries(shocks, in_range):
+    """The runs' shares of the piston's work (sliding_share and rotational_share of `shocks`,
+    (delta0, seed, up_ratio)) with their medians and largest values over the runs that the
+    scaling fits use (`in_range`, 1 where a run's strain is within scaling.strain_max)."""
+    used = in_range.values.astype(bool)
+    out = xr.Dataset()
+    for name in ("sliding_share", "rotational_share"):
+        values = shocks[name].values
+        kept = values[used & np.isfinite(values)]
+        out[name] = shocks[name]
+        for statistic, reduce in (("median", np.median), ("max", np.max)):
+            out[f"{name}_{statistic}"] = ((), float(reduce(kept)) if kept.size else np.nan, {
+                "long_name": f"{statistic} of {name} over the runs the fits use",
+                "units": "1"})
+    return out
+
+
 def weak_trend(v_s, ratios, weak_max):
     """v_S at the largest weak u_P ratio over v_S at the smallest (..., up_ratio) -> (...):
     below 1 where the weak regime's speed falls with amplitude."""
@@ -50,11 +68,15 @@ def weak_trend(v_s, ratios, weak_max):
     return v_s[..., weak[-1]] / v_s[..., weak[0]]
 
 
-def friction_dataset(cases, weak_max, strain_max, alpha=2.5):
+def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.5):
     """cases: {mu: Dataset over (delta0, seed, up_ratio) laid out as results/shocks.nc, with
-    sliding_share and rotational_share}; mu = 0 must be among them.  Returns the study's
-    Dataset over (mu, delta0, seed[, up_ratio]) with seed means, errors and the verdicts."""
+    sliding_share and rotational_share}; mu = 0 must be among them.  scalings: {mu: that mu's
+    scaling Dataset} (`friction_scaling`).  Returns the study's Dataset over (mu, delta0,
+    seed[, up_ratio]) with seed means, errors, whether each cell differs from mu = 0, and the
+    claims' verdicts per mu (`verdicts.judged_estimates`)."""
     coefficients = sorted(cases)
+    if sorted(scalings) != coefficients:
+        raise ValueError(f"scalings for mu = {sorted(scalings)}, cases for mu = {coefficients}")
     if coefficients[0] != 0.0:
         raise ValueError(f"the friction study needs mu = 0 as its reference; got {coefficients}")
     first = cases[0.0]
@@ -73,7 +95,7 @@ def friction_dataset(cases, weak_max, strain_max, alpha=2.5):
                            {"long_name": "v_S over v_S at mu = 0, same packing and u_P", "units": "1"})
     data["v_s0_over_c"] = (dims, v_s0_over_c,
                            {"long_name": "v_S(0) / c_M, v_S(0) from the weak runs", "units": "1"})
-    data["crossover_level"] = (dims, crossover, {
+    data["level_crossover"] = (dims, crossover, {
         "long_name": "u_P*/u* where v_S/v_S(0) reaches F(1) (analysis.scaling.level_crossover)",
         "units": "1"})
     data["weak_trend"] = (dims, trend, {
@@ -82,7 +104,7 @@ def friction_dataset(cases, weak_max, strain_max, alpha=2.5):
     data["c_modulus"] = (("delta0", "seed"), c_modulus,
                          {"long_name": "linear sound speed c_M of the packing", "units": "v_g"})
     for name in ("speed_ratio", "sliding_share", "rotational_share", "front_width_mean",
-                 "v_s0_over_c", "crossover_level", "weak_trend"):
+                 "v_s0_over_c", "level_crossover", "weak_trend"):
         values = data[name][1]
         mean, err = mean_and_error(values, axis=2)
         kept = ("mu", "delta0") + (("up_ratio",) if values.ndim == 4 else ())
@@ -98,6 +120,10 @@ def friction_dataset(cases, weak_max, strain_max, alpha=2.5):
     data["speed_compared"] = (("mu", "delta0", "up_ratio"), measured.astype(np.int8), {
         "long_name": "1 where the seed mean of v_S / v_S(mu = 0) and its error are finite",
         "units": "1"})
+    for name, (values, long, units) in judged_estimates(scalings, coefficients).items():
+        data[name] = ("mu", np.asarray(values), {"long_name": long, "units": units})
+    data["sliding_share_fits_median"] = ("mu", [float(scalings[mu].sliding_share_median) for mu in coefficients], {
+        "long_name": "median D_slide / W over the runs the scaling fits use", "units": "1"})
     ds = xr.Dataset(data, coords={
         "mu": ("mu", np.array(coefficients), {"long_name": "Coulomb friction coefficient mu", "units": "1"}),
         "delta0": ("delta0", delta0, {"long_name": "target mean overlap delta0", "units": "diameter"}),
@@ -105,5 +131,5 @@ def friction_dataset(cases, weak_max, strain_max, alpha=2.5):
         "up_ratio": ("up_ratio", ratios, {"long_name": "u_P over u_P*_est", "units": "1"}),
     })
     ds.attrs.update({"protocol": "switched_on", "sigmas": SIGMAS, "weak_max": weak_max,
-                     "strain_max": strain_max})
+                     "strong_min": strong_min, "strain_max": strain_max})
     return ds

@@ -102,6 +102,7 @@ def piston_parameters(params, u_p):
         energy_tolerance=params["energy_tolerance"],
         snapshot_fronts=tuple(params.get("snapshot_fronts", (0.5,))),
         friction=params.get("friction", 0.0), poisson_ratio=params.get("poisson_ratio", 0.25),
+        drive_fraction=params.get("drive_fraction"), pulse_floor=params.get("pulse_floor", 0.1),
     )
 
 
@@ -287,25 +288,37 @@ def structure_job(params, inputs, outputs):
     write_dataset(ds, outputs["structure"], params)
 
 
+def _fronts_at_ratios(pk, shock, params, on_run):
+    """The piston runs on the packing Dataset pk at each of params["up_ratios"] (shock: the
+    config's `shock` section for them), each one's front measured with params["fronts"]:
+    {(delta0, seed, up_ratio): front}, with delta0 and seed from params.  on_run(k, ratio, run,
+    front) follows each run (its log line, what else it keeps of the run)."""
+    from ..analysis.fronts import measure_front
+
+    fronts = {}
+    for k, ratio in enumerate(params["up_ratios"]):
+        run = shock_run(pk, dict(shock, up_ratio=ratio))
+        front = measure_front(run, tuple(params["fronts"]["window"]), params["fronts"]["margin"])
+        fronts[(params["delta0"], params["seed"], ratio)] = front
+        on_run(k, ratio, run, front)
+    return fronts
+
+
 def finite_size_case_job(params, inputs, outputs):
     """One case of the finite-size study: the piston runs on one packing (inputs: packing, the
     default's own where the case is one of its packings).  params hold "width" (nominal),
     "delta0", "seed", "up_ratios", and the config's "shock" and "fronts" sections.
     outputs: case, a Dataset laid out as results/shocks.nc (one delta0, one seed) with the
     box's size."""
-    from ..analysis.fronts import measure_front
-
     pk = read_dataset(inputs["packing"])
-    key = (params["delta0"], params["seed"])
-    fronts = {}
-    for k, ratio in enumerate(params["up_ratios"]):
-        run = shock_run(pk, dict(params["shock"], up_ratio=ratio))
-        front = measure_front(run, tuple(params["fronts"]["window"]), params["fronts"]["margin"])
-        fronts[key + (ratio,)] = front
+
+    def on_run(k, ratio, run, front):
         log.info("finite size: W=%.4g run %d of %d (u_P ratio %g): v_S=%.5f +- %.5f",
                  params["width"], k + 1, len(params["up_ratios"]), ratio, float(front.v_s),
                  float(front.v_s_err))
-    ds = shocks_dataset(fronts, {key: pk})
+
+    fronts = _fronts_at_ratios(pk, params["shock"], params, on_run)
+    ds = shocks_dataset(fronts, {(params["delta0"], params["seed"]): pk})
     ds["box_width"] = (("delta0", "seed"), [[pk.attrs["box_width"]]],
                        {"long_name": "box width W", "units": "diameter"})
     ds.attrs.update(width=params["width"], box_length=pk.attrs["box_length"], n=pk.sizes["grain"])
@@ -318,22 +331,20 @@ def friction_case_job(params, inputs, outputs):
     "seed", "up_ratios", and the config's "shock" and "fronts" sections.  outputs: case, a
     Dataset laid out as results/shocks.nc (one delta0, one seed) with each run's shares of the
     piston's work dissipated by sliding and held by the spins."""
-    from ..analysis.fronts import measure_front
     from ..studies.friction import run_shares
 
     pk = read_dataset(inputs["packing"])
-    key = (params["delta0"], params["seed"])
-    fronts, shares = {}, []
-    shock = dict(params["shock"], friction=params["mu"], poisson_ratio=params["poisson_ratio"])
-    for k, ratio in enumerate(params["up_ratios"]):
-        run = shock_run(pk, dict(shock, up_ratio=ratio))
-        front = measure_front(run, tuple(params["fronts"]["window"]), params["fronts"]["margin"])
-        fronts[key + (ratio,)] = front
+    shares = []
+
+    def on_run(k, ratio, run, front):
         shares.append(run_shares(run))
         log.info("friction: mu=%g run %d of %d (u_P ratio %g): v_S=%.5f +- %.5f, sliding %.3g and "
                  "spins %.3g of the work", params["mu"], k + 1, len(params["up_ratios"]), ratio,
                  float(front.v_s), float(front.v_s_err), *shares[-1])
-    ds = shocks_dataset(fronts, {key: pk})
+
+    shock = dict(params["shock"], friction=params["mu"], poisson_ratio=params["poisson_ratio"])
+    fronts = _fronts_at_ratios(pk, shock, params, on_run)
+    ds = shocks_dataset(fronts, {(params["delta0"], params["seed"]): pk})
     shares = np.array(shares)
     for column, name, long_name in ((0, "sliding_share", "D_slide / W at the run's end"),
                                     (1, "rotational_share", "K_rot / W at the run's end")):
@@ -343,17 +354,88 @@ def friction_case_job(params, inputs, outputs):
     write_dataset(ds, outputs["case"], params)
 
 
+def friction_coast_job(params, inputs, outputs):
+    """Fronts after the piston stops, on one of the default's packings (inputs: packing) at
+    Coulomb's mu = params["mu"]: params hold "mu", "poisson_ratio", "delta0", "seed", the
+    config's "shock" section and friction.coasting ("drive_fraction", "pulse_floor",
+    "up_ratios").  outputs: case (`studies.coasting.coasting_case`)."""
+    from ..analysis.coasting import coasting_front
+    from ..studies.coasting import coasting_case
+
+    pk = read_dataset(inputs["packing"])
+    coast = params["coasting"]
+    shock = dict(params["shock"], friction=params["mu"], poisson_ratio=params["poisson_ratio"],
+                 drive_fraction=coast["drive_fraction"], pulse_floor=coast["pulse_floor"],
+                 snapshot_fronts=[])
+    fronts = {}
+    for k, ratio in enumerate(coast["up_ratios"]):
+        run = shock_run(pk, dict(shock, up_ratio=ratio))
+        front = coasting_front(run, coast["pulse_floor"], shock["stop_fraction"])
+        fronts[ratio] = front
+        log.info("coasting: mu=%g run %d of %d (u_P ratio %g): stopped at x=%.1f, v=%.4f before "
+                 "and %.4f after; went %.1f diameters (%s), decay length %.3g, stop: %s",
+                 params["mu"], k + 1, len(coast["up_ratios"]), ratio, float(front.x_stop),
+                 float(front.v_drive), float(front.v_coast), float(front.distance),
+                 "to the end" if int(front.reached_end) else "then died",
+                 float(front.decay_length), run.attrs["stop_reason"])
+    ds = coasting_case(fronts, params["mu"], params["delta0"], params["seed"],
+                       float(pk.attrs["box_length"]))
+    write_dataset(ds, outputs["case"], params)
+
+
+def friction_coasting_job(params, inputs, outputs):
+    """params: "cases" (every coasting case file); outputs: coasting."""
+    from ..studies.coasting import coasting_dataset
+
+    ds = coasting_dataset([read_dataset(path) for path in params["cases"]])
+    for mu in ds.mu.values:
+        sel = ds.sel(mu=mu)
+        log.info("coasting: mu=%g: distance %s diameters, speed kept %s, %d of %d runs reached the "
+                 "end", mu, np.round(sel.distance_mean.values, 1), np.round(sel.speed_kept_mean.values, 3),
+                 int(np.nansum(sel.reached_end.values)), int(np.isfinite(sel.distance.values).sum()))
+    write_dataset(ds, outputs["coasting"], params)
+
+
+def _combined_cases(paths):
+    """One Dataset over (delta0, seed, up_ratio) from case files laid out as results/shocks.nc
+    (one delta0 and seed each)."""
+    return xr.combine_by_coords([read_dataset(path) for path in paths],
+                                combine_attrs="drop_conflicts")
+
+
+def friction_scaling_job(params, inputs, outputs):
+    """One mu's scaling analysis, as results/scaling.nc's at the friction study's design:
+    params "mu", "protocol", "cases" (its case files), the config's "scaling" section and
+    "alpha"; outputs: scaling, with the runs' sliding and spin shares of the work."""
+    from ..analysis.scaling import scaling_dataset
+    from ..analysis.validity import run_validity
+    from ..studies.friction import share_summaries
+
+    shocks = _combined_cases(params["cases"])
+    section = params["scaling"]
+    ds = scaling_dataset(shocks, section["weak_max"], section["strong_min"], section["strain_max"],
+                         alpha=params["alpha"], coverage_replicas=section["coverage_replicas"])
+    ds = ds.merge(run_validity(shocks, section["weak_max"], section["strain_max"]))
+    ds = ds.merge(share_summaries(shocks, ds.in_hertz_range))
+    ds.attrs.update(mu=params["mu"], protocol=params["protocol"])
+    _log_verdicts(ds, f"friction mu={params['mu']:g}: ")
+    log.info("friction mu=%g: sliding dissipates a median %.3g of the work in the fits' runs",
+             params["mu"], float(ds.sliding_share_median))
+    write_dataset(ds, outputs["scaling"], params)
+
+
 def friction_job(params, inputs, outputs):
-    """params: "cases" lists (mu, case path); "weak_max", "strain_max", "alpha".
-    outputs: friction."""
+    """params: "cases" lists (mu, case path); "scalings" (mu, that mu's scaling path);
+    "weak_max", "strong_min", "strain_max", "alpha".  outputs: friction."""
     from ..studies.friction import friction_dataset
 
     by_mu = {}
     for mu, path in params["cases"]:
-        by_mu.setdefault(float(mu), []).append(read_dataset(path))
-    cases = {mu: xr.combine_by_coords(parts, combine_attrs="drop_conflicts")
-             for mu, parts in by_mu.items()}
-    ds = friction_dataset(cases, params["weak_max"], params["strain_max"], params["alpha"])
+        by_mu.setdefault(float(mu), []).append(path)
+    cases = {mu: _combined_cases(paths) for mu, paths in by_mu.items()}
+    scalings = {float(mu): read_dataset(path) for mu, path in params["scalings"]}
+    ds = friction_dataset(cases, scalings, params["weak_max"], params["strong_min"],
+                          params["strain_max"], params["alpha"])
     for mu in ds.mu.values[1:]:
         sel = ds.sel(mu=mu)
         log.info("friction: mu=%g v_S differs from mu = 0 in %d of %d cells, by up to %.2f %%; "
@@ -366,13 +448,16 @@ def friction_job(params, inputs, outputs):
 
 def friction_report_job(params, inputs, outputs):
     """The friction study's page: inputs friction; params "config", "templates", "figures"
-    (folder); outputs html."""
+    (folder), "scalings" (each mu's scaling.nc, linked), "coasting" (the fronts after the
+    piston stops: [path], or [] where not run); outputs html."""
     from ..output.friction_report import friction_figures, render_friction
 
     study = read_dataset(inputs["friction"])
-    figures = friction_figures(study, params["figures"])
+    coasting_file = params["coasting"][0] if params["coasting"] else None
+    coasting = read_dataset(coasting_file) if coasting_file else None
+    figures = friction_figures(study, params["figures"], coasting)
     render_friction(study, figures, params["config"], outputs["html"], params["templates"],
-                    inputs["friction"])
+                    inputs["friction"], params["scalings"], coasting, coasting_file)
     log.info("friction report written to %s", outputs["html"])
 
 
@@ -411,14 +496,19 @@ def scaling_job(params, inputs, outputs):
     ds = ds.merge(prediction_dataset(shocks, hugoniot, params["weak_max"], params["strong_min"], params["strain_max"],
                                      params["alpha"], ds.model_deviation_unfitted.values))
     ds = ds.merge(stability_dataset(shocks, hugoniot, ds))
+    _log_verdicts(ds)
+    write_dataset(ds, outputs["scaling"], params)
+
+
+def _log_verdicts(ds, prefix=""):
+    """Every verdict of a scaling dataset, and its intervals' measured coverage, to the log."""
     for name, var in ds.data_vars.items():
         if "verdict" in var.attrs:
-            log.info("%s = %.4f [%.4f, %.4f] (paper %s): %s: %s", name, float(var),
+            log.info("%s%s = %.4f [%.4f, %.4f] (paper %s): %s: %s", prefix, name, float(var),
                      float(ds[name + "_low"]), float(ds[name + "_high"]), var.attrs["paper"],
                      var.attrs["verdict"], var.attrs["verdict_reason"])
     for name in (n for n in ds.data_vars if n.startswith("coverage_")):
-        log.info("%s = %.3f (%s)", name, float(ds[name]), ds.attrs["coverage_noise"])
-    write_dataset(ds, outputs["scaling"], params)
+        log.info("%s%s = %.3f (%s)", prefix, name, float(ds[name]), ds.attrs["coverage_noise"])
 
 
 def convergence_job(params, inputs, outputs):
@@ -641,8 +731,9 @@ JOBS_BY_RULE = {
     "report": report_job, "chain": chain_job, "ordered": ordered_job,
     "curved": curved_job, "convergence": convergence_job, "trajectories": trajectories_job,
     "finite_size_case": finite_size_case_job, "finite_size": finite_size_job,
-    "friction_case": friction_case_job, "friction": friction_job,
-    "friction_report": friction_report_job,
+    "friction_case": friction_case_job, "friction_scaling": friction_scaling_job,
+    "friction": friction_job, "friction_report": friction_report_job,
+    "friction_coast": friction_coast_job, "friction_coasting": friction_coasting_job,
     "hugoniot_case": hugoniot_case_job, "hugoniot": hugoniot_job, "quench": quench_job, "structure": structure_job,
     "alpha": alpha_job, "alpha_figures": alpha_figures_job, "alpha_report": alpha_report_job,
     "dimension_figures": dimension_figures_job, "dimension_report": dimension_report_job,

@@ -35,11 +35,42 @@ def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_ru
     assert np.all(frictional.sliding_share > 0.0) and np.all(frictional.rotational_share > 0.0)
     assert np.all(frictional.v_s > 5 * frictional.u_p)
     assert study.speed_differs.dims == ("mu", "delta0", "up_ratio")
-    assert int(study.speed_compared.sel(mu=0.3).sum()) == study.up_ratio.size
+    assert int(study.speed_compared.sel(mu=0.3).sum()) == study.delta0.size * study.up_ratio.size
     page = (friction_run / "results" / "friction" / "index.html").read_text()
     for words in ("not on the presence of friction", "differs from the frictionless one in",
-                  "Steady fronts", "D<sub>slide</sub>/W"):
+                  "Steady fronts", "D<sub>slide</sub>/W", "The paper's claims at each μ"):
         assert words in page
+
+
+def test_friction_study_judges_the_claims_at_each_mu(friction_run):
+    # each mu's runs get the default's scaling analysis, whose verdicts friction.nc carries over
+    # mu; sliding dissipates a share of the work only with friction
+    folder = friction_run / "results" / "friction"
+    study = xr.open_dataset(folder / "friction.nc")
+    for mu in study.mu.values:
+        scaling = xr.open_dataset(folder / f"mu_{mu:g}" / "scaling.nc")
+        assert scaling.attrs["mu"] == mu and scaling.attrs["protocol"] == "switched_on"
+        for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong"):
+            assert scaling[name].attrs["verdict"] == str(study[name + "_verdict"].sel(mu=mu).values)
+            np.testing.assert_array_equal(float(scaling[name]), float(study[name].sel(mu=mu)))
+        share = float(scaling.sliding_share_median)
+        assert share == 0.0 if mu == 0.0 else 0.0 < share < 1.0
+    # the page's table is the per-mu files' verdicts
+    page = (folder / "index.html").read_text()
+    assert 'href="mu_0/scaling.nc"' in page and 'href="mu_0.3/scaling.nc"' in page
+
+
+def test_fronts_go_on_after_the_piston_stops(friction_run):
+    # friction.coasting: the piston stops when the front is expected at 0.3 of the box; without
+    # friction (and no dashpot) nothing dissipates, and the pulse goes on at most of its speed
+    folder = friction_run / "results" / "friction"
+    coasting = xr.open_dataset(folder / "coasting.nc")
+    assert list(coasting.mu.values) == [0.0, 0.3]
+    assert coasting.distance.dims == ("mu", "delta0", "seed", "up_ratio")
+    frictionless = coasting.sel(mu=0.0)
+    assert np.all(frictionless.distance > 5.0) and np.all(frictionless.speed_kept > 0.5)
+    assert np.all(np.isfinite(coasting.x_stop)) and np.all(np.isfinite(coasting.v_coast))
+    assert "After the piston stops" in (folder / "index.html").read_text()
 
 
 @pytest.mark.parametrize(
@@ -48,6 +79,8 @@ def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_ru
         ("coefficients", [0.3, -0.1], ["coefficients", "minimum"]),
         ("protocols", ["made_with_friction"], ["protocols", "made_with_friction", "switched_on"]),
         ("delta0", [0.002], ["friction.delta0", "0.002", "not allowed", "packing.delta0"]),
+        ("coasting", {"drive_fraction": 0.9, "pulse_floor": 0.1, "delta0": [0.004], "seeds": [1, 2],
+                      "up_ratios": [1.0]}, ["drive_fraction", "0.9", "stop_fraction"]),
     ],
 )
 def test_bad_friction_config_fails_before_any_job(tmp_path, key, value, expected):
