@@ -93,22 +93,24 @@ def _coasting_figure(coasting, path):
 
 def coasting_summary(coasting):
     """Per (mu, u_P ratio, delta0): where the piston stopped the front, how far the pulse went
-    (seed mean and error), how many of its runs reached the end of the box first, the speed
-    it kept and its decay length."""
+    (seed mean and error), how many of its runs died, reached the end of the box first, or
+    neither (the run ended), the speed it kept and its decay length."""
     rows = []
     for mu in coasting.mu.values:
         for ratio in coasting.up_ratio.values:
             for delta0 in coasting.delta0.values:
                 sel = coasting.sel(mu=mu, up_ratio=ratio, delta0=delta0)
                 runs = int(np.isfinite(sel.distance.values).sum())
+                died, reached = int(np.nansum(sel.died.values)), int(np.nansum(sel.reached_end.values))
                 rows.append(dict(
                     mu=float(mu), ratio=float(ratio), delta0=float(delta0), runs=runs,
                     x_stop=float(np.nanmean(sel.x_stop)), distance=float(sel.distance_mean),
-                    distance_err=float(sel.distance_err), reached=int(np.nansum(sel.reached_end.values)),
+                    distance_err=float(sel.distance_err), died=died, reached=reached,
+                    censored=runs - died - reached,
                     speed_kept=float(sel.speed_kept_mean), speed_kept_err=float(sel.speed_kept_err),
-                    decay=float(sel.decay_length_mean), decay_err=float(sel.decay_length_err),
-                    decays=int(np.isfinite(sel.decay_length.values).sum()),
-                    peak_end=float(np.nanmean(sel.peak_end))))
+                    rate=float(sel.decay_rate_mean) if np.isfinite(sel.decay_rate_mean) else None,
+                    rate_err=float(sel.decay_rate_err), decay=float(sel.decay_length),
+                    decays=bool(np.isfinite(sel.decay_length)), peak_end=float(np.nanmean(sel.peak_end))))
     return rows
 
 

@@ -26,36 +26,46 @@ def front_position(x, velocity, u_p):
     x (M,) bin centres (ascending), velocity (M,) bin means (NaN for empty bins).  Returns NaN
     when no bin moves faster than u_P / 2.
     """
+    return last_crossing(x, velocity, 0.5 * u_p)
+
+
+def last_crossing(x, velocity, level):
+    """Where u(x) last falls through `level`, from the piston's side: the last bin above it,
+    interpolated linearly towards the next (that bin's centre where the next is empty or there
+    is none); NaN when no bin is above it.  x (M,) ascending, velocity (M,) with NaN for empty
+    bins."""
     u = np.asarray(velocity, dtype=float)
-    above = np.flatnonzero(np.nan_to_num(u, nan=-np.inf) > 0.5 * u_p)
+    above = np.flatnonzero(np.nan_to_num(u, nan=-np.inf) > level)
     if above.size == 0:
         return np.nan
     k = above[-1]
     if k + 1 >= u.size or not np.isfinite(u[k + 1]):
         return float(x[k])
     u0, u1 = u[k], u[k + 1]
-    return float(x[k] + (x[k + 1] - x[k]) * (u0 - 0.5 * u_p) / (u0 - u1))
+    return float(x[k] + (x[k + 1] - x[k]) * (u0 - level) / (u0 - u1))
+
+
+#: bins of the running mean that gives a pulse's height (one noisy bin does not set it)
+PULSE_BINS = 3
 
 
 def pulse_edge(x, velocity):
-    """Height of a pulse and its leading edge in one frame: the largest bin mean u_peak of u_x,
-    and the first place beyond its bin where u_x falls to u_peak / 2, interpolated linearly
-    between bins (the last bin's centre where it never does; the peak's where nothing moves
-    forward, u_peak <= 0; the last occupied bin's where an empty one comes first).
+    """Height of a pulse and its leading edge in one frame: u_peak, the largest running mean of
+    u_x over PULSE_BINS bins (empty bins left out), the centre of that window, and the edge, the
+    `last_crossing` of u_peak / 2 (searched from the far side, so that noise or an empty bin
+    behind the edge does not move it).  Once a piston stops its front becomes such a pulse,
+    whose height falls below u_P and with it the u_P / 2 crossing of `front_position`.
 
     x (M,) bin centres (ascending), velocity (M,) bin means (NaN for empty bins).  Returns
-    (u_peak, x_peak, x_edge).  Once a piston stops, its front becomes such a pulse, whose
-    height falls below u_P and with it the u_P / 2 crossing of `front_position`."""
-    u = np.nan_to_num(np.asarray(velocity, dtype=float), nan=-np.inf)
-    peak = int(np.argmax(u))
-    height = float(u[peak])
+    (u_peak, x_peak, x_edge); x_edge is x_peak where nothing moves forward (u_peak <= 0)."""
+    u = np.asarray(velocity, dtype=float)
+    kernel = np.ones(PULSE_BINS)
+    sums = np.convolve(np.nan_to_num(u), kernel, mode="same")
+    counts = np.convolve(np.isfinite(u).astype(float), kernel, mode="same")
+    with np.errstate(invalid="ignore", divide="ignore"):
+        smooth = np.where(counts > 0, sums / counts, -np.inf)
+    peak = int(np.argmax(smooth))
+    height = float(smooth[peak])
     if height <= 0.0:
         return height, float(x[peak]), float(x[peak])
-    below = np.flatnonzero(u[peak:] < 0.5 * height)
-    if below.size == 0:
-        return height, float(x[peak]), float(x[-1])
-    j = peak + int(below[0])
-    u0, u1 = u[j - 1], u[j]
-    if not np.isfinite(u1):
-        return height, float(x[peak]), float(x[j - 1])
-    return height, float(x[peak]), float(x[j - 1] + (x[j] - x[j - 1]) * (u0 - 0.5 * height) / (u0 - u1))
+    return height, float(x[peak]), last_crossing(x, u, 0.5 * height)

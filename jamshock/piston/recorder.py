@@ -31,7 +31,7 @@ FIELD_ATTRS = {
     "contacts": ("number of grain-grain contact ends in the bin", "1"),
 }
 SERIES_ATTRS = {
-    "piston_position": ("piston position u_P t", "diameter"),
+    "piston_position": ("piston position u_P min(t, t_drive) (t_drive: when it stops, if it does)", "diameter"),
     "piston_force": ("x force of the piston on the grains", "E* diameter"),
     "wall_force": ("x force of the grains on the fixed right wall", "E* diameter"),
     "kinetic_total": ("total kinetic energy K", "E* diameter^2"),

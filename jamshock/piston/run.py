@@ -150,6 +150,7 @@ def run_piston(packing, params, delta0=None, log=None):
     wall_start = time.perf_counter()
     last_log = wall_start
     stop_reason = "t_max"
+    furthest = -np.inf  # the furthest the front has been
     while t < t_max:
         count, piston_force, dissipation, wall_force, dw, dd, nb_ = verlet_steps(
             grains, packing.width, depth, law, walls, nl.table(), nl.n_pairs, nb.get_num_threads(),
@@ -192,8 +193,12 @@ def run_piston(packing, params, delta0=None, log=None):
                           sliding_dissipated=float(friction.ledger[SLIDING]),
                           stiffness_work=float(friction.ledger[STIFFNESS_WORK]))
         front = recorder.record(t, positions, velocities, masses, obs, totals, params.u_p)
-        check_energy(error, scale, U0, work, front, packing.length, params.energy_tolerance,
-                     step, t, dt, params.dt_factor)
+        if np.isfinite(front):
+            furthest = max(furthest, front)
+        # once the piston has stopped the pulse's u_P / 2 crossing can vanish: the start-up is
+        # over all the same, and the budget is judged on the energy moved
+        check_energy(error, scale, U0, work, front if t <= drive_time else furthest, packing.length,
+                     params.energy_tolerance, step, t, dt, params.dt_factor)
         while pending and np.isfinite(front) and front >= pending[0] * packing.length:
             snapshots.append(grain_snapshot(t, positions, velocities, packing, obs))
             pending.pop(0)
@@ -205,7 +210,7 @@ def run_piston(packing, params, delta0=None, log=None):
             left = f"about {elapsed * (1 / progress - 1):.0f} s left" if progress > 0.02 else "time left unknown yet"
             log(f"step {step} t={t:.4g} front={front:.2f} of {packing.length:.1f} "
                 f"({100 * progress:.0f} %), energy error {error:.1e}, {left}")
-        if np.isfinite(front) and front >= params.stop_fraction * packing.length:
+        if t <= drive_time and np.isfinite(front) and front >= params.stop_fraction * packing.length:
             stop_reason = "front reached stop_fraction"
             break
         if t > drive_time:

@@ -6,22 +6,19 @@ fronts in frictional media "stop almost immediately".  Each run drives the defau
 u_P until the front is expected at `drive_fraction` of the box, then stops the piston; the
 front is followed as a pulse (`analysis.coasting`) until its height falls below `pulse_floor`
 u_P or its edge passes the run's stop_fraction of the box.  Per mu, delta0 and u_P ratio: how
-far it goes (and how often it reaches the end of the box first), how much of its speed it
-keeps, and the length over which its height decays, as seed means with standard errors; and
-its height against the distance travelled, on a common grid.
+far it goes (and how often it dies, or reaches the end of the box first), how much of its speed
+it keeps, and the rate at which its height decays with distance, as seed means with standard
+errors; and its height against the distance travelled, on a common grid.
 """
 
 import numpy as np
 import xarray as xr
 
-from ..analysis.coasting import height_against_distance
+from ..analysis.coasting import MEASURES, height_against_distance
 from ..analysis.scaling import mean_and_error
 
 #: spacing of the distance grid of the heights (diameters)
 GRID_STEP = 1.0
-
-MEASURES = ("x_stop", "v_drive", "v_coast", "v_coast_err", "distance", "reached_end", "peak_end",
-            "decay_length", "decay_length_err")
 
 
 def distance_grid(length):
@@ -55,19 +52,27 @@ def coasting_case(fronts, mu, delta0, seed, length):
 
 def coasting_dataset(cases):
     """The study's Dataset from the packings' `coasting_case` Datasets: the runs' measures over
-    (mu, delta0, seed, up_ratio), speed_kept = v_coast / v_drive, and seed means (_mean) and
-    standard errors (_err) of distance, speed_kept, decay_length, reached_end and height."""
+    (mu, delta0, seed, up_ratio), speed_kept = v_coast / v_drive, seed means (_mean) and
+    standard errors (_err) of distance, speed_kept, decay_rate, died, reached_end and height
+    (over the seeds whose pulse is still alive at that distance: height_runs of them), and
+    decay_length = 1 / decay_rate_mean (inf where the mean rate is not positive)."""
     ds = xr.combine_by_coords(cases, combine_attrs="drop_conflicts")
     ds["speed_kept"] = ds.v_coast / ds.v_drive
     ds.speed_kept.attrs.update(long_name="v_coast / v_drive: the share of its speed the front keeps after the stop",
                                units="1")
-    for name in ("distance", "speed_kept", "decay_length", "reached_end", "height"):
-        values = ds[name].values
-        # a height that never decays has an infinite length: the means are over finite ones
-        finite = np.where(np.isfinite(values), values, np.nan)
-        mean, err = mean_and_error(finite, axis=ds[name].get_axis_num("seed"))
+    for name in ("distance", "speed_kept", "decay_rate", "died", "reached_end", "height"):
+        mean, err = mean_and_error(ds[name].values, axis=ds[name].get_axis_num("seed"))
         dims = tuple(d for d in ds[name].dims if d != "seed")
         units = ds[name].attrs.get("units", "1")
         ds[name + "_mean"] = (dims, mean, {"long_name": f"seed mean of {name}", "units": units})
         ds[name + "_err"] = (dims, err, {"long_name": f"standard error of {name}", "units": units})
+    ds["height_runs"] = (ds.height_mean.dims, np.isfinite(ds.height.values).sum(axis=ds.height.get_axis_num("seed")),
+                         {"long_name": "runs whose pulse is still alive at that distance (those height_mean is over)",
+                          "units": "1"})
+    rate = ds.decay_rate_mean.values
+    with np.errstate(divide="ignore"):
+        length = np.where(rate > 0.0, 1.0 / rate, np.inf)
+    ds["decay_length"] = (ds.decay_rate_mean.dims, np.where(np.isfinite(rate), length, np.nan), {
+        "long_name": "1 / decay_rate_mean: the length over which the pulse's height falls by e (inf: it does not "
+                     "fall)", "units": "diameter"})
     return ds

@@ -120,7 +120,10 @@ def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.
     data["speed_compared"] = (("mu", "delta0", "up_ratio"), measured.astype(np.int8), {
         "long_name": "1 where the seed mean of v_S / v_S(mu = 0) and its error are finite",
         "units": "1"})
-    for name, (values, long, units) in judged_estimates(scalings, coefficients).items():
+    judged = judged_estimates(scalings, coefficients)
+    if set(judged) & set(data):  # a judged scalar must not overwrite a per-delta0 variable
+        raise ValueError(f"judged estimates named like the study's own: {sorted(set(judged) & set(data))}")
+    for name, (values, long, units) in judged.items():
         data[name] = ("mu", np.asarray(values), {"long_name": long, "units": units})
     data["sliding_share_fits_median"] = ("mu", [float(scalings[mu].sliding_share_median) for mu in coefficients], {
         "long_name": "median D_slide / W over the runs the scaling fits use", "units": "1"})

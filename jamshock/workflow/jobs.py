@@ -334,18 +334,18 @@ def friction_case_job(params, inputs, outputs):
     from ..studies.friction import run_shares
 
     pk = read_dataset(inputs["packing"])
-    shares = []
+    shares = {}
 
     def on_run(k, ratio, run, front):
-        shares.append(run_shares(run))
+        shares[ratio] = run_shares(run)
         log.info("friction: mu=%g run %d of %d (u_P ratio %g): v_S=%.5f +- %.5f, sliding %.3g and "
                  "spins %.3g of the work", params["mu"], k + 1, len(params["up_ratios"]), ratio,
-                 float(front.v_s), float(front.v_s_err), *shares[-1])
+                 float(front.v_s), float(front.v_s_err), *shares[ratio])
 
     shock = dict(params["shock"], friction=params["mu"], poisson_ratio=params["poisson_ratio"])
     fronts = _fronts_at_ratios(pk, shock, params, on_run)
     ds = shocks_dataset(fronts, {(params["delta0"], params["seed"]): pk})
-    shares = np.array(shares)
+    shares = np.array([shares[ratio] for ratio in ds.up_ratio.values])
     for column, name, long_name in ((0, "sliding_share", "D_slide / W at the run's end"),
                                     (1, "rotational_share", "K_rot / W at the run's end")):
         ds[name] = (("delta0", "seed", "up_ratio"), shares[None, None, :, column],
@@ -372,12 +372,13 @@ def friction_coast_job(params, inputs, outputs):
         run = shock_run(pk, dict(shock, up_ratio=ratio))
         front = coasting_front(run, coast["pulse_floor"], shock["stop_fraction"])
         fronts[ratio] = front
+        fate = ("died" if front.died else "reached the end" if front.reached_end else
+                "still alive when the run ended")
         log.info("coasting: mu=%g run %d of %d (u_P ratio %g): stopped at x=%.1f, v=%.4f before "
-                 "and %.4f after; went %.1f diameters (%s), decay length %.3g, stop: %s",
+                 "and %.4f after; went %.1f diameters (%s), decay rate %.3g per diameter, stop: %s",
                  params["mu"], k + 1, len(coast["up_ratios"]), ratio, float(front.x_stop),
-                 float(front.v_drive), float(front.v_coast), float(front.distance),
-                 "to the end" if int(front.reached_end) else "then died",
-                 float(front.decay_length), run.attrs["stop_reason"])
+                 float(front.v_drive), float(front.v_coast), float(front.distance), fate,
+                 float(front.decay_rate), run.attrs["stop_reason"])
     ds = coasting_case(fronts, params["mu"], params["delta0"], params["seed"],
                        float(pk.attrs["box_length"]))
     write_dataset(ds, outputs["case"], params)
@@ -390,9 +391,10 @@ def friction_coasting_job(params, inputs, outputs):
     ds = coasting_dataset([read_dataset(path) for path in params["cases"]])
     for mu in ds.mu.values:
         sel = ds.sel(mu=mu)
-        log.info("coasting: mu=%g: distance %s diameters, speed kept %s, %d of %d runs reached the "
-                 "end", mu, np.round(sel.distance_mean.values, 1), np.round(sel.speed_kept_mean.values, 3),
-                 int(np.nansum(sel.reached_end.values)), int(np.isfinite(sel.distance.values).sum()))
+        log.info("coasting: mu=%g: distance %s diameters, speed kept %s; of %d runs %d died and %d "
+                 "reached the end", mu, np.round(sel.distance_mean.values, 1),
+                 np.round(sel.speed_kept_mean.values, 3), int(np.isfinite(sel.distance.values).sum()),
+                 int(np.nansum(sel.died.values)), int(np.nansum(sel.reached_end.values)))
     write_dataset(ds, outputs["coasting"], params)
 
 
