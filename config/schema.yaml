@@ -324,7 +324,9 @@ properties:
         uniqueItems: true
         items: {type: integer, minimum: 0}
       up_ratios:
-        description: u_P over u_P*_est of each case's runs, ascending; those at most scaling.weak_max are the weak regime.
+        description: >-
+          u_P over u_P*_est of each case's runs, ascending; those at most scaling.weak_max are the weak regime. At each
+          delta0 only those within shock.strain_max are run, as in the default.
         type: array
         minItems: 2
         uniqueItems: true

@@ -28,6 +28,27 @@ for key, values, known in (
             )
 
 
+def study_ratios(section, key, delta0):
+    """The u_P ratios of config friction.<key> run at delta0: those within shock.strain_max,
+    as the default's (hertz_ratios); beyond it the piston drives grains into each other.
+    """
+    limit = config["shock"]["strain_max"]
+    kept = ratios_within_strain(section["up_ratios"], delta0, limit, MODEL["alpha"])
+    if not kept:
+        raise ValueError(
+            f"config friction.{key}up_ratios: none is within shock.strain_max={limit!r} at "
+            f"delta0={delta0!r} (the smallest has model strain "
+            f"{model_strain(min(section['up_ratios']), delta0, MODEL['alpha']):.3g}); add smaller ratios"
+        )
+    return kept
+
+
+for d in FR_DELTA0.values():
+    study_ratios(FRICTION, "", d)
+for d in CO_DELTA0.values():
+    study_ratios(COASTING, "coasting.", d)
+
+
 if COASTING and not COASTING["drive_fraction"] < config["shock"]["stop_fraction"]:
     raise ValueError(
         f"config friction.coasting.drive_fraction: {COASTING['drive_fraction']} is not allowed; "
@@ -73,7 +94,7 @@ def friction_case_params(wildcards):
             poisson_ratio=FRICTION["poisson_ratio"],
             delta0=FR_DELTA0[wildcards.fr_delta0],
             seed=FR_SEEDS[wildcards.fr_seed],
-            up_ratios=FRICTION["up_ratios"],
+            up_ratios=study_ratios(FRICTION, "", FR_DELTA0[wildcards.fr_delta0]),
             shock=config["shock"],
             fronts=config["fronts"],
         )
@@ -106,7 +127,12 @@ def coasting_case_params(wildcards):
             poisson_ratio=FRICTION["poisson_ratio"],
             delta0=CO_DELTA0[wildcards.co_delta0],
             seed=CO_SEEDS[wildcards.co_seed],
-            coasting=COASTING,
+            coasting=dict(
+                COASTING,
+                up_ratios=study_ratios(
+                    COASTING, "coasting.", CO_DELTA0[wildcards.co_delta0]
+                ),
+            ),
             shock=config["shock"],
         )
     )
@@ -121,7 +147,7 @@ def coasting_runtime(wildcards):
     fraction (the pulse may die sooner), at up to twice a frictionless step's cost."""
     delta0 = CO_DELTA0[wildcards.co_delta0]
     seconds = 0.0
-    for ratio in COASTING["up_ratios"]:
+    for ratio in study_ratios(COASTING, "coasting.", delta0):
         steps = sizing.shock_steps(
             N,
             config["packing"]["aspect"],
@@ -185,7 +211,7 @@ def friction_runtime(wildcards):
     one (python -m jamshock.bench md --friction)."""
     delta0 = FR_DELTA0[wildcards.fr_delta0]
     seconds = 0.0
-    for ratio in FRICTION["up_ratios"]:
+    for ratio in study_ratios(FRICTION, "", delta0):
         steps = sizing.shock_steps(
             N,
             config["packing"]["aspect"],

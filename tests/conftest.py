@@ -1,3 +1,7 @@
+import subprocess
+import sys
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -25,6 +29,21 @@ def random_overlapping(n, width, length, seed, radius_scale=1.0, depth=None):
     if depth is not None:
         columns.append(rng.uniform(0, depth, n))
     return np.column_stack(columns), radii
+
+
+def pytest_sessionstart(session):
+    """With several xdist workers, compile the engine's kernels once before they start (2D and
+    3D side by side, tests/warm_kernels.py), into the cache they and the workflow tests' jobs
+    share (.ci/run): started cold together, each worker and job would compile the same kernels
+    at the same time, minutes each."""
+    workers = getattr(session.config.option, "numprocesses", None)
+    if hasattr(session.config, "workerinput") or not workers:
+        return
+    script = Path(__file__).with_name("warm_kernels.py")
+    started = [subprocess.Popen([sys.executable, str(script), str(d)]) for d in (2, 3)]
+    for process in started:
+        if process.wait() != 0:
+            raise RuntimeError(f"{script} failed (exit {process.returncode}): the kernels do not compile")
 
 
 def pytest_collection_modifyitems(items):

@@ -400,8 +400,12 @@ def friction_coasting_job(params, inputs, outputs):
 
 def _combined_cases(paths):
     """One Dataset over (delta0, seed, up_ratio) from case files laid out as results/shocks.nc
-    (one delta0 and seed each)."""
-    return xr.combine_by_coords([read_dataset(path) for path in paths],
+    (one delta0 and seed each), NaN where a delta0 did not run a ratio.  Each case is first
+    brought onto every case's ratios: combined as they are, cases with different ratios would
+    have their packings' variables spread along up_ratio."""
+    cases = [read_dataset(path) for path in paths]
+    ratios = sorted({float(r) for case in cases for r in case.up_ratio.values})
+    return xr.combine_by_coords([case.reindex(up_ratio=ratios) for case in cases],
                                 combine_attrs="drop_conflicts")
 
 

@@ -1,33 +1,35 @@
-"""The friction study end to end: config/smoke_friction.yaml on the smoke run's packings, and
-its bad input."""
-
-import shutil
+"""The friction study end to end: config/smoke_friction.yaml on the smoke config's packings
+(made by the study's own run: it does not wait for the smoke run), and its bad input."""
 
 import numpy as np
 import pytest
 import xarray as xr
 import yaml
 
+from jamshock.analysis.fronts import measure_front
+from jamshock.output.io import read_dataset
+from jamshock.workflow.jobs import shock_run
 from tests.workflow.conftest import copy_workflow, snakemake
 
 
 @pytest.fixture(scope="module")
-def friction_run(smoke_run, tmp_path_factory):
+def friction_run(tmp_path_factory):
     workdir = copy_workflow(tmp_path_factory.mktemp("friction"))
-    shutil.copytree(smoke_run / "results" / "packings", workdir / "results" / "packings")
     snakemake(workdir, "--configfile", "config/smoke.yaml", "config/smoke_friction.yaml")
     return workdir
 
 
-def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_run, smoke_run):
+def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_run):
     study = xr.open_dataset(friction_run / "results" / "friction" / "friction.nc")
     assert list(study.mu.values) == [0.0, 0.3]
-    # mu = 0 is the default's engine: its runs equal the smoke run's at the shared u_P to the bit
-    shocks = xr.open_dataset(smoke_run / "results" / "shocks.nc")
+    # mu = 0 is the default's engine: its runs equal, to the bit, the default's shock run (the
+    # shock rule's shock_run and the fronts rule's measure_front) on the same packing and u_P
+    config = yaml.safe_load((friction_run / "config" / "smoke.yaml").read_text())
+    packing = read_dataset(friction_run / "results" / "packings" / "delta0_0.004" / "seed_2.nc")
     for ratio in (0.03, 20.0):
-        np.testing.assert_array_equal(
-            study.v_s.sel(mu=0.0, up_ratio=ratio).values,
-            shocks.v_s.sel(delta0=study.delta0, seed=study.seed, up_ratio=ratio).values)
+        run = shock_run(packing, dict(config["shock"], up_ratio=ratio))
+        front = measure_front(run, tuple(config["fronts"]["window"]), config["fronts"]["margin"])
+        assert float(study.v_s.sel(mu=0.0, up_ratio=ratio, delta0=0.004, seed=2)) == float(front.v_s)
     np.testing.assert_array_equal(study.speed_ratio.sel(mu=0.0), 1.0)
     assert np.all(study.sliding_share.sel(mu=0.0) == 0.0)
     # with friction the contacts slide, the grains spin, and the fronts still travel
