@@ -174,7 +174,8 @@ def render_friction(study, figures, config, output, template_dir, data_file, sca
         summary=summary, verdicts=verdicts_over_mu(study), study=dict(
             mu=[float(m) for m in study.mu.values], delta0=[float(d) for d in study.delta0.values],
             seeds=int(study.seed.size), ratios=[float(r) for r in study.up_ratio.values],
-            runs=int(np.isfinite(study.v_s.values).sum()), cells=int(study.delta0.size * study.up_ratio.size),
+            runs=int(np.isfinite(study.v_s.values).sum()),
+            cells=int(np.isfinite(study.v_s.sel(mu=0.0).values).any(axis=1).sum()),
             sigmas=float(study.attrs["sigmas"]), weak_max=float(study.attrs["weak_max"]),
             strong_min=float(study.attrs["strong_min"])),
         figures={k: embedded(v) for k, v in figures.items()},
