@@ -1,6 +1,7 @@
 """The friction study end to end: config/smoke_friction.yaml on the smoke config's packings
 (made by the study's own run: it does not wait for the smoke run), and its bad input."""
 
+import numba
 import numpy as np
 import pytest
 import xarray as xr
@@ -24,12 +25,18 @@ def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_ru
     assert list(study.mu.values) == [0.0, 0.3]
     # mu = 0 is the default's engine: its runs equal, to the bit, the default's shock run (the
     # shock rule's shock_run and the fronts rule's measure_front) on the same packing and u_P
+    # on the jobs' thread count: the parallel sums' order, and so their last bits, follow it
     config = yaml.safe_load((friction_run / "config" / "smoke.yaml").read_text())
     packing = read_dataset(friction_run / "results" / "packings" / "delta0_0.004" / "seed_2.nc")
-    for ratio in (0.03, 20.0):
-        run = shock_run(packing, dict(config["shock"], up_ratio=ratio))
-        front = measure_front(run, tuple(config["fronts"]["window"]), config["fronts"]["margin"])
-        assert float(study.v_s.sel(mu=0.0, up_ratio=ratio, delta0=0.004, seed=2)) == float(front.v_s)
+    threads = numba.get_num_threads()
+    numba.set_num_threads(config["resources"]["threads"])
+    try:
+        for ratio in (0.03, 20.0):
+            run = shock_run(packing, dict(config["shock"], up_ratio=ratio))
+            front = measure_front(run, tuple(config["fronts"]["window"]), config["fronts"]["margin"])
+            assert float(study.v_s.sel(mu=0.0, up_ratio=ratio, delta0=0.004, seed=2)) == float(front.v_s)
+    finally:
+        numba.set_num_threads(threads)
     np.testing.assert_array_equal(study.speed_ratio.sel(mu=0.0), 1.0)
     assert np.all(study.sliding_share.sel(mu=0.0) == 0.0)
     # with friction the contacts slide, the grains spin, and the fronts still travel
