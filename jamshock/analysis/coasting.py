@@ -4,7 +4,7 @@
 The paper contrasts its shocks, which "continue to propagate even after the driving stops", with
 plowing fronts in frictional media, which "stop almost immediately".  Once the piston stops, the
 front becomes a pulse: a rarefaction from the piston eats its back and, with dissipation, its
-height falls.  The pulse is followed by its height u_peak(t), the largest bin mean of u_x, and
+height falls.  The pulse is followed by its height u_peak(t), the largest running mean of u_x over three bins, and
 by its leading edge x_edge(t), where u_x last falls to u_peak / 2 (the level follows the pulse
 as it decays; while the piston drives, u_peak ~ u_P and this is the u_P / 2 crossing the runs'
 fronts use): `piston.online_front.pulse_edge`.
@@ -21,6 +21,7 @@ import numpy as np
 import xarray as xr
 
 from ..piston.online_front import pulse_edge
+from .locate import fit_speed
 
 
 def pulse_track(velocity, x):
@@ -42,19 +43,6 @@ def _alive(t, t_drive, height, floor, edge, end):
     if arrived.size:
         alive &= np.arange(t.size) <= arrived[0]
     return alive, bool(dead.size) and not arrived.size, bool(arrived.size)
-
-
-def _slope(t, x):
-    """Least-squares slope of x on t and its standard error (NaN with fewer than 3 points or
-    no spread in t)."""
-    spread = np.sum((t - t.mean()) ** 2) if t.size else 0.0
-    if t.size < 3 or spread == 0.0:
-        return np.nan, np.nan
-    design = np.vstack([t, np.ones_like(t)]).T
-    coef, *_ = np.linalg.lstsq(design, x, rcond=None)
-    residual = x - design @ coef
-    var = residual @ residual / (t.size - 2) / spread
-    return float(coef[0]), float(np.sqrt(var))
 
 
 #: coasting_front's scalars: name -> (long name, units)
@@ -96,7 +84,7 @@ def coasting_front(run, pulse_floor=0.1, stop_fraction=0.8):
     front = run.front_position_online.values
     driven = (t >= 0.5 * t_drive) & (t <= t_drive) & np.isfinite(front)
     values = dict.fromkeys(MEASURES, np.nan)
-    values["v_drive"] = _slope(t[driven], front[driven])[0]
+    values["v_drive"] = fit_speed(t[driven], front[driven])[0]
     after = np.flatnonzero(t >= t_drive)
     if after.size:
         x_stop = float(x_edge[after[0]])
@@ -108,8 +96,8 @@ def coasting_front(run, pulse_floor=0.1, stop_fraction=0.8):
         if alive.any():
             travelled = float(np.nanmax(reach))
             early = alive & (reach <= 0.5 * travelled)
-            values["v_coast"], values["v_coast_err"] = _slope(t[early], x_edge[early])
-            slope, slope_err = _slope(reach[alive], np.log(u_peak[alive] / u_p))
+            values["v_coast"], values["v_coast_err"], _ = fit_speed(t[early], x_edge[early])
+            slope, slope_err, _ = fit_speed(reach[alive], np.log(u_peak[alive] / u_p))
             values.update(distance=travelled, peak_end=float(u_peak[alive][-1] / u_p),
                           decay_rate=-slope, decay_rate_err=slope_err)
     data = {name: ((), float(values[name]), {"long_name": long, "units": units})

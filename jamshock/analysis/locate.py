@@ -67,10 +67,11 @@ def fitted_front(x, velocity, piston_position, u_p):
 
 
 def fit_speed(t, position):
-    """Least-squares speed of position(t): (speed, standard error, intercept)."""
+    """Least-squares speed of position(t): (speed, standard error, intercept); NaN with fewer
+    than 3 points or no spread in t."""
     t = np.asarray(t, dtype=float)
     position = np.asarray(position, dtype=float)
-    if t.size < 3:
+    if t.size < 3 or np.ptp(t) == 0.0:
         return np.nan, np.nan, np.nan
     coeffs, cov = np.polyfit(t, position, 1, cov=True)
     return float(coeffs[0]), float(np.sqrt(cov[0, 0])), float(coeffs[1])
