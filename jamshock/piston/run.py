@@ -13,9 +13,9 @@ front coasts on: the fronts after the driving stops.
 
 It stops by itself when the front (the u_P / 2 crossing of u(x)) passes `stop_fraction` of the
 box length; once the piston has stopped, when no bin moves faster than `pulse_floor` u_P or
-the pulse's edge (`online_front.pulse_edge`) passes `stop_fraction`; or at `t_max`.  NaNs, an overlap beyond the radius of the smaller grain of its
-contact, or an energy budget error above `energy_tolerance` stop it with a `SimulationError`
-saying what to change (`checks`).
+the pulse's edge (`online_front.pulse_edge`) passes `stop_fraction`; or at `t_max`.  NaNs, an
+overlap beyond the radius of the smaller grain of its contact, or an energy budget error above
+`energy_tolerance` stop it with a `SimulationError` saying what to change (`checks`).
 """
 
 import math
