@@ -8,9 +8,15 @@
 # snakemake --cores 2 --configfile config/friction.yaml
 friction:
   coefficients: [0.1, 0.3, 1.0]
-  protocols: [switched_on]
+  protocols: [switched_on, made_with_friction]
   # glass: nu = 0.2 to 0.25; Mindlin's k_t / k_n = 2 (1 - nu) / (2 - nu) = 6/7 at 0.25
   poisson_ratio: 0.25
+  # the packings made with friction: forces and torques relaxed to 1e-5 of the mean contact
+  # force, the mean overlap within 2 % of delta0 (a decompression with friction ends where its
+  # sliding lets it, less precisely than the frictionless one's 0.5 %)
+  packing:
+    tolerance: 1.0e-5
+    target_accuracy: 0.02
   delta0: [0.00001, 0.0001, 0.001]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   up_ratios: [0.01, 0.03, 0.3, 3.0, 30.0, 100.0, 300.0, 1000.0]

@@ -286,11 +286,11 @@ properties:
         items: {type: number, exclusiveMinimum: 0}
   friction:
     description: >-
-      Coulomb friction between grains (results/friction/): the default's packings driven with friction switched on, each
-      run set against the same packing's run at mu = 0. With this section the workflow runs the friction study alone.
+      Coulomb friction between grains (results/friction/): packings driven with friction, each run set against the run
+      at mu = 0 of the same delta0, seed and u_P. With this section the workflow runs the friction study alone.
     type: object
     additionalProperties: false
-    required: [coefficients, protocols, poisson_ratio, delta0, seeds, up_ratios]
+    required: [coefficients, protocols, poisson_ratio, packing, delta0, seeds, up_ratios]
     properties:
       coefficients:
         description: Coulomb's mu between grains, each >= 0; mu = 0 (the default's engine, the reference) is always run.
@@ -301,11 +301,30 @@ properties:
       protocols:
         description: >-
           How a frictional packing is made. switched_on: the default's frictionless packing, friction switched on for the
-          runs (the only protocol built so far).
+          runs. made_with_friction: decompressed toward jamming with friction at mu on, from the default's dense start of
+          the same seed (results/friction/made_with_friction/packings/).
         type: array
         minItems: 1
         uniqueItems: true
-        items: {enum: [switched_on]}
+        items: {enum: [switched_on, made_with_friction]}
+      packing:
+        description: >-
+          The packings made with friction (protocol made_with_friction). Each stored packing must reach tolerance on the
+          forces and the torques, or its job stops and says so.
+        type: object
+        additionalProperties: false
+        required: [tolerance, target_accuracy]
+        properties:
+          tolerance:
+            description: Largest max |F_i| and max |tau_i| / R_i of non-rattlers over the mean contact force.
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 0.01
+          target_accuracy:
+            description: Largest relative distance of the packing's mean overlap from its target delta0.
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 0.2
       poisson_ratio:
         description: The grains' Poisson ratio nu; Mindlin's k_t / k_n = 2 (1 - nu) / (2 - nu).
         type: number

@@ -1,15 +1,43 @@
 include: "friction_helpers.smk"
 
 
+rule friction_packing:
+    output:
+        packings=MADE_PACKINGS,
+    log:
+        log_path("friction/made_with_friction/packings/mu_{mu}/seed_{fr_seed}.log"),
+    benchmark:
+        study_path(
+            "benchmarks/friction/made_with_friction/packings/mu_{mu}/seed_{fr_seed}.tsv"
+        )
+    priority: PRIORITY["packing"]
+    conda:
+        "envs/jamshock.yaml"
+    threads: THREADS
+    resources:
+        mem_mb=memory_mb,
+        runtime=friction_packing_runtime,
+    params:
+        args=friction_packing_params,
+        code=code_version("friction_packing"),
+    shell:
+        job_command("friction_packing", outputs=["packings"])
+
+
 rule friction_case:
     input:
         packing=friction_packing_file,
+        reference=friction_reference_file,
     output:
-        case=study_path("friction/mu_{mu}/delta0_{fr_delta0}/seed_{fr_seed}.nc"),
+        case=study_path(
+            "friction/{fr_protocol}/mu_{mu}/delta0_{fr_delta0}/seed_{fr_seed}.nc"
+        ),
     log:
-        log_path("friction/mu_{mu}/delta0_{fr_delta0}/seed_{fr_seed}.log"),
+        log_path("friction/{fr_protocol}/mu_{mu}/delta0_{fr_delta0}/seed_{fr_seed}.log"),
     benchmark:
-        study_path("benchmarks/friction/mu_{mu}/delta0_{fr_delta0}/seed_{fr_seed}.tsv")
+        study_path(
+            "benchmarks/friction/{fr_protocol}/mu_{mu}/delta0_{fr_delta0}/seed_{fr_seed}.tsv"
+        )
     priority: PRIORITY["run"]
     conda:
         "envs/jamshock.yaml"
@@ -21,18 +49,18 @@ rule friction_case:
         args=friction_case_params,
         code=code_version("friction_case"),
     shell:
-        job_command("friction_case", ["packing"], ["case"])
+        job_command("friction_case", ["packing", "reference"], ["case"])
 
 
 rule friction_scaling:
     input:
         cases=friction_mu_files,
     output:
-        scaling=study_path("friction/mu_{mu}/scaling.nc"),
+        scaling=study_path("friction/{fr_protocol}/mu_{mu}/scaling.nc"),
     log:
-        log_path("friction/mu_{mu}/scaling.log"),
+        log_path("friction/{fr_protocol}/mu_{mu}/scaling.log"),
     benchmark:
-        study_path("benchmarks/friction/mu_{mu}/scaling.tsv")
+        study_path("benchmarks/friction/{fr_protocol}/mu_{mu}/scaling.tsv")
     priority: PRIORITY["aggregate"]
     conda:
         "envs/jamshock.yaml"
@@ -132,10 +160,10 @@ rule friction_report:
         **{
             name: report(
                 study_path(f"friction/figures/{name}.png"),
-                caption=f"../report/captions/friction_{name}.rst",
+                caption=f"../report/captions/friction_{caption}.rst",
                 category="Friction",
             )
-            for name in FRICTION_FIGURES
+            for name, caption in FRICTION_FIGURES.items()
         },
         html=study_path("friction/index.html"),
     log:

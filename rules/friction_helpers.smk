@@ -1,8 +1,14 @@
-# Helpers of rules/friction.smk: Coulomb friction switched on for the default's packings.
+# Helpers of rules/friction.smk: Coulomb friction switched on for the default's packings, or
+# packings made with friction.
 
 FRICTION = config["friction"]
 #: mu = 0, the default's engine, is every comparison's reference
 FR_MU = {label(m): float(m) for m in sorted({0.0, *FRICTION["coefficients"]})}
+#: the case sets (protocol, mu label): mu = 0 once, the default's packings, as switched_on
+FR_CASES = [("switched_on", label(0.0))] + [
+    (p, m) for p in FRICTION["protocols"] for m in FR_MU if FR_MU[m] > 0.0
+]
+FR_PROTOCOLS = sorted({p for p, _ in FR_CASES})
 FR_DELTA0 = {label(d): d for d in FRICTION["delta0"]}
 FR_SEEDS = {str(s): s for s in FRICTION["seeds"]}
 
@@ -10,8 +16,12 @@ FR_SEEDS = {str(s): s for s in FRICTION["seeds"]}
 COASTING = FRICTION.get("coasting")
 CO_DELTA0 = {label(d): d for d in COASTING["delta0"]} if COASTING else {}
 CO_SEEDS = {str(s): s for s in COASTING["seeds"]} if COASTING else {}
-#: the page's figures flagged for snakemake's report
-FRICTION_FIGURES = ("speed_ratio", "shares") + (("coasting",) if COASTING else ())
+#: the page's figures flagged for snakemake's report: {file stem: its caption's}
+FRICTION_FIGURES = (
+    {f"{kind}_{p}": kind for p in FR_PROTOCOLS for kind in ("speed_ratio", "shares")}
+    | {"packings": "packings"}
+    | ({"coasting": "coasting"} if COASTING else {})
+)
 
 # the study runs on the default's packings: each of its delta0 and seeds must be one of them
 for key, values, known in (
@@ -59,39 +69,95 @@ if COASTING and not COASTING["drive_fraction"] < config["shock"]["stop_fraction"
 
 wildcard_constraints:
     mu="|".join(re.escape(m) for m in FR_MU),
+    fr_protocol="|".join(FR_PROTOCOLS),
     fr_delta0="|".join(FR_DELTA0),
     fr_seed="|".join(FR_SEEDS),
     co_delta0="|".join(CO_DELTA0) or "none",
     co_seed="|".join(CO_SEEDS) or "none",
 
 
-def friction_case_path(mu, delta0, seed):
-    return study_path(f"friction/mu_{mu}/delta0_{delta0}/seed_{seed}.nc")
+def friction_case_path(protocol, mu, delta0, seed):
+    return study_path(f"friction/{protocol}/mu_{mu}/delta0_{delta0}/seed_{seed}.nc")
+
+
+def made_packing_path(mu, seed, delta0):
+    return study_path(
+        f"friction/made_with_friction/packings/mu_{mu}/seed_{seed}/delta0_{delta0}.nc"
+    )
+
+
+#: the packings of one friction_packing job: one mu and seed, each delta0 (wildcard patterns)
+MADE_PACKINGS = [made_packing_path("{mu}", "{fr_seed}", d) for d in FR_DELTA0]
 
 
 def friction_packing_file(wildcards):
+    """A case's packing: the default's, or for made_with_friction the one made at its mu."""
+    if wildcards.fr_protocol == "made_with_friction":
+        return made_packing_path(wildcards.mu, wildcards.fr_seed, wildcards.fr_delta0)
+    return packing_file(wildcards.fr_delta0, wildcards.fr_seed)
+
+
+def friction_reference_file(wildcards):
+    """The default's packing of the case's delta0 and seed, which sets its runs' u_P."""
     return packing_file(wildcards.fr_delta0, wildcards.fr_seed)
 
 
 def friction_files(wildcards=None):
     return [
-        friction_case_path(m, d, s) for m in FR_MU for d in FR_DELTA0 for s in FR_SEEDS
+        friction_case_path(p, m, d, s)
+        for p, m in FR_CASES
+        for d in FR_DELTA0
+        for s in FR_SEEDS
     ]
 
 
 def friction_mu_files(wildcards):
-    return [friction_case_path(wildcards.mu, d, s) for d in FR_DELTA0 for s in FR_SEEDS]
+    return [
+        friction_case_path(wildcards.fr_protocol, wildcards.mu, d, s)
+        for d in FR_DELTA0
+        for s in FR_SEEDS
+    ]
+
+
+def friction_scaling_path(protocol, mu):
+    return study_path(f"friction/{protocol}/mu_{mu}/scaling.nc")
 
 
 def friction_scaling_files(wildcards=None):
-    return [study_path(f"friction/mu_{m}/scaling.nc") for m in FR_MU]
+    return [friction_scaling_path(p, m) for p, m in FR_CASES]
+
+
+def friction_packing_params(wildcards):
+    return to_json(
+        dict(
+            mu=FR_MU[wildcards.mu],
+            poisson_ratio=FRICTION["poisson_ratio"],
+            delta0=list(FR_DELTA0.values()),
+            seed=FR_SEEDS[wildcards.fr_seed],
+            n=N,
+            aspect=config["packing"]["aspect"],
+            dimension=DIMENSION,
+            **MODEL,
+            **FRICTION["packing"],
+        )
+    )
+
+
+def friction_packing_runtime(wildcards):
+    """Minutes for one seed's decompression with friction through each delta0, and its moduli:
+    4 x the frictionless estimate at the smallest delta0 (velocity-Verlet steps with spins and
+    springs; N = 4400, mu = 1 took 321 000 steps to 1e-5, 2.4 x the frictionless)."""
+    delta0 = min(FR_DELTA0.values())
+    return sizing.minutes(4 * sizing.packing_seconds(N, delta0, THREADS))
 
 
 def friction_case_params(wildcards):
     return to_json(
         dict(
+            protocol=wildcards.fr_protocol,
             mu=FR_MU[wildcards.mu],
             poisson_ratio=FRICTION["poisson_ratio"],
+            tolerance=FRICTION["packing"]["tolerance"],
             delta0=FR_DELTA0[wildcards.fr_delta0],
             seed=FR_SEEDS[wildcards.fr_seed],
             up_ratios=study_ratios(FRICTION, "", FR_DELTA0[wildcards.fr_delta0]),
@@ -166,7 +232,7 @@ def friction_scaling_params(wildcards):
     return to_json(
         dict(
             mu=FR_MU[wildcards.mu],
-            protocol="switched_on",
+            protocol=wildcards.fr_protocol,
             cases=friction_mu_files(wildcards),
             scaling=config["scaling"],
             alpha=MODEL["alpha"],
@@ -178,14 +244,12 @@ def friction_params(wildcards):
     return to_json(
         dict(
             cases=[
-                (FR_MU[m], friction_case_path(m, d, s))
-                for m in FR_MU
+                (p, FR_MU[m], friction_case_path(p, m, d, s))
+                for p, m in FR_CASES
                 for d in FR_DELTA0
                 for s in FR_SEEDS
             ],
-            scalings=[
-                (FR_MU[m], path) for m, path in zip(FR_MU, friction_scaling_files())
-            ],
+            scalings=[(p, FR_MU[m], friction_scaling_path(p, m)) for p, m in FR_CASES],
             weak_max=config["scaling"]["weak_max"],
             strong_min=config["scaling"]["strong_min"],
             strain_max=config["scaling"]["strain_max"],

@@ -297,3 +297,93 @@ def minimise(positions, radii, width, length, law, force_tolerance, params,
         max_force=float(fmax),
         wall_time=time.perf_counter() - start,
     )
+
+
+#: velocity-Verlet steps between two of `minimise_frictional`'s FIRE updates
+FRICTIONAL_CHUNK = 4
+
+
+def minimise_frictional(positions, masses, width, length, law, force_tolerance, params,
+                        friction, neighbor_list, max_steps, depth=None):
+    """Relax frictional grains, positions (N, d) in place between walls at x = 0 and x =
+    length, until max_i |F_i| and max_i |tau_i| / R_i are both below force_tolerance.
+
+    A tangential spring's force depends on the path its contact took (`friction`), so there is
+    no energy to minimise: this is FIRE as Bitzek et al. first wrote it, damping the true
+    dynamics.  The engine's own velocity-Verlet steps (`integrator.verlet_steps`, the walls at
+    rest, masses `masses` (N,) and the spins' inertia) move the grains and their springs, which
+    stick and slide as in a run; every FRICTIONAL_CHUNK steps the power P = sum F.v + tau.omega
+    decides: P > 0 mixes the velocities toward the forces (translations and R omega with F and
+    tau / R, as one vector) and, after N_delay such updates, lengthens the step; P <= 0 stops
+    every grain and spin and halves the step.  params: `FireParameters`, their time steps in
+    units of time for these masses; friction: `friction.Friction` whose history is
+    neighbor_list's (kept in the list as it is rebuilt and enlarged); max_steps: the most
+    velocity-Verlet steps it may take.
+
+    Returns a MinimisationResult whose iterations count velocity-Verlet steps.
+    """
+    from .integrator import Grains, Walls, verlet_steps
+
+    radii = neighbor_list.radii
+    threads = nb.get_num_threads()
+    velocities = np.zeros_like(positions)
+    forces = np.zeros_like(positions)
+    spins, torques = friction.spins, friction.torques
+    spins[:] = 0.0
+    grains = Grains(positions, velocities, forces, radii, 1.0 / masses)
+    walls = Walls(0.0, 0.0, 0.0, float(length))
+    lever = radii[:, None]
+
+    def with_history():  # the list's history array is replaced when its table grows
+        return friction._replace(history=neighbor_list.history)
+
+    compute_forces(positions, velocities, radii, neighbor_list.pairs, neighbor_list.n_pairs,
+                   width, depth, law.alpha, law.form, 0.0, 0.0, 0.0, length, 0.0, forces,
+                   force_buffers(positions.shape[0], positions.shape[1],
+                                 neighbor_list.pairs.shape[1], threads, spins.shape[1]),
+                   with_history(), 0.0)
+    settings = params.settings()
+    dt, mix, downhill = settings.dt_start, settings.alpha_start, 0
+    start = time.perf_counter()
+    steps = 0
+    largest = np.inf
+    while steps < max_steps:
+        largest = max(np.sqrt((forces**2).sum(axis=1).max()),
+                      np.sqrt((torques**2).sum(axis=1) / radii**2).max())
+        if largest < force_tolerance:
+            break
+        power = float((forces * velocities).sum() + (torques * spins).sum())
+        if power > 0.0:
+            downhill += 1
+            if downhill > settings.n_delay:
+                dt = min(dt * settings.f_inc, settings.dt_max)
+                mix *= settings.f_alpha
+            speed = np.sqrt((velocities**2).sum() + ((lever * spins) ** 2).sum())
+            push = np.sqrt((forces**2).sum() + ((torques / lever) ** 2).sum())
+            scale = mix * speed / push if push > 0.0 else 0.0
+            velocities *= 1.0 - mix
+            velocities += scale * forces
+            spins *= 1.0 - mix
+            spins += scale * torques / lever**2
+        else:
+            velocities[:] = 0.0
+            spins[:] = 0.0
+            downhill = 0
+            dt = max(dt * settings.f_dec, settings.dt_min)
+            mix = settings.alpha_start
+        count = verlet_steps(grains, width, depth, law, walls, neighbor_list.table(),
+                             neighbor_list.n_pairs, threads, 0.0, dt, FRICTIONAL_CHUNK, 0.0, 0.0,
+                             with_history())[0]
+        if count < 0:
+            raise RuntimeError("the Verlet list overflowed while relaxing frictional grains: "
+                               "they were packed far denser than their box allows")
+        neighbor_list.n_pairs = count
+        neighbor_list.ensure_room(positions)
+        steps += FRICTIONAL_CHUNK
+    if not np.all(np.isfinite(positions)):
+        raise RuntimeError(f"the frictional relaxation blew up (non-finite positions after "
+                           f"{steps} steps); lower its time step (FireParameters.dt_start)")
+    velocities[:] = 0.0
+    spins[:] = 0.0
+    return MinimisationResult(converged=largest < force_tolerance, iterations=steps,
+                              max_force=float(largest), wall_time=time.perf_counter() - start)

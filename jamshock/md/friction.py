@@ -38,6 +38,7 @@ Rotation: disks spin about z (one component, I = m R^2 / 2); spheres have three
 """
 
 import math
+from dataclasses import dataclass
 from typing import NamedTuple
 
 import numba as nb
@@ -65,6 +66,21 @@ class Friction(NamedTuple):
     ledger: np.ndarray        # (2,) D_slide and S accumulated (SLIDING, STIFFNESS_WORK)
     lever_shift: float = 0.5  # the relative velocity's lever R - lever_shift delta (1/2: the
                               # contact point, as in the torques; 0: LAMMPS's R)
+
+
+@dataclass(frozen=True)
+class GrainFriction:
+    """The grains' Coulomb coefficient mu and Mindlin ratio k_t / k_n (`mindlin_ratio`): what a
+    packing's relaxation needs to make its `Friction`."""
+
+    coefficient: float
+    stiffness_ratio: float
+
+    def state(self, masses, radii, dimension, history):
+        """A `Friction` for grains at rest whose tangential history is `history` (a Verlet
+        list's, (d + 1, capacity))."""
+        return frictional_state(self.coefficient, self.stiffness_ratio, masses, radii, dimension,
+                                history.shape[1])._replace(history=history)
 
 
 def mindlin_ratio(poisson_ratio):

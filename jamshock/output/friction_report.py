@@ -21,12 +21,31 @@ def _save(fig, path):
     plt.close(fig)
 
 
+#: how each protocol's packings were made, as the page says it
+PROTOCOL_NAMES = {"switched_on": "the default's packings, friction switched on",
+                  "made_with_friction": "packings made with friction"}
+
+
 def friction_figures(study, folder, coasting=None):
-    """speed_ratio.png (v_S / v_S(mu = 0) against u_P ratio, a panel per delta0),
-    shares.png (the piston's work dissipated by sliding and held by spins) and, given the
-    coasting study's Dataset, coasting.png (the pulses after the piston stops) into `folder`;
-    returns {stem: path}."""
+    """Per protocol p: speed_ratio_p.png (v_S / v_S(mu = 0) against u_P ratio, a panel per
+    delta0) and shares_p.png (the piston's work dissipated by sliding and held by spins);
+    packings.png (phi, Z and c_M with friction against mu); and, given the coasting study's
+    Dataset, coasting.png (the pulses after the piston stops), into `folder`; returns {stem:
+    path}."""
     folder = Path(folder)
+    paths = {}
+    for protocol in study.protocol.values:
+        paths.update(_protocol_figures(study.sel(protocol=protocol), folder, str(protocol)))
+    paths["packings"] = folder / "packings.png"
+    _packings_figure(study, paths["packings"])
+    if coasting is not None:
+        paths["coasting"] = folder / "coasting.png"
+        _coasting_figure(coasting, paths["coasting"])
+    return paths
+
+
+def _protocol_figures(study, folder, protocol):
+    """One protocol's speed_ratio and shares figures (see `friction_figures`)."""
     mus = study.mu.values
     colours = plt.cm.viridis(np.linspace(0.0, 0.85, len(mus)))
     paths = {}
@@ -41,11 +60,11 @@ def friction_figures(study, folder, coasting=None):
         ax.set_xscale("log")
         ax.set_xlabel("u_P / u_P*_est")
         ax.set_title(f"δ0 = {delta0:g}", fontsize=10)
-    axes[0, 0].set_ylabel("v_S / v_S(μ = 0), same packing and u_P")
+    axes[0, 0].set_ylabel("v_S / v_S(μ = 0), same δ0, seed and u_P")
     axes[0, -1].legend(fontsize=8, title="seed means ± standard errors", title_fontsize=8,
                        loc="center left", bbox_to_anchor=(1.02, 0.5))
-    paths["speed_ratio"] = folder / "speed_ratio.png"
-    _save(fig, paths["speed_ratio"])
+    paths[f"speed_ratio_{protocol}"] = folder / f"speed_ratio_{protocol}.png"
+    _save(fig, paths[f"speed_ratio_{protocol}"])
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.6))
     for mu, colour in zip(mus[1:], colours[1:]):
         for k, delta0 in enumerate(study.delta0.values):
@@ -60,12 +79,37 @@ def friction_figures(study, folder, coasting=None):
         ax.set_xlabel("u_P / u_P*_est")
         ax.set_ylabel(label)
     axes[1].legend(fontsize=7, ncol=2, title="colour: μ; marker: δ0", title_fontsize=7)
-    paths["shares"] = folder / "shares.png"
-    _save(fig, paths["shares"])
-    if coasting is not None:
-        paths["coasting"] = folder / "coasting.png"
-        _coasting_figure(coasting, paths["coasting"])
+    paths[f"shares_{protocol}"] = folder / f"shares_{protocol}.png"
+    _save(fig, paths[f"shares_{protocol}"])
     return paths
+
+
+def _packings_figure(study, path):
+    """phi, Z and c_M with friction at mu of each protocol's packings against mu: seed means
+    with standard errors, a line per (protocol, delta0)."""
+    fig, axes = plt.subplots(1, 3, figsize=(12.5, 3.6))
+    styles = {"switched_on": ("-", "o"), "made_with_friction": ("--", "s")}
+    colours = plt.cm.plasma(np.linspace(0.0, 0.8, study.delta0.size))
+    # mu = 0 sits at the left edge of a log axis: its value is drawn at a tenth of the least mu
+    mus = study.mu.values
+    shown = np.where(mus > 0, mus, 0.1 * mus[mus > 0].min())
+    for protocol in study.protocol.values:
+        line, marker = styles.get(str(protocol), ("-.", "^"))
+        for delta0, colour in zip(study.delta0.values, colours):
+            sel = study.sel(protocol=protocol, delta0=delta0)
+            for ax, name in zip(axes, ("phi", "z", "c_modulus_friction")):
+                ax.errorbar(shown, sel[f"{name}_mean"], yerr=sel[f"{name}_err"], ls=line,
+                            marker=marker, ms=4, capsize=2, color=colour,
+                            label=f"{PROTOCOL_NAMES.get(str(protocol), protocol)}, δ0 = {delta0:g}")
+    for ax, label in zip(axes, ("packing fraction φ", "contact number Z of non-rattlers",
+                                "c_M with friction at μ (v_g)")):
+        ax.set_xscale("log")
+        ax.set_xlabel(f"μ (μ = 0 drawn at {shown[0]:g})")
+        ax.set_ylabel(label)
+    axes[2].set_yscale("log")
+    axes[2].legend(fontsize=7, title="seed means ± standard errors", title_fontsize=7,
+                   loc="center left", bbox_to_anchor=(1.02, 0.5))
+    _save(fig, path)
 
 
 def _coasting_figure(coasting, path):
@@ -162,20 +206,51 @@ def verdicts_over_mu(study):
     return dict(rows=rows, counts=counts)
 
 
+def packings_summary(study):
+    """Per (protocol, mu, delta0): the packings' seed means and errors of phi, Z, the rattlers,
+    c_M without and with friction, v_S(0) / c_M with friction, and their largest force and
+    torque residuals."""
+    rows = []
+    for protocol in study.protocol.values:
+        for mu in study.mu.values:
+            for delta0 in study.delta0.values:
+                sel = study.sel(protocol=protocol, mu=mu, delta0=delta0)
+                row = dict(protocol=str(protocol), mu=float(mu), delta0=float(delta0),
+                           residual=float(sel.residual.max()),
+                           torque_residual=float(sel.torque_residual.max()))
+                for name in ("phi", "z", "rattler_fraction", "delta0_measured", "c_modulus",
+                             "c_modulus_friction", "v_s0_over_c"):
+                    row[name] = float(sel[f"{name}_mean"])
+                    row[f"{name}_err"] = float(sel[f"{name}_err"])
+                rows.append(row)
+    return rows
+
+
 def render_friction(study, figures, config, output, template_dir, data_file, scaling_files,
                     coasting=None, coasting_file=None):
-    """Write the friction study's page to `output`; scaling_files: each mu's scaling.nc;
-    coasting, coasting_file: the fronts after the piston stops and their file (None: not run)."""
+    """Write the friction study's page to `output`; scaling_files: each case set's
+    scaling.nc; coasting, coasting_file: the fronts after the piston stops and their file
+    (None: not run)."""
     def rel(p):
         return os.path.relpath(p, Path(output).parent)
 
-    summary = friction_summary(study)
+    protocols = []
+    for protocol in study.protocol.values:
+        sel = study.sel(protocol=protocol)
+        protocols.append(dict(
+            name=str(protocol), title=PROTOCOL_NAMES.get(str(protocol), str(protocol)),
+            summary=friction_summary(sel), verdicts=verdicts_over_mu(sel),
+            runs=int(np.isfinite(sel.v_s.values).sum()),
+            figures={kind: embedded(figures[f"{kind}_{protocol}"]) for kind in ("speed_ratio", "shares")}))
+    reference = study.isel(protocol=0)
     context = dict(
-        summary=summary, verdicts=verdicts_over_mu(study), study=dict(
+        protocols=protocols, packings=packings_summary(study), study=dict(
             mu=[float(m) for m in study.mu.values], delta0=[float(d) for d in study.delta0.values],
             seeds=int(study.seed.size), ratios=[float(r) for r in study.up_ratio.values],
-            runs=int(np.isfinite(study.v_s.values).sum()),
-            cells=int(np.isfinite(study.v_s.sel(mu=0.0).values).any(axis=1).sum()),
+            runs=int(np.isfinite(reference.v_s.sel(mu=0.0).values).sum())
+            + sum(int(np.isfinite(study.v_s.sel(protocol=p).values[1:]).sum()) for p in study.protocol.values),
+            reference_runs=int(np.isfinite(reference.v_s.sel(mu=0.0).values).sum()),
+            cells=int(np.isfinite(reference.v_s.sel(mu=0.0).values).any(axis=1).sum()),
             sigmas=float(study.attrs["sigmas"]), weak_max=float(study.attrs["weak_max"]),
             strong_min=float(study.attrs["strong_min"])),
         figures={k: embedded(v) for k, v in figures.items()},

@@ -138,7 +138,8 @@ def run_piston(packing, params, delta0=None, log=None):
     totals = dict(piston_position=0.0, piston_force=piston_force, wall_force=0.0,
                   kinetic_total=K0, potential_total=U0, work=0.0, dissipated=0.0,
                   energy_error=0.0, max_overlap=initial_max, rotational_total=0.0,
-                  spring_total=0.0, sliding_dissipated=0.0, stiffness_work=0.0)
+                  spring_total=0.0 if friction is None else spring_energy(with_history(), nl.n_pairs),
+                  sliding_dissipated=0.0, stiffness_work=0.0)
     recorder.record(0.0, positions, velocities, masses, obs0, totals, params.u_p)
     snapshots = []
     pending = sorted(params.snapshot_fronts)

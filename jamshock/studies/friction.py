@@ -1,17 +1,24 @@
 """Friction study: the paper's claim that its shocks do "not [rely] on the presence of friction"
 (the `friction_case` and `friction` rules; config section `friction`).
 
-Protocol "switched_on": the default's frictionless packings, with Coulomb friction mu between
-grains switched on for the piston runs (`md.friction`: Mindlin's tangential spring, Coulomb's
-cap), so that the structure is the same and only the dynamics differ.  mu = 0 is the default's
-engine and the reference: each run at mu > 0 is set against the run on the same packing at the
-same u_P at mu = 0 (the ratio of front speeds is paired, so packing-to-packing scatter cancels).
+Two protocols, as issue 36 asks.  "switched_on": the default's frictionless packings, with
+Coulomb friction mu between grains switched on for the piston runs (`md.friction`: Mindlin's
+tangential spring, Coulomb's cap), so that the structure is the same and only the dynamics
+differ.  "made_with_friction": packings decompressed toward jamming with friction at mu on from
+the default's dense start of the same seed (`systems.packing.decompression_series`), which
+keep their contacts' tangential history, run at the u_P of the default's packing of the same
+delta0 and seed.  mu = 0 is the default's engine on the default's packings, the reference of
+both: each run at mu > 0 is set against the run at mu = 0 of the same delta0, seed and u_P
+(the ratio of front speeds is paired; for switched_on on the same packing, so that
+packing-to-packing scatter cancels).
 
 Measured per mu: v_S / v_S(mu = 0) at each u_P ratio (seed means and standard errors), v_S(0) /
 c_M and u_P*/u* by level crossing (`analysis.scaling.per_packing`, as the default measures
 them), the front width, the share of the piston's work that sliding dissipates and the share
 held by the grains' spins, and whether the weak regime's speed falls with amplitude: the
 ratio v_S(largest weak u_P) / v_S(smallest weak u_P), against the same ratio at mu = 0.
+Per packing: phi, Z and the rattlers (fewer than 2 contacts with friction, d + 1 without), the
+force and torque residuals, and c_M with friction at mu (`packing.uniaxial_modulus`).
 """
 
 import numpy as np
@@ -30,6 +37,18 @@ RUN_VARIABLES = {
     "sliding_share": ("energy dissipated by sliding over the piston's work, D_slide / W", "1"),
     "rotational_share": ("rotational kinetic energy over the piston's work, K_rot / W", "1"),
     "plateau": ("1 where the front speed has a plateau over the steady window (a steady front)", "1"),
+}
+#: each case's packing: (long_name, units)
+PACKING_VARIABLES = {
+    "phi": ("packing fraction phi", "1"),
+    "z": ("contact number Z of non-rattlers", "1"),
+    "rattler_fraction": ("fraction of rattlers", "1"),
+    "delta0_measured": ("measured mean contact overlap delta0", "diameter"),
+    "residual": ("max |F_i| of non-rattlers over the mean contact force", "1"),
+    "torque_residual": ("max |tau_i| / R_i of non-rattlers over the mean contact force", "1"),
+    "c_modulus": ("linear sound speed c_M of the packing without friction (the default's "
+                  "packings) or with the friction it was made with", "v_g"),
+    "c_modulus_friction": ("linear sound speed c_M of the packing with friction at mu", "v_g"),
 }
 
 
@@ -68,12 +87,14 @@ def weak_trend(v_s, ratios, weak_max):
     return v_s[..., weak[-1]] / v_s[..., weak[0]]
 
 
-def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.5):
+def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.5,
+                     protocol="switched_on"):
     """cases: {mu: Dataset over (delta0, seed, up_ratio) laid out as results/shocks.nc, with
-    sliding_share and rotational_share}; mu = 0 must be among them.  scalings: {mu: that mu's
-    scaling Dataset} (`friction_scaling`).  Returns the study's Dataset over (mu, delta0,
-    seed[, up_ratio]) with seed means, errors, whether each cell differs from mu = 0, and the
-    claims' verdicts per mu (`verdicts.judged_estimates`)."""
+    sliding_share, rotational_share and the packing's `PACKING_VARIABLES`}; mu = 0 must be
+    among them.  scalings: {mu: that mu's scaling Dataset} (`friction_scaling`).  Returns the
+    study's Dataset of one protocol over (mu, delta0, seed[, up_ratio]) with seed means,
+    errors, whether each cell differs from mu = 0, and the claims' verdicts per mu
+    (`verdicts.judged_estimates`)."""
     coefficients = sorted(cases)
     if sorted(scalings) != coefficients:
         raise ValueError(f"scalings for mu = {sorted(scalings)}, cases for mu = {coefficients}")
@@ -83,8 +104,9 @@ def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.
     delta0, seeds, ratios = first.delta0.values, first.seed.values, first.up_ratio.values
     runs = {name: np.stack([cases[mu][name].values for mu in coefficients]) for name in RUN_VARIABLES}
     measures = [per_packing(cases[mu], weak_max, np.inf, strain_max, alpha) for mu in coefficients]
-    c_modulus = first.c_modulus.values
-    v_s0_over_c = np.stack([m["v_s0"] for m in measures]) / c_modulus
+    packings = {name: np.stack([cases[mu][name].values for mu in coefficients])
+                for name in PACKING_VARIABLES}
+    v_s0_over_c = np.stack([m["v_s0"] for m in measures]) / packings["c_modulus_friction"]
     crossover = np.stack([m["crossover_level"] for m in measures])
     speed_ratio = runs["v_s"] / runs["v_s"][0]
     trend = weak_trend(runs["v_s"], ratios, weak_max)
@@ -93,18 +115,18 @@ def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.
             for name, (long, units) in RUN_VARIABLES.items()}
     data["speed_ratio"] = (dims + ("up_ratio",), speed_ratio,
                            {"long_name": "v_S over v_S at mu = 0, same packing and u_P", "units": "1"})
-    data["v_s0_over_c"] = (dims, v_s0_over_c,
-                           {"long_name": "v_S(0) / c_M, v_S(0) from the weak runs", "units": "1"})
+    data["v_s0_over_c"] = (dims, v_s0_over_c, {
+        "long_name": "v_S(0) / c_M with friction at mu, v_S(0) from the weak runs", "units": "1"})
     data["level_crossover"] = (dims, crossover, {
         "long_name": "u_P*/u* where v_S/v_S(0) reaches F(1) (analysis.scaling.level_crossover)",
         "units": "1"})
     data["weak_trend"] = (dims, trend, {
         "long_name": "v_S at the largest weak u_P over v_S at the smallest (below 1: the weak "
                      "speed falls with amplitude)", "units": "1"})
-    data["c_modulus"] = (("delta0", "seed"), c_modulus,
-                         {"long_name": "linear sound speed c_M of the packing", "units": "v_g"})
+    for name, (long, units) in PACKING_VARIABLES.items():
+        data[name] = (dims, packings[name], {"long_name": long, "units": units})
     for name in ("speed_ratio", "sliding_share", "rotational_share", "front_width_mean",
-                 "v_s0_over_c", "level_crossover", "weak_trend"):
+                 "v_s0_over_c", "level_crossover", "weak_trend", *PACKING_VARIABLES):
         values = data[name][1]
         mean, err = mean_and_error(values, axis=2)
         kept = ("mu", "delta0") + (("up_ratio",) if values.ndim == 4 else ())
@@ -133,6 +155,19 @@ def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.
         "seed": ("seed", seeds, {"long_name": "packing seed", "units": "1"}),
         "up_ratio": ("up_ratio", ratios, {"long_name": "u_P over u_P*_est", "units": "1"}),
     })
-    ds.attrs.update({"protocol": "switched_on", "sigmas": SIGMAS, "weak_max": weak_max,
+    ds.attrs.update({"protocol": protocol, "sigmas": SIGMAS, "weak_max": weak_max,
                      "strong_min": strong_min, "strain_max": strain_max})
+    return ds
+
+
+def combined_protocols(studies):
+    """The `friction_dataset`s of several protocols (the same mu, delta0, seeds and ratios) as
+    one Dataset over (protocol, mu, ...)."""
+    names = [ds.attrs["protocol"] for ds in studies]
+    # every variable's attributes are the same in each: the first's are kept
+    ds = xr.concat(studies, dim="protocol", combine_attrs="override")
+    ds = ds.assign_coords(protocol=("protocol", names, {
+        "long_name": "how the packings were made: switched_on (the default's, friction only in "
+                     "the runs) or made_with_friction", "units": "1"}))
+    ds.attrs = {k: v for k, v in studies[0].attrs.items() if k != "protocol"}
     return ds

@@ -29,8 +29,9 @@ from ..md.contact import (
     prefactor_form_code,
     wall_prefactor,
 )
-from ..md.fire import FireParameters, minimise
+from ..md.fire import FireParameters, minimise, minimise_frictional
 from ..md.forces import compute_forces, force_buffers
+from ..md.friction import carry_history
 from ..md.neighbors import VerletList
 from ..md.observables import (
     COMPONENTS,
@@ -92,8 +93,10 @@ def random_radii(n, rng):
 
 @dataclass
 class Packing:
-    """A grain configuration in its box: positions (N, d), radii (N,), W, L, contact law, and
-    for spheres the periodic depth D (None: disks in 2D)."""
+    """A grain configuration in its box: positions (N, d), radii (N,), W, L, contact law, for
+    spheres the periodic depth D (None: disks in 2D), and for a packing relaxed with friction
+    its contacts' tangential history: (pairs (2, K) uint32, i < j sorted by i, history (d + 1,
+    K) as `friction.Friction.history` holds it), None without."""
 
     positions: np.ndarray
     radii: np.ndarray
@@ -103,6 +106,7 @@ class Packing:
     prefactor_form: str = "paper"
     history: dict = field(default_factory=dict)
     depth: float | None = None
+    tangential: tuple | None = None
 
     @property
     def n(self):
@@ -149,17 +153,30 @@ class Packing:
         """A copy with these positions (N, d) and the radii, box's or law's fields in `changes`
         changed (the rest, and the history, copied)."""
         fields = dict(radii=self.radii.copy(), width=self.width, length=self.length,
-                      alpha=self.alpha, prefactor_form=self.prefactor_form, depth=self.depth)
+                      alpha=self.alpha, prefactor_form=self.prefactor_form, depth=self.depth,
+                      tangential=self.tangential)
         fields.update(changes)
         return Packing(positions, history=dict(self.history), **fields)
 
     def neighbor_list(self, x_lo=0.0, x_hi=None, skin=0.2, history_rows=0):
         """A built `VerletList` of the grains, its cells over [x_lo, x_hi] (default the box),
-        with `history_rows` rows of per-pair history (`md.friction`; 0: none)."""
+        with `history_rows` rows of per-pair history (`md.friction`; 0: none), which starts
+        from the packing's tangential history where it has one."""
         nl = VerletList(self.radii, self.width, x_lo, self.length if x_hi is None else x_hi,
                         skin=skin, depth=self.depth, history_rows=history_rows)
         nl.build(self.positions)
+        if history_rows and self.tangential is not None:
+            pairs, history = self.tangential
+            carry_history(pairs, history, pairs.shape[1], nl.pairs, nl.history, nl.n_pairs,
+                          self.n)
         return nl
+
+    def with_tangential(self, nl):
+        """Keep the tangential history of the list nl's touching pairs (zero history: none)."""
+        history = nl.history[:, :nl.n_pairs]
+        held = np.flatnonzero(np.any(history != 0.0, axis=0))
+        self.tangential = (np.ascontiguousarray(nl.pairs[:, held]),
+                           np.ascontiguousarray(history[:, held]))
 
 
 def spatially_sorted(packing, strip=1.5):
@@ -172,18 +189,51 @@ def spatially_sorted(packing, strip=1.5):
     keys = (packing.positions[:, 1], strips) if packing.depth is None else (
         packing.positions[:, 2], np.floor(packing.positions[:, 1] / strip), strips)
     order = np.lexsort(keys)
-    return packing.replaced(packing.positions[order], radii=packing.radii[order])
+    return packing.replaced(packing.positions[order], radii=packing.radii[order],
+                            tangential=renumbered_tangential(packing.tangential, order))
 
 
-def fire_parameters(packing, delta0):
-    """FIRE time step from the stiffest wall contact at overlap delta0 (unit masses)."""
+def renumbered_tangential(tangential, order):
+    """A tangential history (`Packing.tangential`) for the grains renumbered so that new grain
+    k is old grain order[k]: each pair (i, j) in the new numbers, i < j (swapping a pair turns
+    its xi, the displacement of i's surface against j's, over), sorted by i then j."""
+    if tangential is None:
+        return None
+    pairs, history = tangential
+    new = np.empty(len(order), dtype=np.int64)
+    new[order] = np.arange(len(order))
+    i, j = new[pairs[0].astype(np.int64)], new[pairs[1].astype(np.int64)]
+    swapped = i > j
+    history = history.copy()
+    history[:-1, swapped] *= -1.0
+    first, second = np.where(swapped, j, i), np.where(swapped, i, j)
+    by_pair = np.lexsort((second, first))
+    return (np.ascontiguousarray(np.vstack((first, second))[:, by_pair].astype(np.uint32)),
+            np.ascontiguousarray(history[:, by_pair]))
+
+
+#: FIRE's longest step over its first, for frictional grains (`fire.minimise_frictional`)
+FRICTIONAL_DT_MAX_FACTOR = 3.0
+#: the most velocity-Verlet steps of one round of a frictional relaxation: N = 4400 at mu = 1
+#: took 321 000 for a whole series to delta0 = 1e-5
+FRICTIONAL_MAX_STEPS = 2_000_000
+
+
+def fire_parameters(packing, delta0, friction=None):
+    """FIRE time step from the stiffest wall contact at overlap delta0: for unit masses, or
+    with friction for the grains' own masses (`fire.minimise_frictional`), whose spins and
+    tangential springs stiffen the fastest modes, hence a lower longest step."""
     k = contact_stiffness(wall_prefactor(packing.radii.max(), packing.form), delta0, packing.alpha)
-    return FireParameters(dt_start=0.1 / np.sqrt(k))
+    if friction is None:
+        return FireParameters(dt_start=0.1 / np.sqrt(k))
+    return FireParameters(dt_start=0.1 * np.sqrt(packing.masses.min() / k),
+                          dt_max_factor=FRICTIONAL_DT_MAX_FACTOR)
 
 
 def rattlers(first, second, wall_contacts, n, min_contacts=3):
     """Boolean mask of rattlers: grains with fewer than min_contacts contacts (d + 1 holds a
-    frictionless grain in d dimensions), removed iteratively."""
+    frictionless grain in d dimensions; 2 a frictional one, whose two forces can balance
+    inside both friction cones, where one force alone cannot), removed iteratively."""
     rattler = np.zeros(n, dtype=bool)
     while True:
         keep = ~rattler[first] & ~rattler[second]
@@ -210,6 +260,8 @@ class PackingState:
                    d N' - (d - 2) contacts, about d N', and Z = (2 N_c + N_w) / N'.
                    tests/test_packing.py finds N_c + N_w - 2 N' = 0 at delta0 = 1e-6 in 2D.
     rattler_fraction, residual (max |F_i| over non-rattlers / mean contact force),
+    torque_residual  max |tau_i| / R_i over non-rattlers / mean contact force (None without
+                   friction)
     mean_contact_force, left_wall_force, right_wall_force (per box, units E* x length),
     load_bearing_density   mass of the non-rattlers over the volume: what a weak wave sets moving
     load_bearing_overlap   mean overlap of the contacts between non-rattlers (diameters)
@@ -230,26 +282,34 @@ class PackingState:
     load_bearing_density: float
     load_bearing_overlap: float
     dimension: int
+    torque_residual: float | None = None
 
 
-def mechanical_state(packing, nl=None):
-    """Measure a packing's PackingState."""
-    nl = nl or packing.neighbor_list()
+def mechanical_state(packing, nl=None, friction=None):
+    """Measure a packing's PackingState; friction: the grains' `friction.GrainFriction` (None:
+    frictionless), whose tangential springs (nl's history, by default the packing's) add to the
+    forces and stress, and whose rattlers have fewer than 2 contacts."""
+    d = packing.dimension
+    nl = nl or packing.neighbor_list(history_rows=0 if friction is None else d + 1)
     args = (packing.positions, packing.radii, nl.pairs, nl.n_pairs, packing.width,
             packing.depth, packing.alpha, packing.form)
     forces = np.zeros_like(packing.positions)
+    state = None
+    if friction is not None:  # a step of zero length: the springs turn, nothing moves
+        state = friction.state(packing.masses, packing.radii, d, nl.history.copy())
     left, right, _ = compute_forces(
-        packing.positions, None, *args[1:],
+        packing.positions, None if state is None else np.zeros_like(forces), *args[1:],
         0.0, 0.0, 0.0, packing.length, 0.0, forces,
-        force_buffers(packing.n, packing.dimension, nl.pairs.shape[1], numba.get_num_threads()),
-        None, 0.0,
+        force_buffers(packing.n, d, nl.pairs.shape[1], numba.get_num_threads(),
+                      0 if state is None else state.spins.shape[1]),
+        state, 0.0,
     )
     _, virial, _, wall_contacts, _ = contact_observables(
-        *args, 0.0, 0.0, 0.0, packing.length, None
+        *args, 0.0, 0.0, 0.0, packing.length, None if state is None else state.history
     )
     first, second, overlap, pair_force = contact_pairs(*args)
-    d = packing.dimension
-    rattler = rattlers(first, second, wall_contacts, packing.n, min_contacts=d + 1)
+    rattler = rattlers(first, second, wall_contacts, packing.n,
+                       min_contacts=d + 1 if friction is None else 2)
     stable = ~rattler
     keep = stable[first] & stable[second]
     stress = virial.sum(axis=0) / packing.volume
@@ -258,6 +318,11 @@ def mechanical_state(packing, nl=None):
     n_wall = wall_contacts[stable].sum()
     z = (2 * keep.sum() + n_wall) / n_stable if n_stable else 0.0
     fmax = np.sqrt((forces[stable] ** 2).sum(axis=1)).max() if n_stable else 0.0
+    torque_residual = None
+    if state is not None:
+        tmax = (np.sqrt((state.torques[stable] ** 2).sum(axis=1)) / packing.radii[stable]).max() \
+            if n_stable else 0.0
+        torque_residual = float(tmax / mean_force) if mean_force > 0 else np.inf
     return PackingState(
         mean_overlap=float(overlap.mean()) if overlap.size else 0.0,
         stress=stress,
@@ -273,6 +338,7 @@ def mechanical_state(packing, nl=None):
         load_bearing_density=float(packing.masses[stable].sum() / packing.volume),
         load_bearing_overlap=float(overlap[keep].mean()) if keep.any() else 0.0,
         dimension=d,
+        torque_residual=torque_residual,
     )
 
 
@@ -310,9 +376,12 @@ def _relax_random_start(packing, tolerance, overlap_scale):
     return state, iterations + more, converged
 
 
-def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, step_overlap=None):
+def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, step_overlap=None,
+          friction=None):
     """Minimise until the residual (max |F_i| of non-rattlers over the mean contact force) is
-    below `tolerance`.  overlap_scale, the overlap the packing is expected to have, sets FIRE's
+    below `tolerance`; with friction (a `friction.GrainFriction`), until the torques' residual
+    (max |tau_i| / R_i) is too, by `fire.minimise_frictional` from the packing's tangential
+    history, which it then holds.  overlap_scale, the overlap the packing is expected to have, sets FIRE's
     time step (unless step_overlap is given) and, until a first round has measured the mean
     contact force, its force scale.
 
@@ -323,20 +392,31 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, 
 
     Returns (PackingState, iterations, converged).
     """
-    params = fire_parameters(packing, overlap_scale if step_overlap is None else step_overlap)
-    nl = packing.neighbor_list()
+    params = fire_parameters(packing, overlap_scale if step_overlap is None else step_overlap,
+                             friction)
+    nl = packing.neighbor_list(history_rows=0 if friction is None else packing.dimension + 1)
     reference_force = _estimated_contact_force(packing, overlap_scale)
-    limit = {} if max_iterations is None else {"max_iterations": max_iterations}
     iterations = 0
     for _ in range(max_rounds):
-        result = minimise(packing.positions, packing.radii, packing.width, packing.length,
-                          packing.contact_law(), tolerance * reference_force, params,
-                          neighbor_list=nl, depth=packing.depth, **limit)
+        if friction is None:
+            limit = {} if max_iterations is None else {"max_iterations": max_iterations}
+            result = minimise(packing.positions, packing.radii, packing.width, packing.length,
+                              packing.contact_law(), tolerance * reference_force, params,
+                              neighbor_list=nl, depth=packing.depth, **limit)
+        else:
+            result = minimise_frictional(
+                packing.positions, packing.masses, packing.width, packing.length,
+                packing.contact_law(), tolerance * reference_force, params,
+                friction.state(packing.masses, packing.radii, packing.dimension, nl.history), nl,
+                FRICTIONAL_MAX_STEPS if max_iterations is None else max_iterations,
+                depth=packing.depth)
+            packing.with_tangential(nl)
         iterations += result.iterations
-        state = mechanical_state(packing, nl)
+        state = mechanical_state(packing, nl, friction)
         if max_iterations is not None and not result.converged:
             return state, iterations, False
-        if state.residual <= tolerance or not is_jammed(state, overlap_scale):
+        residual = max(state.residual, state.torque_residual or 0.0)
+        if residual <= tolerance or not is_jammed(state, overlap_scale, friction):
             return state, iterations, result.converged
         # Rattlers are excluded from the residual but not from FIRE's max |F_i|: aim a little
         # below the measured mean force so the next round ends inside the tolerance.
@@ -344,11 +424,12 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, 
     return state, iterations, False
 
 
-def is_jammed(state, overlap_scale):
+def is_jammed(state, overlap_scale, friction=None):
     """Whether a relaxed state carries load: a network of non-rattlers (Z >= d + 1, which in 2D
-    is 3, counting the walls' contacts) with overlaps above 1 % of the scale it was expected to
-    have."""
-    return state.contact_number >= state.dimension + 1.0 and state.mean_overlap > 1e-2 * overlap_scale
+    is 3, counting the walls' contacts; with friction Z >= 2, its rattlers' bound) with
+    overlaps above 1 % of the scale it was expected to have."""
+    least = state.dimension + 1.0 if friction is None else 2.0
+    return state.contact_number >= least and state.mean_overlap > 1e-2 * overlap_scale
 
 
 def _target_value(state, target_kind):
@@ -372,7 +453,7 @@ class PackingReport:
 
 def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
                  prefactor_form="paper", tolerance=1e-6, target_accuracy=5e-3,
-                 max_rescalings=60, log=None, dimension=2):
+                 max_rescalings=60, log=None, dimension=2, friction=None):
     """A mechanically stable packing of n disks (dimension 2) or spheres (3) at a target mean
     overlap delta0 or pressure.
 
@@ -382,12 +463,13 @@ def make_packing(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
     targets = None if delta0 is None else [delta0]
     pressures = None if pressure is None else [pressure]
     return decompression_series(n, targets, pressures, aspect, seed, alpha, prefactor_form,
-                                tolerance, target_accuracy, max_rescalings, log, dimension)[-1]
+                                tolerance, target_accuracy, max_rescalings, log, dimension,
+                                friction)[-1]
 
 
 def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alpha=2.5,
                          prefactor_form="paper", tolerance=1e-6, target_accuracy=5e-3,
-                         max_rescalings=60, log=None, dimension=2):
+                         max_rescalings=60, log=None, dimension=2, friction=None):
     """Packings of one seed at several targets (a list of delta0 or of pressures), made by one
     decompression from a dense random state.  Returns [(Packing, PackingReport)] in the order
     of the targets given.
@@ -399,6 +481,12 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
     state below it.  Intermediate states are relaxed to FIRE_TOLERANCE only; a state within
     5 target_accuracy of a target is relaxed to `tolerance`, and stored when within
     target_accuracy.  The next target starts from the stored packing.
+
+    friction: a `friction.GrainFriction`, with which every state after the random start's is
+    relaxed (None: frictionless): the packing is decompressed toward jamming with friction on,
+    as Silbert's (Soft Matter 7, 2918, 2011), from the same dense start as without it.  A
+    stored state then also meets `tolerance` on the torques, and holds its contacts'
+    tangential history.
     """
     kinds = [(name, values) for name, values in (("delta0", delta0), ("pressure", pressure))
              if values is not None]
@@ -434,18 +522,27 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
         target = targets[pending[0]]
         close = history and abs(history[-1][1] - target) < 5 * target_accuracy * target
         tol = tolerance if close else max(tolerance, FIRE_TOLERANCE)
-        state, its, converged = relax(packing, tol, aim) if rescaling else _relax_random_start(packing, tol, aim)
+        if rescaling:
+            state, its, converged = relax(packing, tol, aim, friction=friction)
+        else:
+            state, its, converged = _relax_random_start(packing, tol, aim)
         iterations += its
         value = _target_value(state, target_kind)
         if log:
             log(f"packing: phi={phi:.6f} {target_kind}={value:.4e} (aim {aim:.4e}, target "
                 f"{target:.4e}) residual={state.residual:.1e} iterations={its}")
-        if not is_jammed(state, aim):
+        if not is_jammed(state, aim, friction if rescaling else None):
             unjammed_phi = phi
             phi_next = phi + 0.01 if not history else 0.5 * (phi + history[-1][0])
         else:
             history.append((phi, value))
             if abs(value - target) <= target_accuracy * target and tol == tolerance:
+                if friction is not None and not converged:
+                    raise RuntimeError(
+                        f"the frictional packing at {target_kind}={value:.4e} (mu="
+                        f"{friction.coefficient:g}) did not reach its force and torque "
+                        f"tolerance {tolerance:g}: residuals {state.residual:.2e} (forces) and "
+                        f"{state.torque_residual:.2e} (torques); loosen packing.tolerance")
                 done = spatially_sorted(packing)
                 results[pending.pop(0)] = (done, PackingReport(
                     state, iterations, rescaling, time.perf_counter() - start, converged))
@@ -473,7 +570,7 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
 
 
 def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linearity=0.02,
-                     max_halvings=6):
+                     max_halvings=6, friction=None):
     """P-wave modulus M = d sigma_xx / d epsilon_xx of a packing in the piston geometry.
 
     Compresses and stretches along x by +-strain (default delta0 / 20), re-minimises each and
@@ -484,7 +581,9 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linear
     falls as 1/N: N = 4400 at delta0 = 1e-3 (seed 5, one thread) gave M = 7.23, 6.70, 4.66,
     7.37, 7.32 e-3 at delta0/20 and four quarterings of it, with Z changing between compression
     and extension down to 3e-6 (the same at FIRE residual 1e-8, so contact changes, not noise); the larger strain's, the less noisy,
-    is returned (max_halvings = 0: one difference, unchecked).  Returns (M, c_M) with c_M = sqrt(M / rho0), rho0 = phi (grain density 1):
+    is returned (max_halvings = 0: one difference, unchecked).  friction: a
+    `friction.GrainFriction` (None: frictionless): each strained state is relaxed with friction
+    from the packing's tangential history, so stuck contacts' springs carry the strain too.  Returns (M, c_M) with c_M = sqrt(M / rho0), rho0 = phi (grain density 1):
     the linear sound speed along x.  Raises RuntimeError if no strain gives a linear response.
     """
     strain = overlap_scale / 20.0 if strain is None else strain
@@ -493,7 +592,7 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linear
         sigma = []
         for sign in (1.0, -1.0):
             strained = packing.rescaled(1.0 - sign * step, 1.0)
-            state, _, _ = relax(strained, tolerance, overlap_scale)
+            state, _, _ = relax(strained, tolerance, overlap_scale, friction=friction)
             sigma.append(state.stress[0])
         return (sigma[0] - sigma[1]) / (2.0 * step)
 
@@ -552,6 +651,19 @@ def packing_dataset(packing, state=None, extra=None):
              "diameter"),
         ):
             ds[name] = ((), getattr(state, name), {"long_name": long_name, "units": units})
+        if state.torque_residual is not None:
+            ds["torque_residual"] = ((), state.torque_residual, {
+                "long_name": "max |tau_i| / R_i of non-rattlers over the mean contact force",
+                "units": "1"})
+    if packing.tangential is not None:
+        pairs, history = packing.tangential
+        ds["tangential_pair"] = (("contact", "end"), pairs.T.astype(np.int64), {
+            "long_name": "grains i < j of a contact with a tangential spring", "units": "1"})
+        ds["tangential_displacement"] = (("contact", "component"), history[:-1].T, {
+            "long_name": "tangential displacement xi of grain i's surface against j's",
+            "units": "diameter"})
+        ds["tangential_stiffness"] = ("contact", history[-1], {
+            "long_name": "tangential stiffness k_t the contact last had", "units": "E*"})
     for name, (value, long_name, units) in (extra or {}).items():
         ds[name] = ((), value, {"long_name": long_name, "units": units})
     return ds
@@ -559,6 +671,11 @@ def packing_dataset(packing, state=None, extra=None):
 
 def packing_from_dataset(ds):
     """The Packing stored by `packing_dataset`."""
+    tangential = None
+    if "tangential_pair" in ds:
+        tangential = (np.ascontiguousarray(ds["tangential_pair"].values.T, dtype=np.uint32),
+                      np.ascontiguousarray(np.vstack((ds["tangential_displacement"].values.T,
+                                                      ds["tangential_stiffness"].values))))
     return Packing(
         positions=np.array(ds["position"].values, dtype=float),
         radii=np.array(ds["radius"].values, dtype=float),
@@ -567,4 +684,5 @@ def packing_from_dataset(ds):
         alpha=float(ds.attrs["alpha"]),
         prefactor_form=str(ds.attrs["prefactor_form"]),
         depth=float(ds.attrs["box_depth"]) if "box_depth" in ds.attrs else None,
+        tangential=tangential,
     )

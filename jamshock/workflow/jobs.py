@@ -68,10 +68,15 @@ def packing_job(params, inputs, outputs):
 
 def jammed_packing_dataset(params):
     """`jammed_packing` as the Dataset of a packing file: positions, radii, state, M, c_M."""
+    return _packing_file_dataset(*jammed_packing(params))
+
+
+def _packing_file_dataset(packing, report, modulus, c_modulus, extra=None):
+    """A packing file's Dataset: the packing, its state, M and c_M, how it was made, and extra
+    scalars ({name: (value, long_name, units)})."""
     from ..systems.packing import packing_dataset
 
-    packing, report, modulus, c_modulus = jammed_packing(params)
-    extra = {
+    extra = dict(extra or {}) | {
         "modulus": (modulus, "uniaxial (P-wave) modulus M along x", "E*"),
         "c_modulus": (c_modulus, "linear sound speed c_M = sqrt(M / rho0)", "v_g"),
         "density": (packing.packing_fraction, "mass per area (volume in 3D) rho0 (grain density 1)",
@@ -90,6 +95,41 @@ def jammed_packing_dataset(params):
         log.info("packing: Q6 = %.4f (random bonds: %.4f)", extra["bond_order_q6"][0],
                  extra["bond_order_q6_random"][0])
     return packing_dataset(packing, report.state, extra)
+
+
+def friction_packing_job(params, inputs, outputs):
+    """The packings of one seed made with friction (the friction study's protocol
+    "made_with_friction"): one decompression with Coulomb's mu = params["mu"] on
+    (`packing.decompression_series`) through each of params["delta0"], then each one's M and c_M
+    with the same friction.  params also hold "poisson_ratio", "n", "aspect", "seed", "alpha",
+    "prefactor_form", "tolerance", "target_accuracy" and "dimension".  outputs: packings, one
+    path per delta0 in that order."""
+    from ..md.friction import GrainFriction, mindlin_ratio
+    from ..systems.packing import decompression_series, uniaxial_modulus
+
+    friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
+    series = decompression_series(
+        params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
+        alpha=params["alpha"], prefactor_form=params["prefactor_form"],
+        tolerance=params["tolerance"], target_accuracy=params["target_accuracy"], log=log.info,
+        dimension=params["dimension"], friction=friction,
+    )
+    paths = outputs["packings"]
+    paths = [paths] if isinstance(paths, str) else paths
+    for (packing, report), path in zip(series, paths, strict=True):
+        state = report.state
+        modulus, c_modulus = uniaxial_modulus(packing, state.mean_overlap,
+                                              tolerance=params["tolerance"], friction=friction)
+        log.info("friction packing done: mu=%g delta0=%.4e phi=%.4f Z=%.3f rattlers=%.3f "
+                 "residuals %.1e (forces) %.1e (torques) c_M=%.4e in %.1f s", params["mu"],
+                 state.mean_overlap, state.packing_fraction, state.contact_number,
+                 state.rattler_fraction, state.residual, state.torque_residual, c_modulus,
+                 report.wall_time)
+        extra = {"friction_coefficient": (params["mu"], "Coulomb friction coefficient mu the "
+                                          "packing was made and measured with", "1"),
+                 "stiffness_ratio": (friction.stiffness_ratio, "Mindlin's k_t / k_n", "1")}
+        write_dataset(_packing_file_dataset(packing, report, modulus, c_modulus, extra), path,
+                      params)
 
 
 def piston_parameters(params, u_p):
@@ -125,14 +165,16 @@ def shock_job(params, inputs, outputs):
 
 def shock_run(pk, params):
     """The piston run on the packing Dataset `pk` at u_P = params["up_ratio"] u_P*_est, with
-    the rest of params the config's `shock` section."""
+    the rest of params the config's `shock` section; u_P*_est is the packing's own, or
+    params["u_p_scale"] where given."""
     from ..model.theory import crossover_estimate
     from ..piston.run import run_piston
     from ..systems.packing import packing_from_dataset
 
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
-    u_p = params["up_ratio"] * crossover_estimate(float(pk.c_modulus), delta0, packing.alpha)
+    scale = params.get("u_p_scale") or crossover_estimate(float(pk.c_modulus), delta0, packing.alpha)
+    u_p = params["up_ratio"] * scale
     log.info("shock: delta0=%.4e u_P/u_P*_est=%g u_P=%.4e", delta0, params["up_ratio"], u_p)
     ds = run_piston(packing, piston_parameters(params, u_p), delta0=delta0, log=log.info)
     ds.attrs["up_ratio"] = params["up_ratio"]
@@ -326,14 +368,23 @@ def finite_size_case_job(params, inputs, outputs):
 
 
 def friction_case_job(params, inputs, outputs):
-    """One case of the friction study: the piston runs at Coulomb's mu = params["mu"] on one of
-    the default's packings (inputs: packing).  params hold "mu", "poisson_ratio", "delta0",
-    "seed", "up_ratios", and the config's "shock" and "fronts" sections.  outputs: case, a
-    Dataset laid out as results/shocks.nc (one delta0, one seed) with each run's shares of the
-    piston's work dissipated by sliding and held by the spins."""
+    """One case of the friction study: the piston runs at Coulomb's mu = params["mu"] on one
+    packing (inputs: packing) of protocol params["protocol"]: "switched_on", one of the
+    default's packings, or "made_with_friction", a packing made with friction at mu, run at the
+    u_P of the default's packing of the same delta0 and seed (inputs: reference), so that the
+    runs pair with mu = 0's.  params hold "mu", "poisson_ratio", "delta0", "seed",
+    "up_ratios", "tolerance" (the packings'), and the config's "shock" and "fronts" sections.
+    outputs: case, a Dataset laid out as results/shocks.nc (one delta0, one seed) with each
+    run's shares of the piston's work dissipated by sliding and held by the spins, and the
+    packing's c_M with friction at mu."""
+    from ..model.theory import crossover_estimate
     from ..studies.friction import run_shares
 
     pk = read_dataset(inputs["packing"])
+    reference = read_dataset(inputs["reference"]) if "reference" in inputs else pk
+    u_p_scale = crossover_estimate(float(reference.c_modulus), float(reference.mean_overlap),
+                                   float(reference.attrs["alpha"]))
+    c_friction = _friction_c_modulus(pk, params)
     shares = {}
 
     def on_run(k, ratio, run, front):
@@ -342,7 +393,8 @@ def friction_case_job(params, inputs, outputs):
                  "spins %.3g of the work", params["mu"], k + 1, len(params["up_ratios"]), ratio,
                  float(front.v_s), float(front.v_s_err), *shares[ratio])
 
-    shock = dict(params["shock"], friction=params["mu"], poisson_ratio=params["poisson_ratio"])
+    shock = dict(params["shock"], friction=params["mu"], poisson_ratio=params["poisson_ratio"],
+                 u_p_scale=u_p_scale)
     fronts = _fronts_at_ratios(pk, shock, params, on_run)
     ds = shocks_dataset(fronts, {(params["delta0"], params["seed"]): pk})
     shares = np.array([shares[ratio] for ratio in ds.up_ratio.values])
@@ -350,8 +402,36 @@ def friction_case_job(params, inputs, outputs):
                                     (1, "rotational_share", "K_rot / W at the run's end")):
         ds[name] = (("delta0", "seed", "up_ratio"), shares[None, None, :, column],
                     {"long_name": long_name, "units": "1"})
-    ds.attrs.update(mu=params["mu"], protocol="switched_on")
+    ds["c_modulus_friction"] = (("delta0", "seed"), [[c_friction]], {
+        "long_name": "linear sound speed c_M of the packing with friction at mu", "units": "v_g"})
+    # a frictionless packing holds no tangential force: its torques are 0
+    torques = float(pk.torque_residual) if "torque_residual" in pk else 0.0
+    for name, value, long_name in (
+            ("residual", float(pk.residual), "the packing's max |F_i| of non-rattlers over the "
+             "mean contact force"),
+            ("torque_residual", torques, "the packing's max |tau_i| / R_i of non-rattlers over "
+             "the mean contact force")):
+        ds[name] = (("delta0", "seed"), [[value]], {"long_name": long_name, "units": "1"})
+    ds.attrs.update(mu=params["mu"], protocol=params["protocol"])
     write_dataset(ds, outputs["case"], params)
+
+
+def _friction_c_modulus(pk, params):
+    """c_M of the packing Dataset pk with friction at params["mu"]: the packing's own where it
+    was measured so (made with that friction, or mu = 0), else measured here from its state
+    (`packing.uniaxial_modulus` with friction, the springs starting unloaded)."""
+    from ..md.friction import GrainFriction, mindlin_ratio
+    from ..systems.packing import packing_from_dataset, uniaxial_modulus
+
+    made_with = float(pk["friction_coefficient"]) if "friction_coefficient" in pk else 0.0
+    if params["mu"] == made_with:
+        return float(pk.c_modulus)
+    friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
+    _, c_modulus = uniaxial_modulus(packing_from_dataset(pk), float(pk.mean_overlap),
+                                    tolerance=params["tolerance"], friction=friction)
+    log.info("friction: c_M = %.5f with mu = %g (%.5f without)", c_modulus, params["mu"],
+             float(pk.c_modulus))
+    return c_modulus
 
 
 def friction_coast_job(params, inputs, outputs):
@@ -431,25 +511,37 @@ def friction_scaling_job(params, inputs, outputs):
 
 
 def friction_job(params, inputs, outputs):
-    """params: "cases" lists (mu, case path); "scalings" (mu, that mu's scaling path);
-    "weak_max", "strong_min", "strain_max", "alpha".  outputs: friction."""
-    from ..studies.friction import friction_dataset
+    """params: "cases" lists (protocol, mu, case path), mu = 0 once, the reference of every
+    protocol; "scalings" (protocol, mu, that case set's scaling path); "weak_max",
+    "strong_min", "strain_max", "alpha".  outputs: friction, over (protocol, mu, ...)."""
+    from ..studies.friction import combined_protocols, friction_dataset
 
-    by_mu = {}
-    for mu, path in params["cases"]:
-        by_mu.setdefault(float(mu), []).append(path)
-    cases = {mu: _combined_cases(paths) for mu, paths in by_mu.items()}
-    scalings = {float(mu): read_dataset(path) for mu, path in params["scalings"]}
-    ds = friction_dataset(cases, scalings, params["weak_max"], params["strong_min"],
-                          params["strain_max"], params["alpha"])
-    for mu in ds.mu.values[1:]:
-        sel = ds.sel(mu=mu)
-        log.info("friction: mu=%g v_S differs from mu = 0 in %d of %d cells, by up to %.2f %%; "
-                 "sliding dissipates a median %.3g of the work", mu, int(sel.speed_differs.sum()),
-                 int(sel.speed_compared.sum()),
-                 100 * float(np.nanmax(np.abs(sel.speed_ratio_mean - 1.0))),
-                 float(np.nanmedian(sel.sliding_share_mean)))
-    write_dataset(ds, outputs["friction"], params)
+    paths, scaling_paths = {}, {}
+    for protocol, mu, path in params["cases"]:
+        paths.setdefault((protocol, float(mu)), []).append(path)
+    for protocol, mu, path in params["scalings"]:
+        scaling_paths[(protocol, float(mu))] = path
+    cases = {key: _combined_cases(files) for key, files in paths.items()}
+    scalings = {key: read_dataset(path) for key, path in scaling_paths.items()}
+    reference = [key for key in cases if key[1] == 0.0]
+    if len(reference) != 1:
+        raise ValueError(f"the friction study needs mu = 0 once, as its reference; got {reference}")
+    studies = []
+    for protocol in sorted({p for p, mu in cases if mu > 0.0}):
+        keys = reference + sorted(k for k in cases if k[0] == protocol and k[1] > 0.0)
+        ds = friction_dataset({mu: cases[(p, mu)] for p, mu in keys},
+                              {mu: scalings[(p, mu)] for p, mu in keys}, params["weak_max"],
+                              params["strong_min"], params["strain_max"], params["alpha"],
+                              protocol)
+        for mu in ds.mu.values[1:]:
+            sel = ds.sel(mu=mu)
+            log.info("friction (%s): mu=%g v_S differs from mu = 0 in %d of %d cells, by up to "
+                     "%.2f %%; sliding dissipates a median %.3g of the work", protocol, mu,
+                     int(sel.speed_differs.sum()), int(sel.speed_compared.sum()),
+                     100 * float(np.nanmax(np.abs(sel.speed_ratio_mean - 1.0))),
+                     float(np.nanmedian(sel.sliding_share_mean)))
+        studies.append(ds)
+    write_dataset(combined_protocols(studies), outputs["friction"], params)
 
 
 def friction_report_job(params, inputs, outputs):
@@ -737,7 +829,8 @@ JOBS_BY_RULE = {
     "report": report_job, "chain": chain_job, "ordered": ordered_job,
     "curved": curved_job, "convergence": convergence_job, "trajectories": trajectories_job,
     "finite_size_case": finite_size_case_job, "finite_size": finite_size_job,
-    "friction_case": friction_case_job, "friction_scaling": friction_scaling_job,
+    "friction_packing": friction_packing_job, "friction_case": friction_case_job,
+    "friction_scaling": friction_scaling_job,
     "friction": friction_job, "friction_report": friction_report_job,
     "friction_coast": friction_coast_job, "friction_coasting": friction_coasting_job,
     "hugoniot_case": hugoniot_case_job, "hugoniot": hugoniot_job, "quench": quench_job, "structure": structure_job,

@@ -22,6 +22,7 @@ def friction_run(tmp_path_factory):
 
 def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_run):
     study = xr.open_dataset(friction_run / "results" / "friction" / "friction.nc")
+    assert list(study.protocol.values) == ["made_with_friction", "switched_on"]
     assert list(study.mu.values) == [0.0, 0.3]
     # mu = 0 is the default's engine: its runs equal, to the bit, the default's shock run (the
     # shock rule's shock_run and the fronts rule's measure_front) on the same packing and u_P
@@ -34,20 +35,34 @@ def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_ru
         for ratio in (0.03, 20.0):
             run = shock_run(packing, dict(config["shock"], up_ratio=ratio))
             front = measure_front(run, tuple(config["fronts"]["window"]), config["fronts"]["margin"])
-            assert float(study.v_s.sel(mu=0.0, up_ratio=ratio, delta0=0.004, seed=2)) == float(front.v_s)
+            # mu = 0 is the one reference of both protocols
+            for protocol in study.protocol.values:
+                assert float(study.v_s.sel(protocol=protocol, mu=0.0, up_ratio=ratio, delta0=0.004,
+                                           seed=2)) == float(front.v_s)
     finally:
         numba.set_num_threads(threads)
     np.testing.assert_array_equal(study.speed_ratio.sel(mu=0.0), 1.0)
     assert np.all(study.sliding_share.sel(mu=0.0) == 0.0)
-    # with friction the contacts slide, the grains spin, and the fronts still travel
+    # with friction the contacts slide, the grains spin, and the fronts still travel; both
+    # protocols' runs are at mu = 0's u_P
     frictional = study.sel(mu=0.3)
     assert np.all(frictional.sliding_share > 0.0) and np.all(frictional.rotational_share > 0.0)
     assert np.all(frictional.v_s > 5 * frictional.u_p)
-    assert study.speed_differs.dims == ("mu", "delta0", "up_ratio")
-    assert int(study.speed_compared.sel(mu=0.3).sum()) == study.delta0.size * study.up_ratio.size
+    np.testing.assert_array_equal(frictional.u_p, study.u_p.sel(mu=0.0))
+    assert study.speed_differs.dims == ("protocol", "mu", "delta0", "up_ratio")
+    assert int(study.speed_compared.sel(mu=0.3).sum()) == 2 * study.delta0.size * study.up_ratio.size
+    # switched on, the packing is the default's; made with friction, it is looser in contacts,
+    # holds its torques, and its c_M is the one measured with friction
+    switched, made = frictional.sel(protocol="switched_on"), frictional.sel(protocol="made_with_friction")
+    np.testing.assert_array_equal(switched.z, study.z.sel(protocol="switched_on", mu=0.0))
+    assert np.all(made.z < switched.z)
+    assert np.all(made.torque_residual <= 1e-5) and np.all(made.residual <= 1e-5)
+    np.testing.assert_array_equal(made.c_modulus_friction, made.c_modulus)
+    assert np.all(switched.c_modulus_friction > switched.c_modulus)
     page = (friction_run / "results" / "friction" / "index.html").read_text()
     for words in ("not on the presence of friction", "differs from the frictionless one in",
-                  "Steady fronts", "D<sub>slide</sub>/W", "The paper's claims at each μ"):
+                  "Steady fronts", "D<sub>slide</sub>/W", "The paper's claims at each μ",
+                  "The packings", "Packings made with friction"):
         assert words in page
 
 
@@ -56,17 +71,21 @@ def test_friction_study_judges_the_claims_at_each_mu(friction_run):
     # mu; sliding dissipates a share of the work only with friction
     folder = friction_run / "results" / "friction"
     study = xr.open_dataset(folder / "friction.nc")
-    for mu in study.mu.values:
-        scaling = xr.open_dataset(folder / f"mu_{mu:g}" / "scaling.nc")
-        assert scaling.attrs["mu"] == mu and scaling.attrs["protocol"] == "switched_on"
-        for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong"):
-            assert scaling[name].attrs["verdict"] == str(study[name + "_verdict"].sel(mu=mu).values)
-            np.testing.assert_array_equal(float(scaling[name]), float(study[name].sel(mu=mu)))
-        share = float(scaling.sliding_share_median)
-        assert share == 0.0 if mu == 0.0 else 0.0 < share < 1.0
+    for protocol in study.protocol.values:
+        for mu in study.mu.values:
+            owner = "switched_on" if mu == 0.0 else str(protocol)  # mu = 0: the one reference
+            scaling = xr.open_dataset(folder / owner / f"mu_{mu:g}" / "scaling.nc")
+            assert scaling.attrs["mu"] == mu and scaling.attrs["protocol"] == owner
+            for name in ("exponent_v_s0", "exponent_u_p_star", "exponent_strong"):
+                judged = study.sel(protocol=protocol, mu=mu)
+                assert scaling[name].attrs["verdict"] == str(judged[name + "_verdict"].values)
+                np.testing.assert_array_equal(float(scaling[name]), float(judged[name]))
+            share = float(scaling.sliding_share_median)
+            assert share == 0.0 if mu == 0.0 else 0.0 < share < 1.0
     # the page's table is the per-mu files' verdicts
     page = (folder / "index.html").read_text()
-    assert 'href="mu_0/scaling.nc"' in page and 'href="mu_0.3/scaling.nc"' in page
+    for path in ("switched_on/mu_0", "switched_on/mu_0.3", "made_with_friction/mu_0.3"):
+        assert f'href="{path}/scaling.nc"' in page
 
 
 def test_fronts_go_on_after_the_piston_stops(friction_run):
@@ -86,7 +105,8 @@ def test_fronts_go_on_after_the_piston_stops(friction_run):
     "key, value, expected",
     [
         ("coefficients", [0.3, -0.1], ["coefficients", "minimum"]),
-        ("protocols", ["made_with_friction"], ["protocols", "made_with_friction", "switched_on"]),
+        ("protocols", ["compressed"], ["protocols", "compressed", "made_with_friction"]),
+        ("packing", {"tolerance": 0.5, "target_accuracy": 0.02}, ["packing", "tolerance", "0.5"]),
         ("delta0", [0.002], ["friction.delta0", "0.002", "not allowed", "packing.delta0"]),
         ("coasting", {"drive_fraction": 0.9, "pulse_floor": 0.1, "delta0": [0.004], "seeds": [1, 2],
                       "up_ratios": [1.0]}, ["drive_fraction", "0.9", "stop_fraction"]),

@@ -1,0 +1,116 @@
+"""Packings made with friction (`packing.decompression_series` with a `GrainFriction`): their
+equilibrium of forces and torques, the tangential springs they keep and hand to a run, their
+contact number, c_M with friction, and the stop when a packing misses its tolerance."""
+
+import numpy as np
+import pytest
+
+from jamshock.md.friction import GrainFriction, mindlin_ratio, spring_energy
+from jamshock.piston.parameters import PistonParameters
+from jamshock.piston.run import run_piston
+from jamshock.systems import packing as packing_module
+from jamshock.systems.packing import (
+    decompression_series,
+    make_packing,
+    mechanical_state,
+    packing_dataset,
+    packing_from_dataset,
+    renumbered_tangential,
+    uniaxial_modulus,
+)
+
+FRICTION = GrainFriction(0.5, mindlin_ratio(0.25))
+TOLERANCE = 1e-5
+
+
+@pytest.fixture(scope="module")
+def made_with_friction():
+    """A series with friction, and the frictionless one of the same seed."""
+    targets = [3e-3, 1e-3]
+    made = decompression_series(150, delta0=targets, aspect=1.5, seed=2, tolerance=TOLERANCE,
+                                target_accuracy=0.02, friction=FRICTION)
+    frictionless = decompression_series(150, delta0=targets, aspect=1.5, seed=2,
+                                        tolerance=TOLERANCE)
+    return targets, made, frictionless
+
+
+def test_packings_made_with_friction_hold_forces_and_torques(made_with_friction):
+    targets, made, _ = made_with_friction
+    for target, (packing, report) in zip(targets, made):
+        state = report.state
+        assert report.converged
+        assert state.mean_overlap == pytest.approx(target, rel=0.02)
+        assert state.residual <= TOLERANCE and state.torque_residual <= TOLERANCE
+        # the stored springs are what holds it: measured afresh from the packing's own file
+        # (the list seeded from its tangential history), the residuals are the same
+        again = mechanical_state(packing_from_dataset(packing_dataset(packing, state)),
+                                 friction=FRICTION)
+        assert again.residual == pytest.approx(state.residual, rel=1e-6, abs=1e-12)
+        assert again.torque_residual == pytest.approx(state.torque_residual, rel=1e-6, abs=1e-12)
+        # without its springs it is out of equilibrium: the tangential forces carry load
+        bare = packing.replaced(packing.positions.copy(), tangential=None)
+        assert mechanical_state(bare, friction=FRICTION).torque_residual == 0.0
+        assert mechanical_state(bare, friction=FRICTION).residual > 100 * TOLERANCE
+        pairs, history = packing.tangential
+        assert pairs.shape[1] > 0 and np.all(pairs[0] < pairs[1])
+        assert np.all(np.diff(pairs[0].astype(np.int64)) >= 0)  # sorted by i, as the list is
+        assert np.all(history[-1] > 0.0)  # every kept spring belongs to a contact
+
+
+def test_friction_lowers_the_contact_number(made_with_friction):
+    # Z falls from 2d = 4 (isostatic without friction) toward d + 1 = 3 as friction holds
+    # grains with fewer contacts; the frictionless series of the same seed stays above 4
+    _, made, frictionless = made_with_friction
+    for (_, with_friction), (_, without) in zip(made, frictionless):
+        assert without.state.contact_number > 4.0
+        assert 2.0 < with_friction.state.contact_number < without.state.contact_number - 0.2
+
+
+def test_c_m_with_friction_exceeds_the_frictionless_one(made_with_friction):
+    # while they stick, the tangential springs add to the stiffness along x
+    _, _, frictionless = made_with_friction
+    packing, report = frictionless[-1]
+    overlap = report.state.mean_overlap
+    _, c_without = uniaxial_modulus(packing, overlap, tolerance=1e-6)
+    _, c_with = uniaxial_modulus(packing, overlap, tolerance=1e-6, friction=FRICTION)
+    assert 1.05 * c_without < c_with < 2.0 * c_without
+
+
+def test_a_run_starts_from_the_packings_springs(made_with_friction):
+    # run_piston seeds its list from the packing's tangential history: the run's first frame
+    # holds their energy, and its energy budget (checked in the run) closes from there
+    _, made, _ = made_with_friction
+    packing, report = made[-1]
+    nl = packing.neighbor_list(history_rows=packing.dimension + 1)
+    held = spring_energy(FRICTION.state(packing.masses, packing.radii, 2, nl.history), nl.n_pairs)
+    pairs, history = packing.tangential
+    assert held == pytest.approx(0.5 * np.sum(history[-1] * (history[:-1] ** 2).sum(axis=0)))
+    run = run_piston(packing, PistonParameters(u_p=1e-3, frames=4, t_max=5.0, friction=0.5),
+                     delta0=report.state.mean_overlap)
+    assert float(run.spring_total.values[0]) == pytest.approx(held, rel=1e-12)
+
+
+def test_renumbering_keeps_each_spring_with_its_pair():
+    # pairs (0, 1), (0, 2), (1, 2) with xi = 1, 2, 3 (one component) and k_t 10, 20, 30; new
+    # grain k is old grain order[k]: old 2 -> new 0, old 0 -> new 1, old 1 -> new 2
+    pairs = np.array([[0, 0, 1], [1, 2, 2]], dtype=np.uint32)
+    history = np.array([[1.0, 2.0, 3.0], [0.5, 0.0, 0.0], [10.0, 20.0, 30.0]])
+    order = np.array([2, 0, 1])
+    new_pairs, new_history = renumbered_tangential((pairs, history), order)
+    # old (0, 1) -> (1, 2); old (0, 2) -> (1, 0), swapped to (0, 1), xi turned over; old
+    # (1, 2) -> (2, 0), swapped to (0, 2), xi turned over
+    np.testing.assert_array_equal(new_pairs, [[0, 0, 1], [1, 2, 2]])
+    np.testing.assert_array_equal(new_history, [[-2.0, -3.0, 1.0], [-0.0, -0.0, 0.5],
+                                                [20.0, 30.0, 10.0]])
+    back = renumbered_tangential((new_pairs, new_history), np.argsort(order))
+    np.testing.assert_array_equal(back[0], pairs)
+    np.testing.assert_array_equal(back[1], history)
+
+
+def test_a_packing_that_misses_its_tolerance_stops_and_says_so(monkeypatch):
+    # a relaxation cut short: the packing reaches its delta0, but not its force and torque
+    # tolerance, and the series refuses to store it
+    monkeypatch.setattr(packing_module, "FRICTIONAL_MAX_STEPS", 400)
+    with pytest.raises(RuntimeError, match="did not reach its force and torque tolerance"):
+        make_packing(60, delta0=1e-2, aspect=1.0, seed=1, tolerance=1e-12, target_accuracy=0.2,
+                     friction=FRICTION)
