@@ -195,7 +195,8 @@ def bench_series(n, delta0s, seeds, aspect=1.0, tolerance=1e-6):
     series and for independent packings (one series per target), and the wall times."""
     import numpy as np
 
-    from .systems.packing import decompression_series, make_packing, uniaxial_modulus
+    from .systems.modulus import uniaxial_modulus
+    from .systems.packing import decompression_series, make_packing
 
     def measured(packing, report):
         state = report.state

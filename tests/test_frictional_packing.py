@@ -9,15 +9,14 @@ from jamshock.md.friction import GrainFriction, mindlin_ratio, spring_energy
 from jamshock.piston.parameters import PistonParameters
 from jamshock.piston.run import run_piston
 from jamshock.systems import packing as packing_module
+from jamshock.systems.modulus import uniaxial_modulus
 from jamshock.systems.packing import (
     decompression_series,
     make_packing,
     mechanical_state,
-    packing_dataset,
-    packing_from_dataset,
     renumbered_tangential,
-    uniaxial_modulus,
 )
+from jamshock.systems.packing_file import packing_dataset, packing_from_dataset
 
 FRICTION = GrainFriction(0.5, mindlin_ratio(0.25))
 TOLERANCE = 1e-5
@@ -108,9 +107,10 @@ def test_renumbering_keeps_each_spring_with_its_pair():
 
 
 def test_a_packing_that_misses_its_tolerance_stops_and_says_so(monkeypatch):
-    # a relaxation cut short: the packing reaches its delta0, but not its force and torque
-    # tolerance, and the series refuses to store it
-    monkeypatch.setattr(packing_module, "FRICTIONAL_MAX_STEPS", 400)
+    # relaxations cut short at 40 steps a round (60 grains reach 1e-12 in about 2000): the
+    # packing reaches its delta0, but not its force and torque tolerance, and the series
+    # refuses to store it
+    monkeypatch.setattr(packing_module, "FRICTIONAL_MAX_STEPS", 40)
     with pytest.raises(RuntimeError, match="did not reach its force and torque tolerance"):
         make_packing(60, delta0=1e-2, aspect=1.0, seed=1, tolerance=1e-12, target_accuracy=0.2,
                      friction=FRICTION)

@@ -10,7 +10,7 @@ import pytest
 import xarray as xr
 
 from jamshock.output.io import DamagedInputError, read_dataset, read_runs, run_group, write_dataset, write_runs
-from jamshock.systems.packing import packing_dataset, packing_from_dataset
+from jamshock.systems.packing_file import packing_dataset, packing_from_dataset
 
 
 def test_packing_round_trip_is_exact(small_packing, tmp_path):

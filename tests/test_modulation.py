@@ -7,7 +7,8 @@ import pytest
 from jamshock.analysis.modulation import decay, front_modulation
 from jamshock.model.theory import crossover_estimate
 from jamshock.studies.curved_piston import curved_study
-from jamshock.systems.packing import make_packing, uniaxial_modulus
+from jamshock.systems.modulus import uniaxial_modulus
+from jamshock.systems.packing import make_packing
 
 
 def _synthetic(a_of_x, b=0.3, v_s=0.2, noise=0.0, n=6000, width=40.0, length=80.0, wavelength=20.0, seed=0):

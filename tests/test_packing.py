@@ -4,12 +4,8 @@ import numba
 import numpy as np
 import pytest
 
-from jamshock.systems.packing import (
-    decompression_series,
-    make_packing,
-    mechanical_state,
-    uniaxial_modulus,
-)
+from jamshock.systems.modulus import uniaxial_modulus
+from jamshock.systems.packing import decompression_series, make_packing, mechanical_state
 
 
 def test_meets_target_and_is_mechanically_stable(small_packing):

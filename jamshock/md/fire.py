@@ -20,6 +20,7 @@ import numba as nb
 import numpy as np
 
 from .forces import compute_forces, force_buffers
+from .integrator import Grains, Walls, verlet_steps
 from .neighbors import (
     VerletList,
     rebuild_verlet_lists,
@@ -322,8 +323,6 @@ def minimise_frictional(positions, masses, width, length, law, force_tolerance, 
 
     Returns a MinimisationResult whose iterations count velocity-Verlet steps.
     """
-    from .integrator import Grains, Walls, verlet_steps
-
     radii = neighbor_list.radii
     threads = nb.get_num_threads()
     velocities = np.zeros_like(positions)
@@ -337,6 +336,10 @@ def minimise_frictional(positions, masses, width, length, law, force_tolerance, 
     def with_history():  # the list's history array is replaced when its table grows
         return friction._replace(history=neighbor_list.history)
 
+    def unbalanced():  # max_i |F_i| and |tau_i| / R_i, whichever is larger
+        return max(np.sqrt((forces**2).sum(axis=1).max()),
+                   np.sqrt((torques**2).sum(axis=1) / radii**2).max())
+
     compute_forces(positions, velocities, radii, neighbor_list.pairs, neighbor_list.n_pairs,
                    width, depth, law.alpha, law.form, 0.0, 0.0, 0.0, length, 0.0, forces,
                    force_buffers(positions.shape[0], positions.shape[1],
@@ -346,14 +349,10 @@ def minimise_frictional(positions, masses, width, length, law, force_tolerance, 
     dt, mix, downhill = settings.dt_start, settings.alpha_start, 0
     start = time.perf_counter()
     steps = 0
-    largest = np.inf
-    while steps < max_steps:
-        largest = max(np.sqrt((forces**2).sum(axis=1).max()),
-                      np.sqrt((torques**2).sum(axis=1) / radii**2).max())
-        if largest < force_tolerance:
-            break
+    largest = unbalanced()
+    while steps < max_steps and largest >= force_tolerance:
         power = float((forces * velocities).sum() + (torques * spins).sum())
-        if power > 0.0:
+        if power > 0.0 or steps == 0:  # from rest P = 0: a start, not an uphill step
             downhill += 1
             if downhill > settings.n_delay:
                 dt = min(dt * settings.f_inc, settings.dt_max)
@@ -380,6 +379,7 @@ def minimise_frictional(positions, masses, width, length, law, force_tolerance, 
         neighbor_list.n_pairs = count
         neighbor_list.ensure_room(positions)
         steps += FRICTIONAL_CHUNK
+        largest = unbalanced()
     if not np.all(np.isfinite(positions)):
         raise RuntimeError(f"the frictional relaxation blew up (non-finite positions after "
                            f"{steps} steps); lower its time step (FireParameters.dt_start)")

@@ -15,7 +15,8 @@ import xarray as xr
 
 from ..analysis.fronts import measure_front
 from ..piston.run import run_piston
-from ..systems.packing import relax, uniaxial_modulus
+from ..systems.modulus import uniaxial_modulus
+from ..systems.packing import relax
 
 VARIANTS = ("half_time_step", "tighter_packing")
 MEASURED = {

@@ -18,7 +18,7 @@ them), the front width, the share of the piston's work that sliding dissipates a
 held by the grains' spins, and whether the weak regime's speed falls with amplitude: the
 ratio v_S(largest weak u_P) / v_S(smallest weak u_P), against the same ratio at mu = 0.
 Per packing: phi, Z and the rattlers (fewer than 2 contacts with friction, d + 1 without), the
-force and torque residuals, and c_M with friction at mu (`packing.uniaxial_modulus`).
+force and torque residuals, and c_M with friction at mu (`modulus.uniaxial_modulus`).
 """
 
 import numpy as np
@@ -165,7 +165,7 @@ def combined_protocols(studies):
     one Dataset over (protocol, mu, ...)."""
     names = [ds.attrs["protocol"] for ds in studies]
     # every variable's attributes are the same in each: the first's are kept
-    ds = xr.concat(studies, dim="protocol", combine_attrs="override")
+    ds = xr.concat(studies, dim="protocol", join="exact", combine_attrs="override")
     ds = ds.assign_coords(protocol=("protocol", names, {
         "long_name": "how the packings were made: switched_on (the default's, friction only in "
                      "the runs) or made_with_friction", "units": "1"}))

@@ -22,7 +22,8 @@ from ..model.hugoniot import gruneisen_at, mie_gruneisen_stress, rayleigh_line, 
 from ..piston.parameters import time_step
 from ..systems.compression import uniaxial_path
 from ..systems.heating import heat
-from ..systems.packing import mechanical_state, packing_from_dataset
+from ..systems.packing import mechanical_state
+from ..systems.packing_file import packing_from_dataset
 from ..units import cf_attrs, dimension_of, mean_grain_mass
 
 PATH_VARIABLES = {

@@ -13,7 +13,7 @@ from ..analysis.fronts import velocity_overshoot
 from ..piston.parameters import PistonParameters
 from ..piston.run import run_piston
 from ..systems.lattice import PLANE_SPACING, plane_velocities, triangular_lattice
-from ..systems.packing import packing_from_dataset
+from ..systems.packing_file import packing_from_dataset
 
 
 def lattice_study(planes, rows, disordered, u_p, frames, log=None):

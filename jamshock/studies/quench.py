@@ -4,7 +4,7 @@
 import numpy as np
 import xarray as xr
 
-from ..systems.packing import packing_from_dataset
+from ..systems.packing_file import packing_from_dataset
 from ..systems.quench import front_position, quench_behind_front
 from ..units import cf_attrs
 

@@ -18,7 +18,6 @@ from dataclasses import dataclass, field
 
 import numba
 import numpy as np
-import xarray as xr
 
 from ..md.contact import (
     ContactLaw,
@@ -33,13 +32,7 @@ from ..md.fire import FireParameters, minimise, minimise_frictional
 from ..md.forces import compute_forces, force_buffers
 from ..md.friction import carry_history
 from ..md.neighbors import VerletList
-from ..md.observables import (
-    COMPONENTS,
-    VIRIAL_COMPONENTS,
-    contact_observables,
-    contact_pairs,
-    virial_trace,
-)
+from ..md.observables import contact_observables, contact_pairs, virial_trace
 from ..units import DIMENSIONS, MEAN_RADIUS, RADIUS_SPREAD, box_size, grain_masses
 
 MIN_GRAINS_ACROSS = 3.0
@@ -426,8 +419,9 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, 
 
 def is_jammed(state, overlap_scale, friction=None):
     """Whether a relaxed state carries load: a network of non-rattlers (Z >= d + 1, which in 2D
-    is 3, counting the walls' contacts; with friction Z >= 2, its rattlers' bound) with
-    overlaps above 1 % of the scale it was expected to have."""
+    is 3, counting the walls' contacts; with friction Z >= 2, its rattlers' bound: once the
+    rattlers are removed either holds wherever grains are left) with overlaps above 1 % of the
+    scale it was expected to have, which is what tells a jammed state from a collapsing one."""
     least = state.dimension + 1.0 if friction is None else 2.0
     return state.contact_number >= least and state.mean_overlap > 1e-2 * overlap_scale
 
@@ -542,7 +536,8 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
                         f"the frictional packing at {target_kind}={value:.4e} (mu="
                         f"{friction.coefficient:g}) did not reach its force and torque "
                         f"tolerance {tolerance:g}: residuals {state.residual:.2e} (forces) and "
-                        f"{state.torque_residual:.2e} (torques); loosen packing.tolerance")
+                        f"{state.torque_residual:.2e} (torques); loosen the tolerance (friction.packing."
+                        f"tolerance in the workflow's config)")
                 done = spatially_sorted(packing)
                 results[pending.pop(0)] = (done, PackingReport(
                     state, iterations, rescaling, time.perf_counter() - start, converged))
@@ -566,123 +561,4 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
     raise RuntimeError(
         f"packing did not reach {target_kind}={values[pending[0]]:.3e} within {max_rescalings} "
         f"rescalings (last {value:.3e}); raise max_rescalings or loosen target_accuracy"
-    )
-
-
-def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linearity=0.02,
-                     max_halvings=6, friction=None):
-    """P-wave modulus M = d sigma_xx / d epsilon_xx of a packing in the piston geometry.
-
-    Compresses and stretches along x by +-strain (default delta0 / 20), re-minimises each and
-    takes the central difference; then again at a quarter of that strain.  Near jamming a
-    strain of delta0 / 20 can already rearrange the contacts (N = 2000 at delta0 = 1e-4: one
-    packing in 8 gave c_M 30 % high), so the strain is quartered, up to max_halvings times,
-    until the two differences agree within `linearity`.  The strain of the first contact change
-    falls as 1/N: N = 4400 at delta0 = 1e-3 (seed 5, one thread) gave M = 7.23, 6.70, 4.66,
-    7.37, 7.32 e-3 at delta0/20 and four quarterings of it, with Z changing between compression
-    and extension down to 3e-6 (the same at FIRE residual 1e-8, so contact changes, not noise); the larger strain's, the less noisy,
-    is returned (max_halvings = 0: one difference, unchecked).  friction: a
-    `friction.GrainFriction` (None: frictionless): each strained state is relaxed with friction
-    from the packing's tangential history, so stuck contacts' springs carry the strain too.  Returns (M, c_M) with c_M = sqrt(M / rho0), rho0 = phi (grain density 1):
-    the linear sound speed along x.  Raises RuntimeError if no strain gives a linear response.
-    """
-    strain = overlap_scale / 20.0 if strain is None else strain
-
-    def central_difference(step):
-        sigma = []
-        for sign in (1.0, -1.0):
-            strained = packing.rescaled(1.0 - sign * step, 1.0)
-            state, _, _ = relax(strained, tolerance, overlap_scale, friction=friction)
-            sigma.append(state.stress[0])
-        return (sigma[0] - sigma[1]) / (2.0 * step)
-
-    modulus = central_difference(strain)
-    if max_halvings == 0:
-        return float(modulus), float(np.sqrt(max(modulus, 0.0) / packing.packing_fraction))
-    for _ in range(max_halvings):
-        smaller = central_difference(strain / 4.0)
-        if abs(modulus - smaller) <= linearity * abs(smaller):
-            return float(modulus), float(np.sqrt(max(modulus, 0.0) / packing.packing_fraction))
-        strain, modulus = strain / 4.0, smaller
-    raise RuntimeError(
-        f"the packing at delta0={overlap_scale:.3g} responds non-linearly down to a strain of "
-        f"{strain:.2g}: its modulus is not defined there; relax it to a tighter tolerance"
-    )
-
-
-def packing_dataset(packing, state=None, extra=None):
-    """A Packing (and optionally its measured PackingState and extra scalars) as a Dataset.
-    A 3D packing has a z component and the attribute box_depth; a 2D one has neither."""
-    components = COMPONENTS[packing.dimension]
-    ds = xr.Dataset(
-        {
-            "position": (("grain", "component"), packing.positions,
-                         {"long_name": f"grain centre ({', '.join(components)})",
-                          "units": "diameter"}),
-            "radius": ("grain", packing.radii, {"long_name": "grain radius", "units": "diameter"}),
-        },
-        coords={"component": ("component", np.array(components),
-                              {"long_name": "Cartesian component", "units": "1"})},
-    )
-    ds.attrs.update({"box_width": packing.width, "box_length": packing.length,
-                     "alpha": packing.alpha, "prefactor_form": packing.prefactor_form})
-    if packing.depth is not None:
-        ds.attrs["box_depth"] = packing.depth
-    if state is not None:
-        ds["stress"] = ("stress_component", np.asarray(state.stress),
-                        {"long_name": "total stress (virial plus walls), positive in compression",
-                         "units": "E*"})
-        ds = ds.assign_coords(stress_component=("stress_component",
-                                                np.array(VIRIAL_COMPONENTS[packing.dimension]),
-                                                {"long_name": "stress tensor component", "units": "1"}))
-        for name, long_name, units in (
-            ("mean_overlap", "mean grain-grain contact overlap delta0", "diameter"),
-            ("pressure", "pressure, the stress's trace over d", "E*"),
-            ("packing_fraction", "packing fraction phi", "1"),
-            ("contact_number", "contact number Z of non-rattlers", "1"),
-            ("isostatic_contact_number", "isostatic Z_iso = 2 d - N_w / N' of the box (N_w wall "
-             "contacts of the N' non-rattlers)", "1"),
-            ("rattler_fraction", "fraction of rattlers", "1"),
-            ("residual", "max |F_i| of non-rattlers over the mean contact force", "1"),
-            ("mean_contact_force", "mean grain-grain contact force", "E* diameter"),
-            ("load_bearing_density", "mass of the non-rattlers per area (volume in 3D)",
-             f"mass / diameter^{packing.dimension}"),
-            ("load_bearing_overlap", "mean overlap of the contacts between non-rattlers",
-             "diameter"),
-        ):
-            ds[name] = ((), getattr(state, name), {"long_name": long_name, "units": units})
-        if state.torque_residual is not None:
-            ds["torque_residual"] = ((), state.torque_residual, {
-                "long_name": "max |tau_i| / R_i of non-rattlers over the mean contact force",
-                "units": "1"})
-    if packing.tangential is not None:
-        pairs, history = packing.tangential
-        ds["tangential_pair"] = (("contact", "end"), pairs.T.astype(np.int64), {
-            "long_name": "grains i < j of a contact with a tangential spring", "units": "1"})
-        ds["tangential_displacement"] = (("contact", "component"), history[:-1].T, {
-            "long_name": "tangential displacement xi of grain i's surface against j's",
-            "units": "diameter"})
-        ds["tangential_stiffness"] = ("contact", history[-1], {
-            "long_name": "tangential stiffness k_t the contact last had", "units": "E*"})
-    for name, (value, long_name, units) in (extra or {}).items():
-        ds[name] = ((), value, {"long_name": long_name, "units": units})
-    return ds
-
-
-def packing_from_dataset(ds):
-    """The Packing stored by `packing_dataset`."""
-    tangential = None
-    if "tangential_pair" in ds:
-        tangential = (np.ascontiguousarray(ds["tangential_pair"].values.T, dtype=np.uint32),
-                      np.ascontiguousarray(np.vstack((ds["tangential_displacement"].values.T,
-                                                      ds["tangential_stiffness"].values))))
-    return Packing(
-        positions=np.array(ds["position"].values, dtype=float),
-        radii=np.array(ds["radius"].values, dtype=float),
-        width=float(ds.attrs["box_width"]),
-        length=float(ds.attrs["box_length"]),
-        alpha=float(ds.attrs["alpha"]),
-        prefactor_form=str(ds.attrs["prefactor_form"]),
-        depth=float(ds.attrs["box_depth"]) if "box_depth" in ds.attrs else None,
-        tangential=tangential,
     )

@@ -47,7 +47,8 @@ log = logging.getLogger("jamshock")
 
 def jammed_packing(params):
     """A packing at the target delta0 of `params` with its state, modulus M and c_M."""
-    from ..systems.packing import make_packing, uniaxial_modulus
+    from ..systems.modulus import uniaxial_modulus
+    from ..systems.packing import make_packing
 
     packing, report = make_packing(
         params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
@@ -74,7 +75,7 @@ def jammed_packing_dataset(params):
 def _packing_file_dataset(packing, report, modulus, c_modulus, extra=None):
     """A packing file's Dataset: the packing, its state, M and c_M, how it was made, and extra
     scalars ({name: (value, long_name, units)})."""
-    from ..systems.packing import packing_dataset
+    from ..systems.packing_file import packing_dataset
 
     extra = dict(extra or {}) | {
         "modulus": (modulus, "uniaxial (P-wave) modulus M along x", "E*"),
@@ -105,7 +106,8 @@ def friction_packing_job(params, inputs, outputs):
     "prefactor_form", "tolerance", "target_accuracy" and "dimension".  outputs: packings, one
     path per delta0 in that order."""
     from ..md.friction import GrainFriction, mindlin_ratio
-    from ..systems.packing import decompression_series, uniaxial_modulus
+    from ..systems.modulus import uniaxial_modulus
+    from ..systems.packing import decompression_series
 
     friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
     series = decompression_series(
@@ -169,7 +171,7 @@ def shock_run(pk, params):
     params["u_p_scale"] where given."""
     from ..model.theory import crossover_estimate
     from ..piston.run import run_piston
-    from ..systems.packing import packing_from_dataset
+    from ..systems.packing_file import packing_from_dataset
 
     packing = packing_from_dataset(pk)
     delta0 = float(pk.mean_overlap)
@@ -370,9 +372,9 @@ def finite_size_case_job(params, inputs, outputs):
 def friction_case_job(params, inputs, outputs):
     """One case of the friction study: the piston runs at Coulomb's mu = params["mu"] on one
     packing (inputs: packing) of protocol params["protocol"]: "switched_on", one of the
-    default's packings, or "made_with_friction", a packing made with friction at mu, run at the
-    u_P of the default's packing of the same delta0 and seed (inputs: reference), so that the
-    runs pair with mu = 0's.  params hold "mu", "poisson_ratio", "delta0", "seed",
+    default's packings, or "made_with_friction", a packing made with friction at mu; either is
+    run at the u_P of the default's packing of the same delta0 and seed (inputs: reference, the
+    packing itself for switched_on), so that the runs pair with mu = 0's.  params hold "mu", "poisson_ratio", "delta0", "seed",
     "up_ratios", "tolerance" (the packings'), and the config's "shock" and "fronts" sections.
     outputs: case, a Dataset laid out as results/shocks.nc (one delta0, one seed) with each
     run's shares of the piston's work dissipated by sliding and held by the spins, and the
@@ -381,7 +383,7 @@ def friction_case_job(params, inputs, outputs):
     from ..studies.friction import run_shares
 
     pk = read_dataset(inputs["packing"])
-    reference = read_dataset(inputs["reference"]) if "reference" in inputs else pk
+    reference = read_dataset(inputs["reference"])
     u_p_scale = crossover_estimate(float(reference.c_modulus), float(reference.mean_overlap),
                                    float(reference.attrs["alpha"]))
     c_friction = _friction_c_modulus(pk, params)
@@ -412,6 +414,9 @@ def friction_case_job(params, inputs, outputs):
             ("torque_residual", torques, "the packing's max |tau_i| / R_i of non-rattlers over "
              "the mean contact force")):
         ds[name] = (("delta0", "seed"), [[value]], {"long_name": long_name, "units": "1"})
+    if inputs["reference"] != inputs["packing"]:
+        ds.up_ratio.attrs["long_name"] = ("u_P over u_P*_est of the default's packing of the "
+                                          "same delta0 and seed")
     ds.attrs.update(mu=params["mu"], protocol=params["protocol"])
     write_dataset(ds, outputs["case"], params)
 
@@ -419,14 +424,16 @@ def friction_case_job(params, inputs, outputs):
 def _friction_c_modulus(pk, params):
     """c_M of the packing Dataset pk with friction at params["mu"]: the packing's own where it
     was measured so (made with that friction, or mu = 0), else measured here from its state
-    (`packing.uniaxial_modulus` with friction, the springs starting unloaded)."""
+    (`modulus.uniaxial_modulus` with friction, the springs starting unloaded)."""
     from ..md.friction import GrainFriction, mindlin_ratio
-    from ..systems.packing import packing_from_dataset, uniaxial_modulus
+    from ..systems.modulus import uniaxial_modulus
+    from ..systems.packing_file import packing_from_dataset
 
-    made_with = float(pk["friction_coefficient"]) if "friction_coefficient" in pk else 0.0
-    if params["mu"] == made_with:
-        return float(pk.c_modulus)
     friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
+    made_with = (float(pk["friction_coefficient"]), float(pk["stiffness_ratio"])) \
+        if "friction_coefficient" in pk else (0.0, None)
+    if made_with[0] == params["mu"] and made_with[1] in (None, friction.stiffness_ratio):
+        return float(pk.c_modulus)
     _, c_modulus = uniaxial_modulus(packing_from_dataset(pk), float(pk.mean_overlap),
                                     tolerance=params["tolerance"], friction=friction)
     log.info("friction: c_M = %.5f with mu = %g (%.5f without)", c_modulus, params["mu"],
@@ -613,7 +620,7 @@ def convergence_job(params, inputs, outputs):
     """params: "cases" lists (delta0, packing path, fronts path, [up_ratio, ...]); "shock",
     "fronts" the workflow's sections; "packing_tolerance", "dt_divisor", "tolerance_divisor"."""
     from ..studies.convergence import convergence_study
-    from ..systems.packing import packing_from_dataset
+    from ..systems.packing_file import packing_from_dataset
 
     cases = [(delta0, packing_from_dataset(read_dataset(path)), read_runs(fronts, ratios))
              for delta0, path, fronts, ratios in params["cases"]]
