@@ -9,8 +9,9 @@ from jamshock.md.friction import GrainFriction, mindlin_ratio, spring_energy
 from jamshock.piston.parameters import PistonParameters
 from jamshock.piston.run import run_piston
 from jamshock.systems import packing as packing_module
-from jamshock.systems.modulus import uniaxial_modulus
+from jamshock.systems.modulus import strained_along_x, uniaxial_modulus
 from jamshock.systems.packing import (
+    Packing,
     decompression_series,
     make_packing,
     mechanical_state,
@@ -114,3 +115,30 @@ def test_a_packing_that_misses_its_tolerance_stops_and_says_so(monkeypatch):
     with pytest.raises(RuntimeError, match="did not reach its force and torque tolerance"):
         make_packing(60, delta0=1e-2, aspect=1.0, seed=1, tolerance=1e-12, target_accuracy=0.2,
                      friction=FRICTION)
+
+
+@pytest.mark.parametrize("angle, expected", [(0.0, 0.0), (90.0, 0.0), (45.0, 0.5)])
+def test_a_strain_loads_each_stuck_contact_with_its_tangential_displacement(angle, expected):
+    # two touching disks whose bond (1 - 1e-3 long) makes `angle` with x: a strain eps along x
+    # moves i against j by -eps (x_i - x_j) e_x, whose part across the bond, eps |r| sin cos,
+    # is what the spring takes (half eps |r| at 45 degrees, none along x or y); at mu = 0.01 it
+    # is capped at mu F_n / k_t = mu delta / (r (alpha - 1))
+    bond = 1.0 - 1e-3
+    direction = np.array([np.cos(np.radians(angle)), np.sin(np.radians(angle))])
+    positions = np.array([[5.0, 5.0], [5.0, 5.0] + bond * direction])
+    pair = Packing(positions, np.array([0.5, 0.5]), 10.0, 10.0)
+    strain = 1e-4
+    strained = strained_along_x(pair, strain, FRICTION)
+    (i, j), history = strained.tangential[0][:, 0], strained.tangential[1][:, 0]
+    xi = history[:2] * (1.0 if i == 1 else -1.0)  # the displacement of grain 1 against grain 0
+    assert np.linalg.norm(xi) == pytest.approx(expected * strain * bond, rel=1e-3, abs=1e-15)
+    if expected:
+        across = np.array([-direction[1], direction[0]])
+        assert xi @ across == pytest.approx(expected * strain * bond, rel=1e-3)
+        # k_t = r (alpha - 1) eps delta^(1/2) at the strained overlap, eps = 4/3 R_i R_j / (R_i + R_j)
+        overlap = 1.0 - np.hypot(bond * direction[0] * (1.0 - strain), bond * direction[1])
+        ratio = mindlin_ratio(0.25)
+        assert history[2] == pytest.approx(ratio * 1.5 * (4 / 3 * 0.25) * overlap**0.5, rel=1e-9)
+        capped = strained_along_x(pair, strain, GrainFriction(0.01, ratio))
+        assert np.linalg.norm(capped.tangential[1][:2, 0]) == pytest.approx(
+            0.01 * overlap / (ratio * 1.5), rel=1e-9)
