@@ -142,3 +142,18 @@ def test_a_strain_loads_each_stuck_contact_with_its_tangential_displacement(angl
         capped = strained_along_x(pair, strain, GrainFriction(0.01, ratio))
         assert np.linalg.norm(capped.tangential[1][:2, 0]) == pytest.approx(
             0.01 * overlap / (ratio * 1.5), rel=1e-9)
+
+
+def test_spheres_made_with_friction_hold_forces_and_torques():
+    # the same protocol in 3D, with three spin components: Z falls from the frictionless
+    # series' (above 2d = 6) toward d + 1 = 4
+    made, report = make_packing(150, delta0=3e-3, aspect=1.5, seed=2, tolerance=TOLERANCE,
+                                target_accuracy=0.02, friction=FRICTION, dimension=3)
+    _, frictionless = make_packing(150, delta0=3e-3, aspect=1.5, seed=2, tolerance=TOLERANCE,
+                                   dimension=3)
+    state = report.state
+    assert state.mean_overlap == pytest.approx(3e-3, rel=0.02)
+    assert state.residual <= TOLERANCE and state.torque_residual <= TOLERANCE
+    assert made.tangential[1].shape[0] == 4  # xi's three components and k_t
+    assert frictionless.state.contact_number > 6.0
+    assert 3.0 < state.contact_number < frictionless.state.contact_number - 0.5
