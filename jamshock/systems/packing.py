@@ -205,7 +205,9 @@ def renumbered_tangential(tangential, order):
             np.ascontiguousarray(history[:, by_pair]))
 
 
-#: FIRE's longest step over its first, for frictional grains (`fire.minimise_frictional`)
+#: FIRE's longest step over its first, for frictional grains (`fire.minimise_frictional`):
+#: a bound on the spins' and tangential springs' fastest modes puts omega dt at 1.4 to 2 there
+#: (Verlet's limit is 2); not tuned for speed
 FRICTIONAL_DT_MAX_FACTOR = 3.0
 #: the most velocity-Verlet steps of one round of a frictional relaxation: N = 4400 at mu = 1
 #: took 321 000 for a whole series to delta0 = 1e-5
