@@ -4,11 +4,15 @@
 # u_P ratios from two weak ones (at most scaling.weak_max) to four strong ones (at least
 # scaling.strong_min: the strong slope and K ~ U need two or more per packing within
 # scaling.strain_max).  Each mu's runs get the default's scaling analysis
-# (results/friction/mu_*/scaling.nc).  Read after config/config.yaml:
+# (results/friction/switched_on/mu_*/scaling.nc).  Read after config/config.yaml:
 # snakemake --cores 2 --configfile config/friction.yaml
 friction:
   coefficients: [0.1, 0.3, 1.0]
-  protocols: [switched_on, made_with_friction]
+  # made_with_friction is built and tested (docs/friction.md), but not run here: at mu = 0.1,
+  # 5 of the 8 seeds' packings made with friction respond non-linearly to the strain that
+  # measures their c_M, down to 1e-10, and their jobs stop (docs/friction.md); add it to
+  # make those packings and see
+  protocols: [switched_on]
   # glass: nu = 0.2 to 0.25; Mindlin's k_t / k_n = 2 (1 - nu) / (2 - nu) = 6/7 at 0.25
   poisson_ratio: 0.25
   # the packings made with friction: forces and torques relaxed to 1e-5 of the mean contact
