@@ -15,6 +15,7 @@ docstrings.
 """
 
 import ast
+import functools
 import hashlib
 from pathlib import Path
 
@@ -73,6 +74,19 @@ def imported_modules(node, here, package_dir):
     return found - {None}
 
 
+@functools.lru_cache(maxsize=None)
+def _parsed(source):
+    """The AST of a module's source.  Keyed by the text itself, so an edited file is parsed
+    again; a workflow hashes 20 or more rules, each reading the same modules."""
+    return ast.parse(source)
+
+
+@functools.lru_cache(maxsize=None)
+def _module_imports(name, source, package_dir):
+    """imported_modules of the whole module `name` whose text is `source`."""
+    return frozenset(imported_modules(_parsed(source), name.rpartition(".")[0], package_dir))
+
+
 def module_closure(names, package_dir):
     """The modules `names` and all jamshock modules they import, transitively."""
     seen, todo = set(), list(names)
@@ -81,9 +95,25 @@ def module_closure(names, package_dir):
         if name in seen:
             continue
         seen.add(name)
-        tree = ast.parse(module_file(name, package_dir).read_text())
-        todo.extend(imported_modules(tree, name.rpartition(".")[0], package_dir))
+        source = module_file(name, package_dir).read_text()
+        todo.extend(_module_imports(name, source, str(package_dir)))
     return seen
+
+
+def _source_segments(source, nodes):
+    """ast.get_source_segment(source, node) of each node, the source split into lines once
+    (ast splits it again for every node: seconds over the jobs module's helpers)."""
+    lines = source.splitlines(keepends=True)
+    segments = []
+    for node in nodes:
+        first, last = node.lineno - 1, node.end_lineno - 1
+        if first == last:
+            segments.append(lines[first].encode()[node.col_offset:node.end_col_offset].decode())
+            continue
+        head = lines[first].encode()[node.col_offset:].decode()
+        tail = lines[last].encode()[:node.end_col_offset].decode()
+        segments.append("".join([head, *lines[first + 1:last], tail]))
+    return segments
 
 
 def _names_used(node):
@@ -96,7 +126,7 @@ def job_dependencies(rule, package_dir):
     the sorted jamshock modules it imports, transitively).  Raises ValueError if
     jamshock.workflow.jobs has no `<rule>_job`."""
     source = module_file(JOBS, package_dir).read_text()
-    tree = ast.parse(source)
+    tree = _parsed(source)
     functions = {node.name: node for node in tree.body if isinstance(node, ast.FunctionDef)}
     assigned = {target.id: node for node in tree.body if isinstance(node, ast.Assign)
                 for target in node.targets if isinstance(target, ast.Name)}
@@ -115,8 +145,8 @@ def job_dependencies(rule, package_dir):
     modules = set()
     for node in list(chosen.values()) + imports:
         modules |= imported_modules(node, JOBS.rpartition(".")[0], package_dir)
-    parts = {name: ast.get_source_segment(source, node) for name, node in chosen.items()}
-    parts["<imports>"] = "\n".join(ast.get_source_segment(source, node) for node in imports)
+    parts = dict(zip(chosen, _source_segments(source, chosen.values()), strict=True))
+    parts["<imports>"] = "\n".join(_source_segments(source, imports))
     return parts, sorted(module_closure(modules, package_dir))
 
 
