@@ -21,6 +21,10 @@ friction:
   packing:
     tolerance: 1.0e-5
     target_accuracy: 0.02
+  # each case's quasi-static path with friction (jump protocol): strains over delta0 from below the
+  # weakest fronts' (0.024 delta0 at u_P ratio 0.01) to above those at ratio 0.3 (0.8 delta0)
+  path:
+    strains: [0.0125, 0.05, 0.2, 0.8, 3.2]
   delta0: [0.00001, 0.0001, 0.001]
   seeds: [1, 2, 3, 4, 5, 6, 7, 8]
   up_ratios: [0.01, 0.03, 0.3, 3.0, 30.0, 100.0, 300.0, 1000.0]

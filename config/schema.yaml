@@ -290,7 +290,7 @@ properties:
       at mu = 0 of the same delta0, seed and u_P. With this section the workflow runs the friction study alone.
     type: object
     additionalProperties: false
-    required: [coefficients, protocols, poisson_ratio, packing, delta0, seeds, up_ratios]
+    required: [coefficients, protocols, poisson_ratio, packing, path, delta0, seeds, up_ratios]
     properties:
       coefficients:
         description: Coulomb's mu between grains, each >= 0; mu = 0 (the default's engine, the reference) is always run.
@@ -325,6 +325,21 @@ properties:
             type: number
             exclusiveMinimum: 0
             exclusiveMaximum: 0.2
+      path:
+        description: >-
+          Each case's quasi-static path with friction at mu, the relaxed Hugoniot its weak fronts are set against: each
+          strain applied to the packing in one affine step (the jump protocol) that also loads its contacts' springs, then
+          relaxed with friction to friction.packing.tolerance.
+        type: object
+        additionalProperties: false
+        required: [strains]
+        properties:
+          strains:
+            description: The path's strains over the case's delta0, increasing.
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: number, exclusiveMinimum: 0, maximum: 20}
       poisson_ratio:
         description: The grains' Poisson ratio nu; Mindlin's k_t / k_n = 2 (1 - nu) / (2 - nu).
         type: number

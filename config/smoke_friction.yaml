@@ -10,6 +10,9 @@ friction:
   packing:
     tolerance: 1.0e-5
     target_accuracy: 0.02
+  # each case's quasi-static path with friction, strains over delta0
+  path:
+    strains: [0.0125, 0.05, 0.2]
   delta0: [0.001, 0.004]
   seeds: [1, 2]
   up_ratios: [0.03, 0.06, 20.0]

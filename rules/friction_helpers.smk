@@ -59,6 +59,14 @@ for d in CO_DELTA0.values():
     study_ratios(COASTING, "coasting.", d)
 
 
+PATH_STRAINS = FRICTION["path"]["strains"]
+if sorted(PATH_STRAINS) != PATH_STRAINS:
+    raise ValueError(
+        f"config friction.path.strains: {PATH_STRAINS} is not allowed; a path's strains must "
+        f"increase, so use {sorted(PATH_STRAINS)}"
+    )
+
+
 if COASTING and not COASTING["drive_fraction"] < config["shock"]["stop_fraction"]:
     raise ValueError(
         f"config friction.coasting.drive_fraction: {COASTING['drive_fraction']} is not allowed; "
@@ -158,6 +166,7 @@ def friction_case_params(wildcards):
             mu=FR_MU[wildcards.mu],
             poisson_ratio=FRICTION["poisson_ratio"],
             tolerance=FRICTION["packing"]["tolerance"],
+            path_strains=PATH_STRAINS,
             delta0=FR_DELTA0[wildcards.fr_delta0],
             seed=FR_SEEDS[wildcards.fr_seed],
             up_ratios=study_ratios(FRICTION, "", FR_DELTA0[wildcards.fr_delta0]),

@@ -9,6 +9,7 @@ from jamshock.md.friction import GrainFriction, mindlin_ratio, spring_energy
 from jamshock.piston.parameters import PistonParameters
 from jamshock.piston.run import run_piston
 from jamshock.systems import packing as packing_module
+from jamshock.systems.compression import uniaxial_path
 from jamshock.systems.modulus import strained_along_x, uniaxial_modulus
 from jamshock.systems.packing import (
     Packing,
@@ -76,6 +77,27 @@ def test_c_m_with_friction_exceeds_the_frictionless_one(made_with_friction):
     assert 1.05 * c_without < c_with < 2.0 * c_without
 
 
+def test_a_path_with_friction_starts_at_c_m_with_friction(made_with_friction):
+    # the jump path's first state, at a strain of delta0 / 320, is a compression of the same
+    # kind as c_M's (affine, springs loaded, relaxed with friction) at a sixteenth of its
+    # strain: its secant modulus is c_M's M within 3 % (150 disks: measured 1.0 to 1.5 %),
+    # with friction switched on and without, and the springs stiffen it
+    _, _, frictionless = made_with_friction
+    packing, report = frictionless[-1]
+    overlap = report.state.mean_overlap
+    strains = overlap * np.array([1 / 320, 1 / 80])
+    for friction in (FRICTION, None):
+        modulus, _ = uniaxial_modulus(packing, overlap, tolerance=1e-6, friction=friction)
+        path = uniaxial_path(packing, strains, 1e-6, protocol="jump", friction=friction)
+        secant = (path.stress_xx - path.initial.stress[0]) / strains
+        assert secant[0] == pytest.approx(modulus, rel=0.03)
+        assert np.all(path.residual <= 1e-6)
+        if friction is not None:
+            with_friction = secant[0]
+    assert with_friction > 1.2 * secant[0]
+    assert packing.tangential is None  # the packing itself is left as it was
+
+
 def test_a_run_starts_from_the_packings_springs(made_with_friction):
     # run_piston seeds its list from the packing's tangential history: the run's first frame
     # holds their energy, and its energy budget (checked in the run) closes from there
@@ -128,7 +150,7 @@ def test_a_strain_loads_each_stuck_contact_with_its_tangential_displacement(angl
     positions = np.array([[5.0, 5.0], [5.0, 5.0] + bond * direction])
     pair = Packing(positions, np.array([0.5, 0.5]), 10.0, 10.0)
     strain = 1e-4
-    strained = strained_along_x(pair, strain, FRICTION)
+    strained, _ = strained_along_x(pair, strain, FRICTION)
     (i, j), history = strained.tangential[0][:, 0], strained.tangential[1][:, 0]
     xi = history[:2] * (1.0 if i == 1 else -1.0)  # the displacement of grain 1 against grain 0
     assert np.linalg.norm(xi) == pytest.approx(expected * strain * bond, rel=1e-3, abs=1e-15)
@@ -139,7 +161,7 @@ def test_a_strain_loads_each_stuck_contact_with_its_tangential_displacement(angl
         overlap = 1.0 - np.hypot(bond * direction[0] * (1.0 - strain), bond * direction[1])
         ratio = mindlin_ratio(0.25)
         assert history[2] == pytest.approx(ratio * 1.5 * (4 / 3 * 0.25) * overlap**0.5, rel=1e-9)
-        capped = strained_along_x(pair, strain, GrainFriction(0.01, ratio))
+        capped, _ = strained_along_x(pair, strain, GrainFriction(0.01, ratio))
         assert np.linalg.norm(capped.tangential[1][:2, 0]) == pytest.approx(
             0.01 * overlap / (ratio * 1.5), rel=1e-9)
 

@@ -158,10 +158,40 @@ def coasting_summary(coasting):
     return rows
 
 
+def _quasistatic_cells(sel):
+    """One mu's v_S over the quasi-static path's speed at the same u_P, [delta0][up_ratio] of
+    (seed mean, error, seeds measured)."""
+    return [[(float(sel.quasistatic_ratio_mean.sel(delta0=d, up_ratio=r)),
+              float(sel.quasistatic_ratio_err.sel(delta0=d, up_ratio=r)),
+              int(np.isfinite(sel.quasistatic_ratio.sel(delta0=d, up_ratio=r)).sum()))
+             for r in sel.up_ratio.values] for d in sel.delta0.values]
+
+
+def _path_trend(sel):
+    """One mu's path trend at the path's last strain, [delta0] of (seed mean, error)."""
+    last = sel.path_point.values[-1]
+    return [(float(sel.path_trend_mean.sel(delta0=d, path_point=last)),
+             float(sel.path_trend_err.sel(delta0=d, path_point=last))) for d in sel.delta0.values]
+
+
+def _quasistatic_rows(study):
+    """The (delta0, u_P ratio) rows of the fronts-against-the-path table where the path reaches
+    some run's u_P: {delta0, ratio, cells: [(mean, error, seeds) at each mu]}."""
+    per_mu = [_quasistatic_cells(study.sel(mu=mu)) for mu in study.mu.values]
+    rows = []
+    for k, delta0 in enumerate(study.delta0.values):
+        for j, ratio in enumerate(study.up_ratio.values):
+            cells = [cells[k][j] for cells in per_mu]
+            if any(c[2] for c in cells):
+                rows.append(dict(delta0=float(delta0), ratio=float(ratio), cells=cells))
+    return rows
+
+
 def friction_summary(study):
     """Per mu > 0: how many (delta0, u_P) cells differ from mu = 0, the largest |v_S / v_S(0) - 1|,
     the median sliding share, the shares at the strongest u_P, v_S(0)/c_M, u_P*/u*, the front
-    width and the weak trend, each against mu = 0's."""
+    width, the weak trend and the quasi-static path's trend (`_path_trend`), each against
+    mu = 0's."""
     reference = study.sel(mu=0.0)
     rows = []
     for mu in study.mu.values[1:]:
@@ -183,6 +213,7 @@ def friction_summary(study):
             weak_trend=[float(v) for v in sel.weak_trend_mean.values],
             weak_trend_err=[float(v) for v in sel.weak_trend_err.values],
             weak_falls=bool(np.all(sel.weak_trend_mean + 2 * sel.weak_trend_err < 1.0)),
+            path_trend=_path_trend(sel),
         ))
     return dict(rows=rows, reference=dict(
         steady=int((reference.plateau == 1).sum()), runs=int(np.isfinite(reference.v_s).sum()),
@@ -190,7 +221,8 @@ def friction_summary(study):
         crossover=[float(v) for v in reference.level_crossover_mean.values],
         width=float(np.nanmedian(reference.front_width_mean_mean)),
         weak_trend=[float(v) for v in reference.weak_trend_mean.values],
-        weak_trend_err=[float(v) for v in reference.weak_trend_err.values]))
+        weak_trend_err=[float(v) for v in reference.weak_trend_err.values],
+        path_trend=_path_trend(reference)))
 
 
 def verdicts_over_mu(study):
@@ -240,7 +272,7 @@ def render_friction(study, figures, config, output, template_dir, data_file, sca
         protocols.append(dict(
             name=str(protocol), title=PROTOCOL_NAMES.get(str(protocol), str(protocol)),
             summary=friction_summary(sel), verdicts=verdicts_over_mu(sel),
-            runs=int(np.isfinite(sel.v_s.values).sum()),
+            runs=int(np.isfinite(sel.v_s.values).sum()), quasistatic=_quasistatic_rows(sel),
             figures={kind: embedded(figures[f"{kind}_{protocol}"]) for kind in ("speed_ratio", "shares")}))
     reference = study.isel(protocol=0)
     context = dict(
@@ -252,7 +284,8 @@ def render_friction(study, figures, config, output, template_dir, data_file, sca
             reference_runs=int(np.isfinite(reference.v_s.sel(mu=0.0).values).sum()),
             cells=int(np.isfinite(reference.v_s.sel(mu=0.0).values).any(axis=1).sum()),
             sigmas=float(study.attrs["sigmas"]), weak_max=float(study.attrs["weak_max"]),
-            strong_min=float(study.attrs["strong_min"])),
+            strong_min=float(study.attrs["strong_min"]),
+            path_strains=[float(e) for e in study.path_point.values]),
         figures={k: embedded(v) for k, v in figures.items()},
         data_file=dict(name=str(data_file), path=rel(data_file)),
         scaling_files=[dict(name=str(p), path=rel(p)) for p in scaling_files],

@@ -18,13 +18,23 @@ them), the front width, the share of the piston's work that sliding dissipates a
 held by the grains' spins, and whether the weak regime's speed falls with amplitude: the
 ratio v_S(largest weak u_P) / v_S(smallest weak u_P), against the same ratio at mu = 0.
 Per packing: phi, Z and the rattlers (fewer than 2 contacts with friction, d + 1 without), the
-force and torque residuals, and c_M with friction at mu (`modulus.uniaxial_modulus`).
+force and torque residuals, and c_M with friction at mu (`modulus.uniaxial_modulus`; NaN where
+no strain gives a linear response).
+
+The relaxed Hugoniot with friction: each packing's quasi-static path at mu through strains
+around its weak fronts' (the jump protocol of `systems.compression`: each strain applied in one
+affine step that loads the springs with the contacts' tangential displacement, then relaxed
+with friction), the Rayleigh-line speed v_S(eps) of each of its states, and v_S along that line
+at each run's u_P (`quasistatic_speed`), the model of the weak fronts with no fitted parameter.
+The path's own trend, v_S(eps) / v_S(eps_1), says whether the packing's static response
+softens (falls) or stiffens (rises) with the strain.
 """
 
 import numpy as np
 import xarray as xr
 
 from ..analysis.scaling import mean_and_error, per_packing
+from ..model.hugoniot import speed_at
 from .verdicts import judged_estimates
 
 #: |seed mean - 1| above this many standard errors counts as a difference from mu = 0
@@ -37,6 +47,8 @@ RUN_VARIABLES = {
     "sliding_share": ("energy dissipated by sliding over the piston's work, D_slide / W", "1"),
     "rotational_share": ("rotational kinetic energy over the piston's work, K_rot / W", "1"),
     "plateau": ("1 where the front speed has a plateau over the steady window (a steady front)", "1"),
+    "v_s_quasistatic": ("front speed at the run's u_P along the Rayleigh line of the packing's "
+                        "quasi-static path with friction", "v_g"),
 }
 #: each case's packing: (long_name, units)
 PACKING_VARIABLES = {
@@ -50,6 +62,22 @@ PACKING_VARIABLES = {
                   "packings) or with the friction it was made with", "v_g"),
     "c_modulus_friction": ("linear sound speed c_M of the packing with friction at mu", "v_g"),
 }
+
+
+def quasistatic_speed(u_p, strain, v_s_path, c):
+    """v_S at the runs' piston speeds u_p (any shape) along the Rayleigh line of a quasi-static
+    path (its strains and Rayleigh speeds v_s_path (P,), increasing strain), by
+    `model.hugoniot.speed_at`: below the path's first strain it continues to the linear sound
+    speed c where c is finite; where it is not (no linear response), NaN there."""
+    strain, v_s_path = np.asarray(strain, dtype=float), np.asarray(v_s_path, dtype=float)
+    if np.isfinite(c):
+        return speed_at(u_p, strain, v_s_path, c)
+    finite = np.isfinite(v_s_path)
+    if finite.sum() < 2:
+        return np.full(np.shape(u_p), np.nan)
+    first = v_s_path[finite][0]
+    speed = speed_at(u_p, strain, v_s_path, first)
+    return np.where(np.asarray(u_p) >= strain[finite][0] * first, speed, np.nan)
 
 
 def run_shares(run):
@@ -109,12 +137,23 @@ def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.
     v_s0_over_c = np.stack([m["v_s0"] for m in measures]) / packings["c_modulus_friction"]
     crossover = np.stack([m["crossover_level"] for m in measures])
     speed_ratio = runs["v_s"] / runs["v_s"][0]
+    quasistatic_ratio = runs["v_s"] / runs["v_s_quasistatic"]
+    v_s_path = np.stack([cases[mu]["v_s_path"].values for mu in coefficients])
+    path_trend = v_s_path / v_s_path[..., :1]
     trend = weak_trend(runs["v_s"], ratios, weak_max)
     dims = ("mu", "delta0", "seed")
     data = {name: (dims + ("up_ratio",), runs[name], {"long_name": long, "units": units})
             for name, (long, units) in RUN_VARIABLES.items()}
     data["speed_ratio"] = (dims + ("up_ratio",), speed_ratio,
                            {"long_name": "v_S over v_S at mu = 0, same packing and u_P", "units": "1"})
+    data["quasistatic_ratio"] = (dims + ("up_ratio",), quasistatic_ratio, {
+        "long_name": "v_S over the quasi-static path's Rayleigh-line speed at the same u_P",
+        "units": "1"})
+    data["v_s_path"] = (dims + ("path_point",), v_s_path, {
+        "long_name": "Rayleigh-line front speed to the quasi-static path's state", "units": "v_g"})
+    data["path_trend"] = (dims + ("path_point",), path_trend, {
+        "long_name": "v_S of the path's state over that of its first (below 1: the static "
+                     "response softens with strain)", "units": "1"})
     data["v_s0_over_c"] = (dims, v_s0_over_c, {
         "long_name": "v_S(0) / c_M with friction at mu, v_S(0) from the weak runs", "units": "1"})
     data["level_crossover"] = (dims, crossover, {
@@ -125,11 +164,12 @@ def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.
                      "speed falls with amplitude)", "units": "1"})
     for name, (long, units) in PACKING_VARIABLES.items():
         data[name] = (dims, packings[name], {"long_name": long, "units": units})
-    for name in ("speed_ratio", "sliding_share", "rotational_share", "front_width_mean",
-                 "v_s0_over_c", "level_crossover", "weak_trend", *PACKING_VARIABLES):
+    for name in ("speed_ratio", "quasistatic_ratio", "sliding_share", "rotational_share",
+                 "front_width_mean", "v_s0_over_c", "level_crossover", "weak_trend", "path_trend",
+                 *PACKING_VARIABLES):
         values = data[name][1]
         mean, err = mean_and_error(values, axis=2)
-        kept = ("mu", "delta0") + (("up_ratio",) if values.ndim == 4 else ())
+        kept = ("mu", "delta0") + data[name][0][3:]
         units = data[name][2]["units"]
         data[name + "_mean"] = (kept, mean, {"long_name": f"seed mean of {name}", "units": units})
         data[name + "_err"] = (kept, err, {"long_name": f"standard error of {name}", "units": units})
@@ -154,6 +194,7 @@ def friction_dataset(cases, scalings, weak_max, strong_min, strain_max, alpha=2.
         "delta0": ("delta0", delta0, {"long_name": "target mean overlap delta0", "units": "diameter"}),
         "seed": ("seed", seeds, {"long_name": "packing seed", "units": "1"}),
         "up_ratio": ("up_ratio", ratios, {"long_name": "u_P over u_P*_est", "units": "1"}),
+        "path_point": first.path_point,
     })
     ds.attrs.update({"protocol": protocol, "sigmas": SIGMAS, "weak_max": weak_max,
                      "strong_min": strong_min, "strain_max": strain_max})

@@ -11,6 +11,12 @@ and relaxes that: like a front's material it goes from rest to its strain at onc
 cold), and its states do not depend on the other strains.  The same strains applied to the initial packing with no
 relaxation give the affine path, for reference: it is what a chain-like, non-rearranging
 material would do.  Reduced units (`jamshock.units`); strain eps = 1 - L / L0.
+
+With friction, each affine step also loads the contacts' springs with their tangential
+displacement (`modulus.strained_along_x`), and the relaxation keeps Coulomb's law
+(`packing.relax` with friction): the path then depends on the springs the packing starts with
+(none for a frictionless packing with friction switched on, its own for one made with
+friction) and, incremental, on every step before.  The energies are the normal contacts' only.
 """
 
 import time
@@ -19,6 +25,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from ..md.observables import contact_observables, contact_pairs
+from .modulus import strained_along_x
 from .packing import mechanical_state, relax
 
 
@@ -84,11 +91,13 @@ def contact_set(packing, nl):
 PROTOCOLS = ("incremental", "jump")
 
 
-def uniaxial_path(packing, strains, tolerance, log=None, at_state=None, protocol="incremental"):
+def uniaxial_path(packing, strains, tolerance, log=None, at_state=None, protocol="incremental",
+                  friction=None):
     """The quasi-static path of `packing` through increasing `strains` (S,), each state
     relaxed to residual `tolerance`, by `protocol` (one of PROTOCOLS; contacts made and broken
     and the relaxation energy count from the last state for "incremental", from the initial
-    packing for "jump").  The packing itself is left as it was.  at_state(k,
+    packing for "jump"), with Coulomb friction if `friction` (a `friction.GrainFriction`) is
+    given.  The packing itself is left as it was.  at_state(k,
     relaxed Packing, its PackingState), if given, is called at every state, which it must leave
     as it is (the next step starts from it).  Returns UniaxialPath."""
     strains = np.asarray(strains, dtype=float)
@@ -96,8 +105,8 @@ def uniaxial_path(packing, strains, tolerance, log=None, at_state=None, protocol
         raise ValueError("strains must increase strictly within (0, 1)")
     if protocol not in PROTOCOLS:
         raise ValueError(f"protocol={protocol!r} is not one of {PROTOCOLS}")
-    nl = packing.neighbor_list()
-    initial = mechanical_state(packing, nl)
+    nl = packing.neighbor_list(history_rows=0 if friction is None else packing.dimension + 1)
+    initial = mechanical_state(packing, nl, friction)
     initial_energy = energy_per_grain(packing, nl)
     contacts = contact_set(packing, nl)
     rows = []
@@ -107,9 +116,14 @@ def uniaxial_path(packing, strains, tolerance, log=None, at_state=None, protocol
         affine = packing.rescaled(1.0 - strain, 1.0)
         affine_nl = affine.neighbor_list()
         affine_state = mechanical_state(affine, affine_nl)
-        state = state.rescaled((1.0 - strain) / (1.0 - previous), 1.0)
+        factor = (1.0 - strain) / (1.0 - previous)
+        # the frictionless step scales by the factor itself: 1 - (1 - factor) can differ from
+        # it in the last bit, and the default's paths keep their numbers
+        state, springs = (state.rescaled(factor, 1.0), None) if friction is None else \
+            strained_along_x(state, 1.0 - factor, friction)
         before = energy_per_grain(state, state.neighbor_list())
-        relaxed, iterations, _ = relax(state, tolerance, max(initial.mean_overlap, affine_state.mean_overlap))
+        relaxed, iterations, _ = relax(state, tolerance, max(initial.mean_overlap, affine_state.mean_overlap),
+                                       friction=friction, neighbor_list=springs)
         nl = state.neighbor_list()
         now = contact_set(state, nl)
         energy = energy_per_grain(state, nl)

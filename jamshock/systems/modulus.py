@@ -1,9 +1,15 @@
 """The uniaxial (P-wave) modulus M of a packing in the piston geometry, and its linear sound
 speed c_M = sqrt(M / rho0): the speed a weak front has, and the scale of every u_P ratio."""
 
+import math
+
+import numba as nb
 import numpy as np
 
-from ..md.contact import pair_prefactor
+from ..md.contact import contact_force, pair_prefactor
+from ..md.friction import tangential_force
+from ..md.neighbors import separation, squared_distance
+from ..md.observables import pair_overlap
 from .packing import relax
 
 
@@ -31,8 +37,9 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linear
     def central_difference(step):
         sigma = []
         for sign in (1.0, -1.0):
-            strained = strained_along_x(packing, sign * step, friction)
-            state, _, _ = relax(strained, tolerance, overlap_scale, friction=friction)
+            strained, nl = strained_along_x(packing, sign * step, friction)
+            state, _, _ = relax(strained, tolerance, overlap_scale, friction=friction,
+                                neighbor_list=nl)
             sigma.append(state.stress[0])
         return (sigma[0] - sigma[1]) / (2.0 * step)
 
@@ -51,41 +58,47 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linear
 
 
 def strained_along_x(packing, strain, friction=None):
-    """The packing compressed affinely along x by `strain` (x and L scaled by 1 - strain).
+    """The packing compressed affinely along x by `strain` (x and L scaled by 1 - strain), and
+    the built `VerletList` of its positions that holds its springs (None without friction).
 
-    With friction (a `friction.GrainFriction`), each touching pair's tangential spring also
-    takes the tangential part of its contact's affine displacement, (u_i - u_j)_t with
-    u_i - u_j = -strain (x_i - x_j) e_x, capped by Coulomb (|k_t xi| <= mu F_n, `md.friction`'s
-    law), as a slow strain would load a stuck contact: an affine jump of the positions alone
-    moves no spring, the dynamics grow xi only with the contacts' relative velocities.  (An
+    With friction (a `friction.GrainFriction`), each listed pair's tangential spring also takes
+    its contact's affine displacement, u_i - u_j = -strain (x_i - x_j) e_x (`loaded_springs`),
+    as a slow strain would load a stuck contact: an affine jump of the positions alone moves
+    no spring, the dynamics grow xi only with the contacts' relative velocities.  (An
     isotropic rescaling, as the decompressions make, moves the contacts along their normals
     only.)
     """
     strained = packing.rescaled(1.0 - strain, 1.0)
     if friction is None:
-        return strained
-    d = packing.dimension
-    nl = strained.neighbor_list(history_rows=d + 1)
-    count = nl.n_pairs
-    i, j = nl.pairs[:, :count].astype(np.int64)
-    separation = strained.positions[i] - strained.positions[j]
-    for axis, period in enumerate([strained.width] + ([] if strained.depth is None else [strained.depth]), 1):
-        separation[:, axis] -= period * np.round(separation[:, axis] / period)
-    distance = np.sqrt((separation**2).sum(axis=1))
-    overlap = np.maximum(strained.radii[i] + strained.radii[j] - distance, 0.0)
-    normal = separation / distance[:, None]
-    moved = np.zeros_like(separation)
-    moved[:, 0] = -strain / (1.0 - strain) * separation[:, 0]  # the old separation's -strain x
-    history = nl.history[:, :count]
-    xi = history[:d].T + moved - (moved * normal).sum(axis=1, keepdims=True) * normal
-    eps = np.array([pair_prefactor(a, b, packing.form)
-                    for a, b in zip(strained.radii[i], strained.radii[j])])
-    normal_force = eps * overlap ** (packing.alpha - 1.0)
-    k_t = friction.stiffness_ratio * (packing.alpha - 1.0) * eps * overlap ** (packing.alpha - 2.0)
-    length = np.sqrt((xi**2).sum(axis=1))
-    held = np.minimum(1.0, friction.coefficient * normal_force / np.maximum(k_t * length, 1e-300))
-    touching = overlap > 0.0
-    history[:d] = np.where(touching, (xi * held[:, None]).T, 0.0)
-    history[d] = np.where(touching, k_t, 0.0)
+        return strained, None
+    nl = strained.neighbor_list(history_rows=packing.dimension + 1)
+    displacements = np.zeros_like(strained.positions)
+    displacements[:, 0] = -strain / (1.0 - strain) * strained.positions[:, 0]
+    law = packing.contact_law()
+    loaded_springs(strained.positions, strained.radii, nl.pairs, nl.n_pairs, nl.history,
+                   displacements, friction.coefficient, friction.stiffness_ratio, law.alpha,
+                   law.form, strained.width, strained.depth)
     strained.with_tangential(nl)
-    return strained
+    return strained, nl
+
+
+@nb.njit(cache=True)
+def loaded_springs(positions, radii, pairs, count, history, displacements, coefficient,
+                   stiffness_ratio, alpha, form, width, depth):
+    """Load the springs of the `count` listed pairs (history (d + 1, capacity), changed in
+    place) with their contacts' relative displacement when each grain i has moved by
+    displacements[i] ((N, d), diameters; no spin), at the grains' current positions (N, d):
+    one quasi-static step of the engine's own law, `friction.tangential_force` with the
+    displacement as the step's v dt.  So xi is turned into the tangent plane, grows by the
+    displacement's tangential part, k_t follows the overlap, Coulomb caps |k_t xi| at mu F_n,
+    and a pair out of contact is zeroed."""
+    spins = np.zeros((radii.shape[0], 1 if depth is None else 3))
+    hertz = alpha == 2.5
+    for p in range(count):
+        i, j, delta = pair_overlap(positions, radii, pairs, p, width, depth)
+        dx, dy, dz = separation(positions, i, positions, j, width, depth)
+        distance = math.sqrt(squared_distance(dx, dy, dz, depth))
+        eps = pair_prefactor(radii[i], radii[j], form)
+        tangential_force(history, spins, coefficient, stiffness_ratio, 0.5, p, i, j,
+                         dx / distance, dy / distance, dz / distance, delta, eps, alpha, hertz,
+                         contact_force(eps, delta, alpha), displacements, radii, 1.0, depth)

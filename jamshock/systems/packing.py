@@ -372,7 +372,7 @@ def _relax_random_start(packing, tolerance, overlap_scale):
 
 
 def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, step_overlap=None,
-          friction=None):
+          friction=None, neighbor_list=None):
     """Minimise until the residual (max |F_i| of non-rattlers over the mean contact force) is
     below `tolerance`; with friction (a `friction.GrainFriction`), until the torques' residual
     (max |tau_i| / R_i) is too, by `fire.minimise_frictional` from the packing's tangential
@@ -385,11 +385,15 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, 
     chasing it took millions of iterations.  max_iterations: a round that does not converge
     within it ends the relaxation, unconverged (default: FIRE's own limit, and further rounds).
 
+    neighbor_list: a built list of the packing's positions to start from (with friction,
+    holding its springs: `modulus.strained_along_x`'s); default, one built here.
+
     Returns (PackingState, iterations, converged).
     """
     params = fire_parameters(packing, overlap_scale if step_overlap is None else step_overlap,
                              friction)
-    nl = packing.neighbor_list(history_rows=0 if friction is None else packing.dimension + 1)
+    nl = neighbor_list if neighbor_list is not None else packing.neighbor_list(
+        history_rows=0 if friction is None else packing.dimension + 1)
     reference_force = _estimated_contact_force(packing, overlap_scale)
     iterations = 0
     for _ in range(max_rounds):

@@ -106,7 +106,6 @@ def friction_packing_job(params, inputs, outputs):
     "prefactor_form", "tolerance", "target_accuracy" and "dimension".  outputs: packings, one
     path per delta0 in that order."""
     from ..md.friction import GrainFriction, mindlin_ratio
-    from ..systems.modulus import uniaxial_modulus
     from ..systems.packing import decompression_series
 
     friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
@@ -120,8 +119,8 @@ def friction_packing_job(params, inputs, outputs):
     paths = [paths] if isinstance(paths, str) else paths
     for (packing, report), path in zip(series, paths, strict=True):
         state = report.state
-        modulus, c_modulus = uniaxial_modulus(packing, state.mean_overlap,
-                                              tolerance=params["tolerance"], friction=friction)
+        modulus, c_modulus = _modulus_or_nan(packing, state.mean_overlap, params["tolerance"],
+                                             friction)
         log.info("friction packing done: mu=%g delta0=%.4e phi=%.4f Z=%.3f rattlers=%.3f "
                  "residuals %.1e (forces) %.1e (torques) c_M=%.4e in %.1f s", params["mu"],
                  state.mean_overlap, state.packing_fraction, state.contact_number,
@@ -377,10 +376,12 @@ def friction_case_job(params, inputs, outputs):
     packing itself for switched_on), so that the runs pair with mu = 0's.  params hold "mu", "poisson_ratio", "delta0", "seed",
     "up_ratios", "tolerance" (the packings'), and the config's "shock" and "fronts" sections.
     outputs: case, a Dataset laid out as results/shocks.nc (one delta0, one seed) with each
-    run's shares of the piston's work dissipated by sliding and held by the spins, and the
-    packing's c_M with friction at mu."""
+    run's shares of the piston's work dissipated by sliding and held by the spins, the
+    packing's c_M with friction at mu, its quasi-static path with friction at the strains
+    params["path_strains"] times its delta0 (`_friction_path`) and each run's front speed
+    along that path's Rayleigh line (`studies.friction.quasistatic_speed`)."""
     from ..model.theory import crossover_estimate
-    from ..studies.friction import run_shares
+    from ..studies.friction import quasistatic_speed, run_shares
 
     pk = read_dataset(inputs["packing"])
     reference = read_dataset(inputs["reference"])
@@ -405,7 +406,17 @@ def friction_case_job(params, inputs, outputs):
         ds[name] = (("delta0", "seed", "up_ratio"), shares[None, None, :, column],
                     {"long_name": long_name, "units": "1"})
     ds["c_modulus_friction"] = (("delta0", "seed"), [[c_friction]], {
-        "long_name": "linear sound speed c_M of the packing with friction at mu", "units": "v_g"})
+        "long_name": "linear sound speed c_M of the packing with friction at mu (NaN: no strain "
+                     "gave a linear response)", "units": "v_g"})
+    path = _friction_path(pk, params)
+    for name, values in path.items():
+        ds[name] = (("delta0", "seed", "path_point"), values[None, None, :], PATH_ATTRS[name])
+    ds = ds.assign_coords(path_point=("path_point", np.asarray(params["path_strains"], dtype=float), {
+        "long_name": "strain of the quasi-static path over delta0", "units": "1"}))
+    ds["v_s_quasistatic"] = (("delta0", "seed", "up_ratio"), quasistatic_speed(
+        ds.u_p.values, path["path_strain"], path["v_s_path"], c_friction), {
+        "long_name": "front speed at the run's u_P along the Rayleigh line of the packing's "
+                     "quasi-static path with friction at mu", "units": "v_g"})
     # a frictionless packing holds no tangential force: its torques are 0
     torques = float(pk.torque_residual) if "torque_residual" in pk else 0.0
     for name, value, long_name in (
@@ -421,12 +432,45 @@ def friction_case_job(params, inputs, outputs):
     write_dataset(ds, outputs["case"], params)
 
 
+PATH_ATTRS = {
+    "path_strain": {"long_name": "strain eps = 1 - L / L0 of the quasi-static path's state",
+                    "units": "1"},
+    "stress_xx_path": {"long_name": "sigma_xx of the path's relaxed state with friction at mu",
+                       "units": "E*"},
+    "v_s_path": {"long_name": "front speed of the Rayleigh line from the packing at rest to the "
+                              "path's state", "units": "v_g"},
+    "z_path": {"long_name": "Z of the non-rattlers (walls included), the path's relaxed state",
+               "units": "1"},
+}
+
+
+def _friction_path(pk, params):
+    """The quasi-static path of the packing Dataset pk with friction at params["mu"] (none at 0),
+    through params["path_strains"] times its measured delta0 by the jump protocol (each strain
+    applied to the packing as made, its springs loaded, then relaxed to params["tolerance"]):
+    {name in PATH_ATTRS: (P,)}."""
+    from ..md.friction import GrainFriction, mindlin_ratio
+    from ..model.hugoniot import rayleigh_line
+    from ..systems.compression import uniaxial_path
+    from ..systems.packing_file import packing_from_dataset
+
+    friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"])) \
+        if params["mu"] > 0 else None
+    strains = float(pk.mean_overlap) * np.asarray(params["path_strains"], dtype=float)
+    path = uniaxial_path(packing_from_dataset(pk), strains, params["tolerance"], log=log.info,
+                         protocol="jump", friction=friction)
+    _, v_s = rayleigh_line(path.strain, path.stress_xx, path.initial.stress[0],
+                           float(pk.packing_fraction))
+    return {"path_strain": path.strain, "stress_xx_path": path.stress_xx, "v_s_path": v_s,
+            "z_path": path.contact_number}
+
+
 def _friction_c_modulus(pk, params):
     """c_M of the packing Dataset pk with friction at params["mu"]: the packing's own where it
     was measured so (made with that friction, or mu = 0), else measured here from its state
-    (`modulus.uniaxial_modulus` with friction, the springs starting unloaded)."""
+    (`modulus.uniaxial_modulus` with friction, the springs starting unloaded; NaN where it
+    is not defined, `_modulus_or_nan`)."""
     from ..md.friction import GrainFriction, mindlin_ratio
-    from ..systems.modulus import uniaxial_modulus
     from ..systems.packing_file import packing_from_dataset
 
     friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
@@ -434,11 +478,24 @@ def _friction_c_modulus(pk, params):
         if "friction_coefficient" in pk else (0.0, None)
     if made_with[0] == params["mu"] and made_with[1] in (None, friction.stiffness_ratio):
         return float(pk.c_modulus)
-    _, c_modulus = uniaxial_modulus(packing_from_dataset(pk), float(pk.mean_overlap),
-                                    tolerance=params["tolerance"], friction=friction)
+    c_modulus = _modulus_or_nan(packing_from_dataset(pk), float(pk.mean_overlap),
+                                params["tolerance"], friction)[1]
     log.info("friction: c_M = %.5f with mu = %g (%.5f without)", c_modulus, params["mu"],
              float(pk.c_modulus))
     return c_modulus
+
+
+def _modulus_or_nan(packing, overlap, tolerance, friction):
+    """(M, c_M) of `modulus.uniaxial_modulus` with friction, or NaNs, logged, where no strain
+    gives a linear response: packings made with weak friction soften under every strain
+    measured (docs/friction.md), and their fronts are set against the quasi-static path."""
+    from ..systems.modulus import uniaxial_modulus
+
+    try:
+        return uniaxial_modulus(packing, overlap, tolerance=tolerance, friction=friction)
+    except RuntimeError as error:
+        log.info("friction: no linear c_M with mu = %g: %s", friction.coefficient, error)
+        return np.nan, np.nan
 
 
 def friction_coast_job(params, inputs, outputs):

@@ -59,8 +59,19 @@ def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_ru
     assert np.all(made.torque_residual <= 1e-5) and np.all(made.residual <= 1e-5)
     np.testing.assert_array_equal(made.c_modulus_friction, made.c_modulus)
     assert np.all(switched.c_modulus_friction > switched.c_modulus)
+    # each case's quasi-static path with friction reaches the weak runs' u_P (strains up to
+    # 0.2 delta0, the weak runs' are 0.07 and 0.14 delta0), and its Rayleigh-line speed is the
+    # weak fronts' within the smoke's 150-disk scatter; the strong runs lie beyond it (NaN)
+    weak = study.sel(up_ratio=[0.03, 0.06])
+    assert np.all(np.isfinite(weak.v_s_quasistatic))
+    assert np.all(np.abs(weak.quasistatic_ratio - 1.0) < 0.3)
+    assert np.all(np.isnan(study.v_s_quasistatic.sel(up_ratio=20.0)))
+    assert study.v_s_path.dims == ("protocol", "mu", "delta0", "seed", "path_point")
+    np.testing.assert_array_equal(study.path_point, [0.0125, 0.05, 0.2])
+    np.testing.assert_array_equal(study.path_trend.isel(path_point=0), 1.0)
     page = (friction_run / "results" / "friction" / "index.html").read_text()
-    for words in ("not on the presence of friction", "differs from the frictionless one in",
+    for words in ("The fronts against the quasi-static path with friction", "path trend",
+                  "not on the presence of friction", "differs from the frictionless one in",
                   "Steady fronts", "D<sub>slide</sub>/W", "The paper's claims at each μ",
                   "The packings", "Packings made with friction"):
         assert words in page
@@ -108,6 +119,7 @@ def test_fronts_go_on_after_the_piston_stops(friction_run):
         ("protocols", ["compressed"], ["protocols", "compressed", "made_with_friction"]),
         ("packing", {"tolerance": 0.5, "target_accuracy": 0.02}, ["packing", "tolerance", "0.5"]),
         ("delta0", [0.002], ["friction.delta0", "0.002", "not allowed", "packing.delta0"]),
+        ("path", {"strains": [0.2, 0.05]}, ["friction.path.strains", "[0.2, 0.05]", "increase"]),
         ("coasting", {"drive_fraction": 0.9, "pulse_floor": 0.1, "delta0": [0.004], "seeds": [1, 2],
                       "up_ratios": [1.0]}, ["drive_fraction", "0.9", "stop_fraction"]),
     ],
