@@ -48,8 +48,12 @@ def pytest_sessionstart(session):
 
 def pytest_collection_modifyitems(items):
     """Under pytest-xdist, the tests that use the session's smoke run, or the SLURM cluster,
-    run on one worker: each worker would otherwise make its own smoke run (and start its own
-    cluster)."""
+    run on one worker, "smoke": the cluster is one per machine, and the smoke run is made once
+    (tests/workflow/conftest.py) and changed by some of them.  Those marked smoke_copy only
+    copy the finished run: they form a group of their own, which can go to another worker, so
+    that the smoke group is not the whole suite's critical path."""
     for item in items:
-        if "smoke_run" in getattr(item, "fixturenames", ()) or item.get_closest_marker("slurm"):
+        if item.get_closest_marker("smoke_copy"):
+            item.add_marker(pytest.mark.xdist_group("smoke_copy"))
+        elif "smoke_run" in getattr(item, "fixturenames", ()) or item.get_closest_marker("slurm"):
             item.add_marker(pytest.mark.xdist_group("smoke"))

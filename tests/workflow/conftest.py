@@ -1,3 +1,4 @@
+import fcntl
 import os
 import shlex
 import shutil
@@ -82,10 +83,27 @@ RUN_PARAGRAPH = "Run the default reproduction"
 
 
 @pytest.fixture(scope="session")
-def smoke_run(tmp_path_factory):
+def smoke_run(tmp_path_factory, worker_id):
     """The README's run command on the smoke config, once end to end in a temporary directory
-    (the package is installed by the test command already)."""
-    workdir = copy_workflow(tmp_path_factory.mktemp("smoke"))
+    (the package is installed by the test command already).  Under pytest-xdist it is made
+    once for all workers, in the folder they share, by the first to ask (the others wait on a
+    lock): tests that only read or copy it can then run on another worker than those of the
+    "smoke" group (tests/conftest.py), without a second run."""
+    if worker_id == "master":
+        return _smoke_project(copy_workflow(tmp_path_factory.mktemp("smoke")))
+    shared = tmp_path_factory.getbasetemp().parent
+    with open(shared / "smoke.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        workdir, done = shared / "smoke", shared / "smoke.done"
+        if not done.exists():
+            shutil.rmtree(workdir, ignore_errors=True)  # a run of a worker that failed
+            workdir.mkdir()
+            _smoke_project(copy_workflow(workdir))
+            done.touch()
+    return workdir
+
+
+def _smoke_project(workdir):
     for words in readme_workflow_words(RUN_PARAGRAPH):
         snakemake(workdir, *words, "--configfile", "config/smoke.yaml")
     return workdir

@@ -312,14 +312,16 @@ RULE_TARGETS = {
 }
 
 
+@pytest.mark.smoke_copy
 @pytest.mark.parametrize("rule", sorted(RULE_TARGETS))
 def test_each_rule_alone(smoke_run, tmp_path, rule):
     # The smoke results are the small inputs; the rule's own output is removed and only that
-    # rule may run to make it again.
+    # rule may run to make it again.  The copy leaves out any lock that a smoke-group test's
+    # snakemake holds in the run meanwhile.
     import shutil
 
     workdir = tmp_path / "w"
-    shutil.copytree(smoke_run, workdir, symlinks=True)
+    shutil.copytree(smoke_run, workdir, symlinks=True, ignore=shutil.ignore_patterns("locks"))
     target, check = RULE_TARGETS[rule]
     (workdir / target).unlink()
     snakemake(workdir, target, "--allowed-rules", rule, "--configfile", "config/smoke.yaml")
