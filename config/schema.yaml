@@ -346,9 +346,11 @@ properties:
         exclusiveMinimum: -1
         exclusiveMaximum: 0.5
       delta0:
-        description: Target mean overlaps of the study's packings, each one of packing.delta0.
+        description: >-
+          Target mean overlaps of the study's packings, each one of packing.delta0; at least two, since each case set's
+          scaling analysis fits across delta0.
         type: array
-        minItems: 1
+        minItems: 2
         uniqueItems: true
         items: {type: number, exclusiveMinimum: 0}
       seeds:

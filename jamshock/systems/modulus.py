@@ -53,7 +53,8 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linear
         strain, modulus = strain / 4.0, smaller
     raise RuntimeError(
         f"the packing at delta0={overlap_scale:.3g} responds non-linearly down to a strain of "
-        f"{strain:.2g}: its modulus is not defined there; relax it to a tighter tolerance"
+        f"{strain:.2g}: its modulus is not defined there; relax it to a tighter tolerance "
+        f"(without friction, noise; with friction, sliding contacts can soften it at every strain)"
     )
 
 
