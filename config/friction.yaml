@@ -8,10 +8,9 @@
 # snakemake --cores 2 --configfile config/friction.yaml
 friction:
   coefficients: [0.1, 0.3, 1.0]
-  # made_with_friction is built and tested (docs/friction.md), but not run here: at mu = 0.1,
-  # 5 of the 8 seeds' packings made with friction respond non-linearly to the strain that
-  # measures their c_M, down to 1e-10, and their jobs stop (docs/friction.md); add it to
-  # make those packings and see
+  # made_with_friction runs end to end (docs/friction.md) but is not in this run: its packings
+  # alone, 8 seeds at each mu through the three delta0, take over an hour on 2 cores (5 to 20
+  # min a seed at mu = 1), beyond this study's 90 minutes; add it to make them
   protocols: [switched_on]
   # glass: nu = 0.2 to 0.25; Mindlin's k_t / k_n = 2 (1 - nu) / (2 - nu) = 6/7 at 0.25
   poisson_ratio: 0.25
