@@ -48,11 +48,14 @@ def test_quasistatic_speed_on_paths_of_known_response():
     assert np.isnan(out[0]) and np.isnan(out[2]) and out[1] == pytest.approx(c, rel=1e-12)
     # with one it continues to c
     assert quasistatic_speed(np.array([below]), strain, linear, c)[0] == pytest.approx(c, rel=1e-12)
-    softening = 1e-2  # the path softens by up to 3 %
-    _, soft = rayleigh_line(strain, modulus * strain * (1 - strain / softening), 0.0, density)
-    speed = quasistatic_speed(u_p, strain, soft, np.nan)
-    exact = c * np.sqrt(1 - (u_p / speed) / softening)
-    # the path is interpolated in log-log between its states, a factor 4 apart in strain: half
-    # a percent where the line bends most (0.2 % measured), far below the 3 % it softens by
-    np.testing.assert_allclose(speed, exact, rtol=5e-3)
+    # a path that softens 10 %, sigma - sigma0 = M eps (1 - eps / eps_s): at the u_P of its own
+    # states, v_S is their exact Rayleigh speed c sqrt(1 - eps / eps_s), to rounding; between
+    # states it is interpolated, and falls with u_P between its neighbours' speeds
+    softening = 1e-3
+    u_states, soft = rayleigh_line(strain, modulus * strain * (1 - strain / softening), 0.0, density)
+    np.testing.assert_allclose(quasistatic_speed(u_states[1:], strain, soft, np.nan),
+                               c * np.sqrt(1 - strain[1:] / softening), rtol=1e-12)
+    between = np.sqrt(u_states[:-1] * u_states[1:])
+    speed = quasistatic_speed(between, strain, soft, np.nan)
+    assert np.all(speed < soft[:-1]) and np.all(speed > soft[1:])
     assert np.all(np.diff(speed) < 0)

@@ -16,7 +16,8 @@ With friction, each affine step also loads the contacts' springs with their tang
 displacement (`modulus.strained_along_x`), and the relaxation keeps Coulomb's law
 (`packing.relax` with friction): the path then depends on the springs the packing starts with
 (none for a frictionless packing with friction switched on, its own for one made with
-friction) and, incremental, on every step before.  The energies are the normal contacts' only.
+friction) and, incremental, on every step before.  The energies are the normal contacts' only,
+and the affine reference stays frictionless (no springs).
 """
 
 import time

@@ -13,6 +13,10 @@ from ..md.observables import pair_overlap
 from .packing import relax
 
 
+class NonlinearModulusError(RuntimeError):
+    """No strain gave `uniaxial_modulus` a linear response: the packing's M is not defined."""
+
+
 def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linearity=0.02,
                      max_halvings=6, friction=None):
     """P-wave modulus M = d sigma_xx / d epsilon_xx of a packing in the piston geometry.
@@ -30,7 +34,7 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linear
     loads the contacts' springs with the strain's tangential displacement and is relaxed with
     friction, so stuck contacts carry the strain too.  Returns (M, c_M) with c_M =
     sqrt(M / rho0), rho0 = phi (grain density 1): the linear sound speed along x.  Raises
-    RuntimeError if no strain gives a linear response.
+    NonlinearModulusError (a RuntimeError) if no strain gives a linear response.
     """
     strain = overlap_scale / 20.0 if strain is None else strain
 
@@ -51,7 +55,7 @@ def uniaxial_modulus(packing, overlap_scale, strain=None, tolerance=1e-6, linear
         if abs(modulus - smaller) <= linearity * abs(smaller):
             return float(modulus), float(np.sqrt(max(modulus, 0.0) / packing.packing_fraction))
         strain, modulus = strain / 4.0, smaller
-    raise RuntimeError(
+    raise NonlinearModulusError(
         f"the packing at delta0={overlap_scale:.3g} responds non-linearly down to a strain of "
         f"{strain:.2g}: its modulus is not defined there; relax it to a tighter tolerance "
         f"(without friction, noise; with friction, sliding contacts can soften it at every strain)"

@@ -17,6 +17,7 @@ docstrings.
 import ast
 import functools
 import hashlib
+import io
 from pathlib import Path
 
 JOBS = "workflow.jobs"
@@ -103,7 +104,9 @@ def module_closure(names, package_dir):
 def _source_segments(source, nodes):
     """ast.get_source_segment(source, node) of each node, the source split into lines once
     (ast splits it again for every node: seconds over the jobs module's helpers)."""
-    lines = source.splitlines(keepends=True)
+    # lines end at \n, \r or \r\n only, as ast's own splitter has them (str.splitlines also
+    # splits at form feeds and other separators)
+    lines = io.StringIO(source, newline="").readlines()
     segments = []
     for node in nodes:
         first, last = node.lineno - 1, node.end_lineno - 1

@@ -441,6 +441,8 @@ PATH_ATTRS = {
                               "path's state", "units": "v_g"},
     "z_path": {"long_name": "Z of the non-rattlers (walls included), the path's relaxed state",
                "units": "1"},
+    "residual_path": {"long_name": "max |F_i| of non-rattlers over the mean contact force, the "
+                                   "path's relaxed state", "units": "1"},
 }
 
 
@@ -462,7 +464,7 @@ def _friction_path(pk, params):
     _, v_s = rayleigh_line(path.strain, path.stress_xx, path.initial.stress[0],
                            float(pk.packing_fraction))
     return {"path_strain": path.strain, "stress_xx_path": path.stress_xx, "v_s_path": v_s,
-            "z_path": path.contact_number}
+            "z_path": path.contact_number, "residual_path": path.residual}
 
 
 def _friction_c_modulus(pk, params):
@@ -489,11 +491,11 @@ def _modulus_or_nan(packing, overlap, tolerance, friction):
     """(M, c_M) of `modulus.uniaxial_modulus` with friction, or NaNs, logged, where no strain
     gives a linear response: packings made with weak friction soften under every strain
     measured (docs/friction.md), and their fronts are set against the quasi-static path."""
-    from ..systems.modulus import uniaxial_modulus
+    from ..systems.modulus import NonlinearModulusError, uniaxial_modulus
 
     try:
         return uniaxial_modulus(packing, overlap, tolerance=tolerance, friction=friction)
-    except RuntimeError as error:
+    except NonlinearModulusError as error:  # a relaxation that fails still stops the job
         log.info("friction: no linear c_M with mu = %g: %s", friction.coefficient, error)
         return np.nan, np.nan
 

@@ -13,6 +13,10 @@ from jamshock.workflow.jobs import shock_run
 from tests.workflow.conftest import copy_workflow, snakemake
 
 
+#: the tests that read the study's run: on one xdist worker, or each worker makes it again
+ON_THE_RUN = pytest.mark.xdist_group("friction")
+
+
 @pytest.fixture(scope="module")
 def friction_run(tmp_path_factory):
     workdir = copy_workflow(tmp_path_factory.mktemp("friction"))
@@ -20,6 +24,7 @@ def friction_run(tmp_path_factory):
     return workdir
 
 
+@ON_THE_RUN
 def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_run):
     study = xr.open_dataset(friction_run / "results" / "friction" / "friction.nc")
     assert list(study.protocol.values) == ["made_with_friction", "switched_on"]
@@ -68,7 +73,13 @@ def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_ru
     assert np.all(np.isnan(study.v_s_quasistatic.sel(up_ratio=20.0)))
     assert study.v_s_path.dims == ("protocol", "mu", "delta0", "seed", "path_point")
     np.testing.assert_array_equal(study.path_point, [0.0125, 0.05, 0.2])
-    np.testing.assert_array_equal(study.path_trend.isel(path_point=0), 1.0)
+    assert np.all(np.isfinite(study.v_s_path))
+    # every state of every path was relaxed to the packings' tolerance
+    cases = [case for protocol in study.protocol.values for case in
+             (friction_run / "results" / "friction" / str(protocol)).glob("mu_*/delta0_*/seed_*.nc")]
+    assert len(cases) == 2 * 2 * 2 + 2 * 2  # mu = 0.3 of both protocols, and mu = 0
+    for case in cases:
+        assert float(xr.open_dataset(case).residual_path.max()) <= 1e-5, case
     page = (friction_run / "results" / "friction" / "index.html").read_text()
     for words in ("The fronts against the quasi-static path with friction", "path trend",
                   "not on the presence of friction", "differs from the frictionless one in",
@@ -77,6 +88,7 @@ def test_friction_study_pairs_every_run_with_the_frictionless_engine(friction_ru
         assert words in page
 
 
+@ON_THE_RUN
 def test_friction_study_judges_the_claims_at_each_mu(friction_run):
     # each mu's runs get the default's scaling analysis, whose verdicts friction.nc carries over
     # mu; sliding dissipates a share of the work only with friction
@@ -99,6 +111,7 @@ def test_friction_study_judges_the_claims_at_each_mu(friction_run):
         assert f'href="{path}/scaling.nc"' in page
 
 
+@ON_THE_RUN
 def test_fronts_go_on_after_the_piston_stops(friction_run):
     # friction.coasting: the piston stops when the front is expected at 0.3 of the box; without
     # friction (and no dashpot) nothing dissipates, and the pulse goes on at most of its speed
