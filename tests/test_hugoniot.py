@@ -57,6 +57,35 @@ def test_speed_at_refuses_what_it_cannot_give():
     assert np.isnan(speed_at(np.array([1e-3]), strains, np.array([1.0, 1.1, 0.01]), 1.0)).all()
 
 
+def test_speed_at_on_paths_of_known_response_with_and_without_c():
+    # a path of a linear material, sigma - sigma0 = M eps: every Rayleigh line has v_S =
+    # sqrt(M / rho0), at every u_P the path reaches; one that softens, sigma - sigma0 =
+    # M eps (1 - eps / eps_s), has v_S^2 = (M / rho0)(1 - eps / eps_s) at eps = u_P / v_S
+    density, modulus = 0.84, 2e-3
+    strain = 1e-4 * np.array([0.0125, 0.05, 0.2, 0.8, 3.2])
+    _, linear = rayleigh_line(strain, 1e-6 + modulus * strain, 1e-6, density)
+    c = np.sqrt(modulus / density)
+    u_p = c * strain[[1, 2, 3]] * np.array([1.5, 1.0, 2.0])
+    np.testing.assert_allclose(speed_at(u_p, strain, linear, c), c, rtol=1e-12)
+    # without a linear c the path is not continued below its first u_P, and never above its last
+    below, above = c * strain[0] / 2, c * strain[-1] * 2
+    out = speed_at(np.array([below, u_p[0], above]), strain, linear, np.nan)
+    assert np.isnan(out[0]) and np.isnan(out[2]) and out[1] == pytest.approx(c, rel=1e-12)
+    # with one it continues to c
+    assert speed_at(np.array([below]), strain, linear, c)[0] == pytest.approx(c, rel=1e-12)
+    # a path that softens 10 %, sigma - sigma0 = M eps (1 - eps / eps_s): at the u_P of its own
+    # states, v_S is their exact Rayleigh speed c sqrt(1 - eps / eps_s), to rounding; between
+    # states it is interpolated, and falls with u_P between its neighbours' speeds
+    softening = 1e-3
+    u_states, soft = rayleigh_line(strain, modulus * strain * (1 - strain / softening), 0.0, density)
+    np.testing.assert_allclose(speed_at(u_states[1:], strain, soft, np.nan),
+                               c * np.sqrt(1 - strain[1:] / softening), rtol=1e-12)
+    between = np.sqrt(u_states[:-1] * u_states[1:])
+    speed = speed_at(between, strain, soft, np.nan)
+    assert np.all(speed < soft[:-1]) and np.all(speed > soft[1:])
+    assert np.all(np.diff(speed) < 0)
+
+
 def test_strain_grid_is_shared_and_covers_the_range():
     grid = strain_grid(1e-4, 0.03)
     assert grid[0] <= 1e-5 and grid[-1] >= 0.03 and grid.size == 12

@@ -53,12 +53,14 @@ def linear_extension(strain, v_s, c, points=12, decades=4.0):
 
 
 def _extended_path(strain, v_s, c):
-    """The finite points of one Hugoniot (strain, v_S (S,)) with `linear_extension` below them;
-    None with fewer than two."""
+    """The finite points of one Hugoniot (strain, v_S (S,)) with `linear_extension` below them,
+    or alone where c is not finite (a material with no linear sound speed: nothing is known
+    below the path); None with fewer than two."""
     keep = np.isfinite(v_s)
     if keep.sum() < 2:
         return None
-    return linear_extension(np.asarray(strain)[keep], np.asarray(v_s)[keep], c)
+    strain, v_s = np.asarray(strain)[keep], np.asarray(v_s)[keep]
+    return linear_extension(strain, v_s, c) if np.isfinite(c) else (strain, v_s)
 
 
 def _along(x, grid, v_s, c):
@@ -114,7 +116,8 @@ def speed_at_strain(strains, strain, v_s, c):
 def speed_at(u_p, strain, v_s, c):
     """v_S at piston speeds u_p (any shape) along one Hugoniot given at increasing strains
     (strain, v_S (S,)), continued below its first strain by `linear_extension` to the linear
-    sound speed c (v_S -> c as u_P -> 0).  NaN above the path's largest u_P, where it has no
+    sound speed c (v_S -> c as u_P -> 0); c = NaN, for a material with no linear response,
+    leaves NaN below the path's first u_P.  NaN above the path's largest u_P, where it has no
     data, and everywhere if u_P = eps v_S does not increase along the path (a Hugoniot that
     folds back has no single v_S(u_P))."""
     path = _extended_path(strain, v_s, c)

@@ -25,7 +25,8 @@ The relaxed Hugoniot with friction: each packing's quasi-static path at mu throu
 around its weak fronts' (the jump protocol of `systems.compression`: each strain applied in one
 affine step that loads the springs with the contacts' tangential displacement, then relaxed
 with friction), the Rayleigh-line speed v_S(eps) of each of its states, and v_S along that line
-at each run's u_P (`quasistatic_speed`), the model of the weak fronts with no fitted parameter.
+at each run's u_P (`model.hugoniot.speed_at`), the model of the weak fronts with no fitted
+parameter.
 The path's own trend, v_S(eps) / v_S(eps_1), says whether the packing's static response
 softens (falls) or stiffens (rises) with the strain.
 """
@@ -34,7 +35,6 @@ import numpy as np
 import xarray as xr
 
 from ..analysis.scaling import mean_and_error, per_packing
-from ..model.hugoniot import speed_at
 from .verdicts import judged_estimates
 
 #: |seed mean - 1| above this many standard errors counts as a difference from mu = 0
@@ -62,22 +62,6 @@ PACKING_VARIABLES = {
                   "packings) or with the friction it was made with", "v_g"),
     "c_modulus_friction": ("linear sound speed c_M of the packing with friction at mu", "v_g"),
 }
-
-
-def quasistatic_speed(u_p, strain, v_s_path, c):
-    """v_S at the runs' piston speeds u_p (any shape) along the Rayleigh line of a quasi-static
-    path (its strains and Rayleigh speeds v_s_path (P,), increasing strain), by
-    `model.hugoniot.speed_at`: below the path's first strain it continues to the linear sound
-    speed c where c is finite; where it is not (no linear response), NaN there."""
-    strain, v_s_path = np.asarray(strain, dtype=float), np.asarray(v_s_path, dtype=float)
-    if np.isfinite(c):
-        return speed_at(u_p, strain, v_s_path, c)
-    finite = np.isfinite(v_s_path)
-    if finite.sum() < 2:
-        return np.full(np.shape(u_p), np.nan)
-    first = v_s_path[finite][0]
-    speed = speed_at(u_p, strain, v_s_path, first)
-    return np.where(np.asarray(u_p) >= strain[finite][0] * first, speed, np.nan)
 
 
 def run_shares(run):

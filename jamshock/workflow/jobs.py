@@ -105,10 +105,9 @@ def friction_packing_job(params, inputs, outputs):
     with the same friction.  params also hold "poisson_ratio", "n", "aspect", "seed", "alpha",
     "prefactor_form", "tolerance", "target_accuracy" and "dimension".  outputs: packings, one
     path per delta0 in that order."""
-    from ..md.friction import GrainFriction, mindlin_ratio
     from ..systems.packing import decompression_series
 
-    friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
+    friction = _grain_friction(params)
     series = decompression_series(
         params["n"], delta0=params["delta0"], aspect=params["aspect"], seed=params["seed"],
         alpha=params["alpha"], prefactor_form=params["prefactor_form"],
@@ -379,9 +378,11 @@ def friction_case_job(params, inputs, outputs):
     run's shares of the piston's work dissipated by sliding and held by the spins, the
     packing's c_M with friction at mu, its quasi-static path with friction at the strains
     params["path_strains"] times its delta0 (`_friction_path`) and each run's front speed
-    along that path's Rayleigh line (`studies.friction.quasistatic_speed`)."""
+    along that path's Rayleigh line (`model.hugoniot.speed_at`: continued below the path to c_M
+    with friction, or NaN there where that is not defined)."""
+    from ..model.hugoniot import speed_at
     from ..model.theory import crossover_estimate
-    from ..studies.friction import quasistatic_speed, run_shares
+    from ..studies.friction import run_shares
 
     pk = read_dataset(inputs["packing"])
     reference = read_dataset(inputs["reference"])
@@ -413,7 +414,7 @@ def friction_case_job(params, inputs, outputs):
         ds[name] = (("delta0", "seed", "path_point"), values[None, None, :], PATH_ATTRS[name])
     ds = ds.assign_coords(path_point=("path_point", np.asarray(params["path_strains"], dtype=float), {
         "long_name": "strain of the quasi-static path over delta0", "units": "1"}))
-    ds["v_s_quasistatic"] = (("delta0", "seed", "up_ratio"), quasistatic_speed(
+    ds["v_s_quasistatic"] = (("delta0", "seed", "up_ratio"), speed_at(
         ds.u_p.values, path["path_strain"], path["v_s_path"], c_friction), {
         "long_name": "front speed at the run's u_P along the Rayleigh line of the packing's "
                      "quasi-static path with friction at mu", "units": "v_g"})
@@ -451,13 +452,11 @@ def _friction_path(pk, params):
     through params["path_strains"] times its measured delta0 by the jump protocol (each strain
     applied to the packing as made, its springs loaded, then relaxed to params["tolerance"]):
     {name in PATH_ATTRS: (P,)}."""
-    from ..md.friction import GrainFriction, mindlin_ratio
     from ..model.hugoniot import rayleigh_line
     from ..systems.compression import uniaxial_path
     from ..systems.packing_file import packing_from_dataset
 
-    friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"])) \
-        if params["mu"] > 0 else None
+    friction = _grain_friction(params) if params["mu"] > 0 else None
     strains = float(pk.mean_overlap) * np.asarray(params["path_strains"], dtype=float)
     path = uniaxial_path(packing_from_dataset(pk), strains, params["tolerance"], log=log.info,
                          protocol="jump", friction=friction)
@@ -472,10 +471,9 @@ def _friction_c_modulus(pk, params):
     was measured so (made with that friction, or mu = 0), else measured here from its state
     (`modulus.uniaxial_modulus` with friction, the springs starting unloaded; NaN where it
     is not defined, `_modulus_or_nan`)."""
-    from ..md.friction import GrainFriction, mindlin_ratio
     from ..systems.packing_file import packing_from_dataset
 
-    friction = GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
+    friction = _grain_friction(params)
     made_with = (float(pk["friction_coefficient"]), float(pk["stiffness_ratio"])) \
         if "friction_coefficient" in pk else (0.0, None)
     if made_with[0] == params["mu"] and made_with[1] in (None, friction.stiffness_ratio):
@@ -485,6 +483,14 @@ def _friction_c_modulus(pk, params):
     log.info("friction: c_M = %.5f with mu = %g (%.5f without)", c_modulus, params["mu"],
              float(pk.c_modulus))
     return c_modulus
+
+
+def _grain_friction(params):
+    """The `friction.GrainFriction` of params["mu"] and params["poisson_ratio"] (Mindlin's
+    k_t / k_n)."""
+    from ..md.friction import GrainFriction, mindlin_ratio
+
+    return GrainFriction(params["mu"], mindlin_ratio(params["poisson_ratio"]))
 
 
 def _modulus_or_nan(packing, overlap, tolerance, friction):
