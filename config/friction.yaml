@@ -1,6 +1,6 @@
 # The friction study (issue 36): Coulomb friction mu = 0.1, 0.3 and 1 between grains, switched
-# on for the default's own frictionless packings (the default's box, 4400 disks), against mu = 0
-# on the same packings at the same u_P.  Three delta0 over two decades, the default's 8 seeds,
+# on for the default's own frictionless packings (the default's box, 4400 disks) and in packings
+# made with it, against mu = 0 on the default's packings at the same u_P.  Three delta0 over two decades, the default's 8 seeds,
 # u_P ratios from two weak ones (at most scaling.weak_max) to four strong ones (at least
 # scaling.strong_min: the strong slope and K ~ U need two or more per packing within
 # scaling.strain_max).  Each mu's runs get the default's scaling analysis
@@ -8,10 +8,9 @@
 # snakemake --cores 2 --configfile config/friction.yaml
 friction:
   coefficients: [0.1, 0.3, 1.0]
-  # made_with_friction runs end to end (docs/friction.md) but is not in this run: its packings
-  # alone, 8 seeds at each mu through the three delta0, take over an hour on 2 cores (5 to 20
-  # min a seed at mu = 1), beyond this study's 90 minutes; add it to make them
-  protocols: [switched_on]
+  # switched_on: the default's packings, friction on in the runs; made_with_friction: packings
+  # decompressed with friction on, one series per mu and seed through the three delta0
+  protocols: [switched_on, made_with_friction]
   # glass: nu = 0.2 to 0.25; Mindlin's k_t / k_n = 2 (1 - nu) / (2 - nu) = 6/7 at 0.25
   poisson_ratio: 0.25
   # the packings made with friction: forces and torques relaxed to 1e-5 of the mean contact

@@ -205,13 +205,21 @@ def renumbered_tangential(tangential, order):
             np.ascontiguousarray(history[:, by_pair]))
 
 
-#: FIRE's longest step over its first, for frictional grains (`fire.minimise_frictional`):
-#: a bound on the spins' and tangential springs' fastest modes puts omega dt at 1.4 to 2 there
-#: (Verlet's limit is 2); not tuned for speed
-FRICTIONAL_DT_MAX_FACTOR = 3.0
+#: FIRE's longest step over its first, for frictional grains (`fire.minimise_frictional`).
+#: A bound on the spins' and tangential springs' fastest modes puts omega dt at 2.3 to 3.3
+#: there, beyond Verlet's 2, but the bound is loose and an overstepped mode turns P uphill,
+#: which halves the step.  N = 4400 through delta0 = 1e-3, 1e-4, 1e-5: mu = 1, seed 2 took 1.51
+#: million velocity-Verlet steps with 3, 0.44 million with 5 and 0.41 million with 8, whose
+#: dense first states took 10 to 20 times 5's; mu = 0.1, seed 1: 81 000 with 3, 41 000 with 5
+FRICTIONAL_DT_MAX_FACTOR = 5.0
 #: the most velocity-Verlet steps of one round of a frictional relaxation: N = 4400 at mu = 1
 #: took 321 000 for a whole series to delta0 = 1e-5
 FRICTIONAL_MAX_STEPS = 2_000_000
+#: the most velocity-Verlet steps of a frictional relaxation of an intermediate state of a
+#: decompression, which only has to tell the secant where the series is: near jamming at mu = 1
+#: such a state could creep for millions (N = 4400, seed 1: 1.36 million, its residual still
+#: 2.5 times the tolerance, when stopped; capped, the seed's whole series took 0.81 million)
+FRICTIONAL_INTERMEDIATE_STEPS = 100_000
 
 
 def fire_parameters(packing, delta0, friction=None):
@@ -523,7 +531,10 @@ def decompression_series(n, delta0=None, pressure=None, aspect=1.0, seed=0, alph
         close = history and abs(history[-1][1] - target) < 5 * target_accuracy * target
         tol = tolerance if close else max(tolerance, FIRE_TOLERANCE)
         if rescaling:
-            state, its, converged = relax(packing, tol, aim, friction=friction)
+            limit = (FRICTIONAL_INTERMEDIATE_STEPS if friction is not None and tol != tolerance
+                     else None)
+            state, its, converged = relax(packing, tol, aim, friction=friction,
+                                          max_iterations=limit)
         else:
             state, its, converged = _relax_random_start(packing, tol, aim)
         iterations += its
