@@ -1,10 +1,10 @@
 # The friction study (issue 36): Coulomb friction mu = 0.1, 0.3 and 1 between grains, switched
 # on for the default's own frictionless packings (the default's box, 4400 disks) and in packings
-# made with it, against mu = 0 on the default's packings at the same u_P.  Three delta0 over two decades, the default's 8 seeds,
-# u_P ratios from two weak ones (at most scaling.weak_max) to four strong ones (at least
-# scaling.strong_min: the strong slope and K ~ U need two or more per packing within
-# scaling.strain_max).  Each mu's runs get the default's scaling analysis
-# (results/friction/switched_on/mu_*/scaling.nc).  Read after config/config.yaml:
+# made with it, against mu = 0 on the default's packings at the same u_P.  Three delta0 over two
+# decades, the default's 8 seeds, u_P ratios from two weak ones (at most scaling.weak_max) to
+# four strong ones (at least scaling.strong_min: the strong slope and K ~ U need two or more per
+# packing within scaling.strain_max).  Each protocol's and mu's runs get the default's scaling
+# analysis (results/friction/<protocol>/mu_*/scaling.nc).  Read after config/config.yaml:
 # snakemake --cores 2 --configfile config/friction.yaml
 friction:
   coefficients: [0.1, 0.3, 1.0]
