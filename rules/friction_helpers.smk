@@ -154,7 +154,7 @@ def friction_packing_params(wildcards):
 def friction_packing_runtime(wildcards):
     """Minutes for one seed's decompression with friction through each delta0, and its moduli:
     4 x the frictionless estimate at the smallest delta0 (velocity-Verlet steps with spins and
-    springs; N = 4400, mu = 1 took 321 000 steps to 1e-5, 2.4 x the frictionless)."""
+    springs; N = 4400: at most 12 min at mu = 1 in config/friction.yaml, within this estimate)."""
     delta0 = min(FR_DELTA0.values())
     return sizing.minutes(4 * sizing.packing_seconds(N, delta0, THREADS))
 

@@ -212,8 +212,8 @@ def renumbered_tangential(tangential, order):
 #: million velocity-Verlet steps with 3, 0.44 million with 5 and 0.41 million with 8, whose
 #: dense first states took 10 to 20 times 5's; mu = 0.1, seed 1: 81 000 with 3, 41 000 with 5
 FRICTIONAL_DT_MAX_FACTOR = 5.0
-#: the most velocity-Verlet steps of one round of a frictional relaxation: N = 4400 at mu = 1
-#: took 321 000 for a whole series to delta0 = 1e-5
+#: the most velocity-Verlet steps of one round of a frictional relaxation: in
+#: config/friction.yaml (N = 4400) the slowest took 1.16 million, at mu = 1 near delta0 = 1e-5
 FRICTIONAL_MAX_STEPS = 2_000_000
 #: the most velocity-Verlet steps of a frictional relaxation of an intermediate state of a
 #: decompression, which only has to tell the secant where the series is: near jamming at mu = 1
