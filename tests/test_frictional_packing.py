@@ -16,6 +16,7 @@ from jamshock.systems.packing import (
     decompression_series,
     make_packing,
     mechanical_state,
+    relax,
     renumbered_tangential,
 )
 from jamshock.systems.packing_file import packing_dataset, packing_from_dataset
@@ -96,6 +97,36 @@ def test_a_path_with_friction_starts_at_c_m_with_friction(made_with_friction):
             with_friction = secant[0]
     assert with_friction > 1.2 * secant[0]
     assert packing.tangential is None  # the packing itself is left as it was
+
+
+def test_a_restarted_relaxation_starts_again_from_the_same_state(made_with_friction, monkeypatch):
+    # tries cut at 40 steps (the state needs hundreds) and restarted with the same FIRE steps
+    # repeat the uncut relaxation: its positions and springs to the bit, so each restart
+    # begins from the strained state and its loaded springs; the cut tries' steps count.
+    # With another first step on each restart it is another trajectory, relaxed within tolerance.
+    _, _, frictionless = made_with_friction
+    packing, report = frictionless[-1]
+    overlap = report.state.mean_overlap
+
+    def relaxed():
+        state, springs = strained_along_x(packing, overlap / 20, FRICTION)
+        return state, *relax(state, TOLERANCE, overlap, friction=FRICTION, neighbor_list=springs)
+
+    monkeypatch.setattr(packing_module, "FRICTIONAL_RESTARTS", 0)
+    uncut, uncut_state, uncut_steps, _ = relaxed()
+    monkeypatch.setattr(packing_module, "FRICTIONAL_RESTARTS", 3)
+    monkeypatch.setattr(packing_module, "FRICTIONAL_RESTART_STEPS", 40)
+    monkeypatch.setattr(packing_module, "FRICTIONAL_RESTART_DT", 1.0)
+    again, again_state, again_steps, converged = relaxed()
+    assert uncut_steps > 200 and converged
+    assert again_steps == uncut_steps + 3 * 40
+    np.testing.assert_array_equal(again.positions, uncut.positions)
+    np.testing.assert_array_equal(again.tangential[1], uncut.tangential[1])
+    monkeypatch.setattr(packing_module, "FRICTIONAL_RESTART_DT", 0.9)
+    other, other_state, other_steps, converged = relaxed()
+    assert converged and other_steps > 3 * 40
+    assert max(other_state.residual, other_state.torque_residual) <= TOLERANCE
+    assert not np.array_equal(other.positions, uncut.positions)
 
 
 def test_a_run_starts_from_the_packings_springs(made_with_friction):

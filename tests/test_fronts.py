@@ -10,16 +10,17 @@ from jamshock.analysis.locate import front_shape, steady_speed
 
 def _synthetic_run(v_s=0.3, u_p=0.01, width=2.0, length=200.0, delta0=1e-3, strain_rise=5e-4,
                    frames=120, plateau=1.0, broadening=0.0, noise=0.0, wobble=0.0,
-                   startup_rise=None, rng=None):
+                   startup_rise=None, parked=False, rng=None):
     """Profiles of a tanh front at speed v_s: `plateau` u_P behind it, a width that grows by
     `broadening` per diameter travelled, independent noise in the bins (fraction of u_P), and a
     front position that wanders by a random walk of step `wobble` diameters per frame (frames
     correlated).  startup_rise: the overlap rise of the material the front passed before the
-    steady window (x0 < 0.3 L), strain_rise elsewhere."""
+    steady window (x0 < 0.3 L), strain_rise elsewhere.  parked: the front's centre stays at
+    0.5 L, wandering as it does, for the whole run (a locator that follows no front)."""
     rng = rng or np.random.default_rng(0)
     x = np.arange(0.5, length, 1.0)
     t = np.linspace(0, 0.8 * length / v_s, frames)
-    front = 5.0 + v_s * t + np.cumsum(rng.normal(0.0, wobble, frames))
+    front = (0.5 * length if parked else 5.0 + v_s * t) + np.cumsum(rng.normal(0.0, wobble, frames))
     w = width + broadening * v_s * t
     shape = front_shape(x[None, :], front[:, None], w[:, None], 1.0)
     velocity = u_p * plateau * shape + noise * u_p * rng.normal(size=shape.shape)
@@ -96,3 +97,24 @@ def test_plateau_test_flags_an_accelerating_front():
     accelerating = steady_speed(t, 0.3 * t + 2e-4 * t**2)
     assert steady["plateau"] and steady["drift"] == pytest.approx(0.0, abs=1e-12)
     assert not accelerating["plateau"] and accelerating["drift"] > 0.05
+
+
+@pytest.mark.parametrize("speed", [0.0, -0.003])
+def test_plateau_test_rejects_a_locator_that_does_not_advance(speed):
+    """A position that stands still or runs backward, wandering, as the u_P / 2 level did in
+    packings made with mu = 1 near jamming: its relative drift, over a speed near 0, passed
+    the drift test there, but it is no steady front."""
+    rng = np.random.default_rng(3)
+    t = np.linspace(0.0, 2000.0, 80)
+    position = 100.0 + speed * t + np.cumsum(rng.normal(0.0, 0.4, t.size))
+    measured = steady_speed(t, position)
+    assert not measured["advancing"] and not measured["plateau"]
+
+
+def test_a_parked_front_has_no_speed():
+    """The fitted centre wanders about 0.5 L for the whole run: v_S is NaN, plateau 0; the
+    same wander on a front moving at 0.3 leaves it advancing and steady."""
+    parked = measure_front(_synthetic_run(parked=True, wobble=0.4), window=(0.3, 0.75), margin=2.0)
+    assert np.isnan(float(parked.v_s)) and int(parked.plateau) == 0
+    moving = measure_front(_synthetic_run(wobble=0.4), window=(0.3, 0.75), margin=2.0)
+    assert abs(float(moving.v_s) - 0.3) < 3.0 * float(moving.v_s_err) and int(moving.plateau) == 1

@@ -7,7 +7,8 @@ From the fields u(x, t), delta(x, t), sigma_xx(x, t) and energies per grain reco
                               (`locate.fitted_front`)
   front_speed(t)              running slope of front_position over 15 frames
   v_s, v_s_err                speed of the fitted centre over the steady window; the error from
-                              the spread over sub-windows (`locate.steady_speed`)
+                              the spread over sub-windows (`locate.steady_speed`); v_s is NaN
+                              where the centre does not advance (no front)
   plateau                     whether v_S(t) is steady over the window (`locate.steady_speed`)
   v_s_crossing, v_s_integral  the same fit for the u_P / 2 crossing and the integral front
   delta_s                     mean contact overlap of the material shocked inside the steady
@@ -107,7 +108,7 @@ def measure_front(run, window=(0.3, 0.75), margin=2.0):
     frames = np.flatnonzero(steady)
     after_startup = np.array([past_startup(f, length) for f in run.front_position_online.values])
     speed = steady_speed(t[steady], centre[steady])
-    v_s = speed["speed"]
+    v_s = speed["speed"] if speed["advancing"] else np.nan  # a centre that stands still is no front's
     crossing_speed = steady_speed(t[steady], crossing[steady])
     integral_speed = steady_speed(t[steady], integral[steady])
     delta0 = float(run.attrs["delta0"])
@@ -127,7 +128,8 @@ def measure_front(run, window=(0.3, 0.75), margin=2.0):
 
     scalars = {
         "u_p": (u_p, "piston speed u_P", "v_g"),
-        "v_s": (v_s, "front speed v_S: fit of the fitted front centre over the steady window", "v_g"),
+        "v_s": (v_s, "front speed v_S: fit of the fitted front centre over the steady window (NaN "
+                "where it is not 3 standard errors above 0: no front advances)", "v_g"),
         "v_s_err": (speed["error"], "standard error of v_S from the spread of the speeds of "
                     "contiguous sub-windows", "v_g"),
         "v_s_drift": (speed["drift"], "change of v_S(t) across the steady window (a line through "

@@ -19,6 +19,10 @@ BLOCKS = 6
 #: a front speed that changes by less than this fraction across the steady window is steady
 #: even where the blocks resolve the change (the seed-to-seed scatter of v_S is ~3 %)
 PLATEAU_TOLERANCE = 0.01
+#: a front advances: its speed over the window is this many standard errors above zero.  A
+#: locator that stands still or runs backward (packings made with mu = 1 near jamming,
+#: docs/friction.md) follows no front, and its drift, relative to a speed near 0, means nothing
+ADVANCE_SIGMAS = 3.0
 
 
 def integral_front_position(x, velocity, piston_position, u_p):
@@ -103,8 +107,9 @@ def steady_speed(t, position, blocks=BLOCKS):
       drift        change of the speed across the window (a line through the blocks' slopes
                    against their mid times, first to last block) / speed
       drift_error  its standard error, from the blocks' scatter about that line
-      plateau      whether the speed is steady: |drift| within 3 drift_error or below
-                   PLATEAU_TOLERANCE
+      advancing    whether the position advances: speed above ADVANCE_SIGMAS errors
+      plateau      whether the speed is steady: advancing, and |drift| within 3 drift_error
+                   or below PLATEAU_TOLERANCE
     """
     t = np.asarray(t, dtype=float)
     position = np.asarray(position, dtype=float)
@@ -113,6 +118,7 @@ def steady_speed(t, position, blocks=BLOCKS):
     slopes = np.array([fit_speed(t[b], position[b])[0] for b in parts])
     error = block_error(slopes)
     drift, drift_error, plateau = np.nan, np.nan, False
+    advancing = bool(speed > ADVANCE_SIGMAS * error)  # False where either is NaN
     if np.isfinite(slopes).all() and np.isfinite(speed) and slopes.size >= 3:
         centres = np.array([t[b].mean() for b in parts])
         line = np.polyfit(centres, slopes, 1)
@@ -123,9 +129,9 @@ def steady_speed(t, position, blocks=BLOCKS):
         span = centres[-1] - centres[0]
         drift = float(trend * span / speed)
         drift_error = float(trend_error * span / abs(speed))
-        plateau = abs(drift) <= max(3.0 * drift_error, PLATEAU_TOLERANCE)
+        plateau = advancing and abs(drift) <= max(3.0 * drift_error, PLATEAU_TOLERANCE)
     return {"speed": speed, "error": error, "block_speeds": slopes, "drift": drift,
-            "drift_error": drift_error, "plateau": bool(plateau)}
+            "drift_error": drift_error, "advancing": advancing, "plateau": bool(plateau)}
 
 
 def running_speed(t, position, span=15):

@@ -14,7 +14,7 @@ gives all the targets of a seed.  The stored states are converged on max_i |F_i|
 """
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numba
 import numpy as np
@@ -220,6 +220,16 @@ FRICTIONAL_MAX_STEPS = 2_000_000
 #: such a state could creep for millions (N = 4400, seed 1: 1.36 million, its residual still
 #: 2.5 times the tolerance, when stopped; capped, the seed's whole series took 0.81 million)
 FRICTIONAL_INTERMEDIATE_STEPS = 100_000
+#: how long a frictional relaxation takes is chaotic: the same strained state with its strain's
+#: last bit changed (mu = 0.3, delta0 = 1e-5, seed 4, 3.2 delta0) took 2.1 million
+#: velocity-Verlet steps in one run, 0.16 and 0.19 million in two others.  So one that has not
+#: converged within FRICTIONAL_RESTART_STEPS starts again from the same state along another
+#: trajectory, FIRE's first step FRICTIONAL_RESTART_DT times the last try's and its longest the
+#: same (shorter steps throughout would slow a creep's pace), up to FRICTIONAL_RESTARTS times;
+#: the last try runs to the round's limit
+FRICTIONAL_RESTART_STEPS = 200_000
+FRICTIONAL_RESTARTS = 3
+FRICTIONAL_RESTART_DT = 0.9
 
 
 def fire_parameters(packing, delta0, friction=None):
@@ -411,13 +421,9 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, 
                               packing.contact_law(), tolerance * reference_force, params,
                               neighbor_list=nl, depth=packing.depth, **limit)
         else:
-            result = minimise_frictional(
-                packing.positions, packing.masses, packing.width, packing.length,
-                packing.contact_law(), tolerance * reference_force, params,
-                friction.state(packing.masses, packing.radii, packing.dimension, nl.history), nl,
-                FRICTIONAL_MAX_STEPS if max_iterations is None else max_iterations,
-                depth=packing.depth)
-            packing.with_tangential(nl)
+            result, nl = _frictional_round(
+                packing, nl, tolerance * reference_force, params, friction,
+                FRICTIONAL_MAX_STEPS if max_iterations is None else max_iterations)
         iterations += result.iterations
         state = mechanical_state(packing, nl, friction)
         if max_iterations is not None and not result.converged:
@@ -429,6 +435,36 @@ def relax(packing, tolerance, overlap_scale, max_rounds=6, max_iterations=None, 
         # below the measured mean force so the next round ends inside the tolerance.
         reference_force = 0.5 * state.mean_contact_force
     return state, iterations, False
+
+
+def _frictional_round(packing, nl, force_tolerance, params, friction, max_steps):
+    """One round of `relax` with friction: `fire.minimise_frictional` of the packing from the
+    springs of nl, in place, restarted from the same state (positions and springs) with
+    another first step where a try has not converged within FRICTIONAL_RESTART_STEPS.  Leaves the
+    packing holding its new tangential history; returns (MinimisationResult over every try,
+    the list of the last)."""
+    packing.with_tangential(nl)
+    start, springs = packing.positions.copy(), packing.tangential
+    steps = 0
+    for attempt in range(FRICTIONAL_RESTARTS + 1):
+        last = attempt == FRICTIONAL_RESTARTS or max_steps - steps <= FRICTIONAL_RESTART_STEPS
+        if attempt:
+            packing.positions[:] = start
+            packing.tangential = springs
+            nl = packing.neighbor_list(history_rows=packing.dimension + 1)
+        result = minimise_frictional(
+            packing.positions, packing.masses, packing.width, packing.length,
+            packing.contact_law(), force_tolerance,
+            replace(params, dt_start=params.dt_start * FRICTIONAL_RESTART_DT**attempt,
+                    dt_max_factor=params.dt_max_factor / FRICTIONAL_RESTART_DT**attempt),
+            friction.state(packing.masses, packing.radii, packing.dimension, nl.history), nl,
+            max_steps - steps if last else FRICTIONAL_RESTART_STEPS, depth=packing.depth)
+        steps += result.iterations
+        if result.converged or last:
+            break
+    packing.with_tangential(nl)
+    result.iterations = steps
+    return result, nl
 
 
 def is_jammed(state, overlap_scale, friction=None):
