@@ -154,7 +154,7 @@ def friction_packing_params(wildcards):
 def friction_packing_runtime(wildcards):
     """Minutes for one seed's decompression with friction through each delta0, and its moduli:
     4 x the frictionless estimate at the smallest delta0 (velocity-Verlet steps with spins and
-    springs; N = 4400: at most 12 min a seed at mu = 1 in config/friction.yaml)."""
+    springs; N = 4400: at most 17 min a seed at mu = 1 in config/friction.yaml)."""
     delta0 = min(FR_DELTA0.values())
     return sizing.minutes(4 * sizing.packing_seconds(N, delta0, THREADS))
 

@@ -101,8 +101,8 @@ def test_plateau_test_flags_an_accelerating_front():
 
 @pytest.mark.parametrize("speed", [0.0, -0.003])
 def test_plateau_test_rejects_a_locator_that_does_not_advance(speed):
-    """A position that stands still or runs backward, wandering, as the u_P / 2 level did in
-    packings made with mu = 1 near jamming: its relative drift, over a speed near 0, passed
+    """A position that stands still or runs backward, wandering, as the fitted front centre did
+    in packings made with mu = 1 near jamming: its relative drift, over a speed near 0, passed
     the drift test there, but it is no steady front."""
     rng = np.random.default_rng(3)
     t = np.linspace(0.0, 2000.0, 80)

@@ -213,7 +213,7 @@ def renumbered_tangential(tangential, order):
 #: dense first states took 10 to 20 times 5's; mu = 0.1, seed 1: 81 000 with 3, 41 000 with 5
 FRICTIONAL_DT_MAX_FACTOR = 5.0
 #: the most velocity-Verlet steps of one round of a frictional relaxation: in
-#: config/friction.yaml (N = 4400) the slowest took 1.16 million, at mu = 1 near delta0 = 1e-5
+#: config/friction.yaml (N = 4400) the slowest took 1.76 million, at mu = 1 near delta0 = 1e-5
 FRICTIONAL_MAX_STEPS = 2_000_000
 #: the most velocity-Verlet steps of a frictional relaxation of an intermediate state of a
 #: decompression, which only has to tell the secant where the series is: near jamming at mu = 1
@@ -226,7 +226,8 @@ FRICTIONAL_INTERMEDIATE_STEPS = 100_000
 #: converged within FRICTIONAL_RESTART_STEPS starts again from the same state along another
 #: trajectory, FIRE's first step FRICTIONAL_RESTART_DT times the last try's and its longest the
 #: same (shorter steps throughout would slow a creep's pace), up to FRICTIONAL_RESTARTS times;
-#: the last try runs to the round's limit
+#: the last try runs to the round's limit.  In config/friction.yaml 9 of the 17 relaxations cut
+#: converged on the second or third try; the other 8 took 0.81 to 1.76 million steps in all
 FRICTIONAL_RESTART_STEPS = 200_000
 FRICTIONAL_RESTARTS = 3
 FRICTIONAL_RESTART_DT = 0.9
@@ -452,11 +453,12 @@ def _frictional_round(packing, nl, force_tolerance, params, friction, max_steps)
             packing.positions[:] = start
             packing.tangential = springs
             nl = packing.neighbor_list(history_rows=packing.dimension + 1)
+        shortened = FRICTIONAL_RESTART_DT**attempt
         result = minimise_frictional(
             packing.positions, packing.masses, packing.width, packing.length,
             packing.contact_law(), force_tolerance,
-            replace(params, dt_start=params.dt_start * FRICTIONAL_RESTART_DT**attempt,
-                    dt_max_factor=params.dt_max_factor / FRICTIONAL_RESTART_DT**attempt),
+            replace(params, dt_start=params.dt_start * shortened,
+                    dt_max_factor=params.dt_max_factor / shortened),
             friction.state(packing.masses, packing.radii, packing.dimension, nl.history), nl,
             max_steps - steps if last else FRICTIONAL_RESTART_STEPS, depth=packing.depth)
         steps += result.iterations
