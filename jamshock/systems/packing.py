@@ -226,8 +226,8 @@ FRICTIONAL_INTERMEDIATE_STEPS = 100_000
 #: converged within FRICTIONAL_RESTART_STEPS starts again from the same state along another
 #: trajectory, FIRE's first step FRICTIONAL_RESTART_DT times the last try's and its longest the
 #: same (shorter steps throughout would slow a creep's pace), up to FRICTIONAL_RESTARTS times;
-#: the last try runs to the round's limit.  In config/friction.yaml 9 of the 17 relaxations cut
-#: converged on the second or third try; the other 8 took 0.81 to 1.76 million steps in all
+#: the last try runs to the round's limit.  In config/friction.yaml 10 of the 21 relaxations cut
+#: converged on the second or third try; the other 11 took 0.81 to 1.76 million steps in all
 FRICTIONAL_RESTART_STEPS = 200_000
 FRICTIONAL_RESTARTS = 3
 FRICTIONAL_RESTART_DT = 0.9
